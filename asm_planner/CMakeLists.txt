@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.0.2)
+project(asm_planner)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(Eigen3 REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES asm_planner_core
+)
+
+include_directories(include)
+
+# ROS-free core: never includes ros/ headers.
+add_library(asm_planner_core
+  src/outcome.cpp
+  src/goal_parser.cpp
+  src/goal_reader.cpp
+  src/goal_validate.cpp
+  src/goal_writer.cpp
+  src/lattice.cpp
+  src/assembly_model.cpp
+  src/state_table.cpp
+  src/assembly_graph.cpp
+  src/graph_counter.cpp
+  src/cost_models.cpp
+  src/assignment.cpp
+  src/search.cpp
+  src/plan.cpp
+  src/plan_validator.cpp
+  src/svg.cpp
+)
+target_link_libraries(asm_planner_core ${YAML_CPP_LIBRARIES} Eigen3::Eigen)
+
+add_executable(plan src/plan_main.cpp src/cli_common.cpp)
+target_link_libraries(plan asm_planner_core)
+add_executable(lattice src/lattice_main.cpp src/cli_common.cpp)
+target_link_libraries(lattice asm_planner_core)
+add_executable(benchmark_graph tools/benchmark_graph.cpp)
+target_link_libraries(benchmark_graph asm_planner_core)
+
+if(CATKIN_ENABLE_TESTING)
+  set(ASM_TEST_DEFS
+    ASM_PLANNER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
+    ASM_PLANNER_SCENARIOS="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
+  catkin_add_gtest(test_goal_parser test/test_goal_parser.cpp)
+  target_link_libraries(test_goal_parser asm_planner_core ${GTEST_MAIN_LIBRARIES})
+  target_compile_definitions(test_goal_parser PRIVATE ${ASM_TEST_DEFS})
+  catkin_add_gtest(test_graph test/test_graph.cpp)
+  target_link_libraries(test_graph asm_planner_core ${GTEST_MAIN_LIBRARIES})
+  target_compile_definitions(test_graph PRIVATE ${ASM_TEST_DEFS})
+  catkin_add_gtest(test_search test/test_search.cpp)
+  target_link_libraries(test_search asm_planner_core ${GTEST_MAIN_LIBRARIES})
+  target_compile_definitions(test_search PRIVATE ${ASM_TEST_DEFS})
+  catkin_add_gtest(test_svg test/test_svg.cpp)
+  target_link_libraries(test_svg asm_planner_core ${GTEST_MAIN_LIBRARIES})
+endif()

@@ -1,0 +1,106 @@
+/// @file cost_models.h
+/// The edge evaluator interface the search calls, and the evaluators that need no motion
+/// planner: the geometric proxy (straight-line driving) and seeded random costs (for tests).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "asm_planner/assembly_model.h"
+#include "asm_planner/plan.h"
+#include "asm_planner/state_table.h"
+
+namespace asm_planner
+{
+/// Where the robot stands: START (its start pose) or component * K + approach.
+constexpr int START_POSITION = -1;
+/// Base graph: the robot's position is not part of the state.
+constexpr int ANY_POSITION = -2;
+
+/// One edge to evaluate: install `component` from approach `approach` into `source`, the robot
+/// starting at `from_position`.
+struct EdgeQuery
+{
+  const Word* source = nullptr;
+  int component = -1;
+  int approach = 0;
+  int from_position = START_POSITION;
+};
+
+/// The evaluation of an edge: feasible with a cost, its parts and the parameters the executive
+/// needs, or impassable with the sub-task that failed and why.
+struct EdgeCost
+{
+  bool feasible = true;
+  double cost = 0.0;
+  double drive_to_storage = 0.0;  ///< RetrieveComponent drive (m)
+  double drive_to_install = 0.0;  ///< carrying drive to the approach pose (m)
+  double manipulation = 0.0;      ///< grasp + install
+  double clearance = 0.0;         ///< smallest obstacle clearance along the drives (m; 0: unknown)
+  std::string failed_subtask;     ///< RetrieveComponent, BraceStructure, RepositionStructure, InstallComponent
+  std::string reason;             ///< why it is impassable (sub-task, where)
+  std::vector<Pose2D> retrieve_path;  ///< Goto waypoints: robot position -> pick pose at the slot
+  std::vector<Pose2D> install_path;   ///< Goto waypoints: pick pose -> approach pose (carrying)
+  CraneStep brace;                    ///< BraceStructure
+  CraneStep reposition;               ///< RepositionStructure
+};
+
+/// Evaluates edges. Implementations must be deterministic functions of the query.
+class EdgeCostModel
+{
+public:
+  virtual ~EdgeCostModel() = default;
+  /// Evaluates one edge.
+  virtual EdgeCost evaluate(const EdgeQuery& query) = 0;
+  /// A lower bound on the cost of every edge that installs `component` (admissible heuristic).
+  virtual double lowerBound(int component) const = 0;
+  /// Split bound for the state-dependent heuristic: every edge installing `component` with the
+  /// robot at `from_position` costs at least retrieveLowerBound(from_position, component) +
+  /// installLowerBound(component). The defaults put the whole bound in the second part.
+  virtual double retrieveLowerBound(int /*from_position*/, int /*component*/) const { return 0.0; }
+  virtual double installLowerBound(int component) const { return lowerBound(component); }
+  /// Short name for reports ("proxy", "random", "motion").
+  virtual std::string name() const = 0;
+};
+
+/// The robot pose a position stands for (START_POSITION: the start pose).
+Pose2D positionPose(const AssemblyModel& model, int position);
+
+/// Documented geometric proxy: straight-line drive from the robot's position to the pick pose
+/// at the storage slot, then to the approach pose, plus `manipulation_cost`. With ANY_POSITION the first drive
+/// is its lower bound (the nearest position the robot could come from). An approach pose where
+/// the robot's footprint leaves the room or overlaps an obstacle makes the edge impassable.
+class GeometricProxyCost : public EdgeCostModel
+{
+public:
+  explicit GeometricProxyCost(const AssemblyModel& model);
+  EdgeCost evaluate(const EdgeQuery& query) override;
+  double lowerBound(int component) const override { return lower_bound_[component]; }
+  double retrieveLowerBound(int from_position, int component) const override;
+  double installLowerBound(int component) const override { return install_bound_[component]; }
+  std::string name() const override { return "proxy"; }
+
+private:
+  const AssemblyModel& model_;
+  std::vector<double> nearest_to_storage_;  ///< per component: min drive from any position
+  std::vector<double> lower_bound_;
+  std::vector<double> install_bound_;  ///< per component: min drive pick -> approach + manipulation
+  std::vector<std::string> approach_blocked_;  ///< per position: why it is unusable ("" if free)
+};
+
+/// Seeded pseudo-random costs in [1, 2) as a function of (seed, source state, component,
+/// approach, position): for testing the search against Dijkstra.
+class RandomCost : public EdgeCostModel
+{
+public:
+  RandomCost(int words, unsigned seed) : words_(words), seed_(seed) {}
+  EdgeCost evaluate(const EdgeQuery& query) override;
+  double lowerBound(int) const override { return 1.0; }
+  std::string name() const override { return "random"; }
+
+private:
+  int words_;
+  unsigned seed_;
+};
+
+}  // namespace asm_planner

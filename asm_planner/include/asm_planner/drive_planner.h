@@ -1,0 +1,87 @@
+/// @file drive_planner.h
+/// Holonomic SE(2) drives of the robot base through a MotionWorld: the first free path of a
+/// fixed candidate list (the direct segment, backing out / approaching straight, turning in
+/// place), else OMPL RRTConnect with path simplification, seeded per query so that a drive is a
+/// deterministic function of (world, scene, start, goal, seed). See README.motion.md.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "asm_planner/motion_world.h"
+
+namespace asm_planner
+{
+/// Options of the drive planner.
+struct DriveOptions
+{
+  double resolution = 0.03;       ///< max displacement of any footprint point between checks (m)
+  unsigned max_iterations = 4000; ///< RRTConnect iteration budget (the deterministic limit)
+  double time_limit = 0.2;        ///< RRTConnect wall-clock guard (s); only hit when overloaded
+  double clearance_step = 0.1;    ///< spacing of the clearance samples along a path (m)
+  double clearance_cap = 1.0;     ///< clearances are reported up to this value (m)
+};
+
+/// A planned drive.
+struct DriveResult
+{
+  bool found = false;
+  bool sampled = false;        ///< RRTConnect found it (else a fixed candidate, no sampling)
+  std::vector<Pose2D> path;    ///< start first, goal last
+  double length = 0.0;         ///< planar length of the path, at least |goal - start|
+  double clearance = 0.0;      ///< min(cap, smallest base clearance over the samples)
+  double seconds = 0.0;
+  std::string reason;          ///< why no path: "start pose collides with ...", "no path ..."
+};
+
+/// Drive planner over one MotionWorld. The robot moves between consecutive waypoints by
+/// interpolating the position linearly and the yaw along the shorter arc (holonomic, as in the
+/// paper); every motion is checked densely with the world's current scene.
+///
+/// Threading rule: a DrivePlanner (its OMPL SpaceInformation, planner and validity checker)
+/// and its MotionWorld are used by one thread at a time; use one pair per thread.
+class DrivePlanner
+{
+public:
+  /// The world must outlive the planner; its scene may change between plan() calls.
+  explicit DrivePlanner(MotionWorld& world, const DriveOptions& options = DriveOptions());
+  ~DrivePlanner();
+  DrivePlanner(const DrivePlanner&) = delete;
+  DrivePlanner& operator=(const DrivePlanner&) = delete;
+
+  const DriveOptions& options() const { return options_; }
+  MotionWorld& world() { return world_; }
+  const MotionWorld& world() const { return world_; }
+
+  /// Plans from `start` to `goal` in the world's current scene; `seed` seeds every random
+  /// choice (RRTConnect's sampler and the path simplifier).
+  DriveResult plan(const Pose2D& start, const Pose2D& goal, uint32_t seed);
+
+  /// True when `pose` keeps the robot's centre in the room and collides with nothing.
+  bool poseFree(const Pose2D& pose) const;
+  /// True when the interpolated motion a -> b is free (a itself is not checked).
+  bool motionFree(const Pose2D& a, const Pose2D& b) const;
+  /// min(cap, smallest base clearance at samples every `clearance_step` along the path).
+  double pathClearance(const std::vector<Pose2D>& path, double cap) const;
+
+  /// The pose at fraction t in [0, 1] of the motion a -> b.
+  static Pose2D interpolate(const Pose2D& a, const Pose2D& b, double t);
+  /// Sum of the planar segment lengths.
+  static double pathLength(const std::vector<Pose2D>& path);
+
+private:
+  struct Impl;
+
+  std::vector<Pose2D> candidatePath(const Pose2D& start, const Pose2D& goal) const;
+  std::vector<Pose2D> sampledPath(const Pose2D& start, const Pose2D& goal, uint32_t seed,
+                                  std::string& reason);
+  void alignYaws(std::vector<Pose2D>& path) const;
+
+  MotionWorld& world_;
+  DriveOptions options_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace asm_planner

@@ -1,0 +1,115 @@
+/// @file motion_cost.h
+/// The motion-evaluated edge evaluator: each edge's RetrieveComponent drive, BraceStructure /
+/// RepositionStructure crane step, carrying drive and InstallComponent pose, checked with FCL and
+/// planned with OMPL (drive_planner.h), cached. See asm_planner/README.motion.md.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "asm_planner/cost_models.h"
+#include "asm_planner/drive_planner.h"
+
+namespace asm_planner
+{
+/// Options of the motion evaluator (costs in metres-equivalent, like the drives).
+struct MotionCostOptions
+{
+  unsigned seed = 0;              ///< mixed into every drive's planner seed
+  double clearance_soft = 0.5;    ///< drives whose clearance is below this are penalised (m)
+  double clearance_weight = 1.0;  ///< penalty per metre of clearance below clearance_soft
+  double brace_cost = 1.0;        ///< added when the step needs BraceStructure
+  double reposition_cost = 1.0;   ///< added when the step needs RepositionStructure
+  double misalignment = 0.01;     ///< closing-joint misalignment per metre of closing beam
+  DriveOptions drive;
+};
+
+/// Default options for a goal (its planner seed).
+MotionCostOptions motionCostOptions(const GoalSpec& goal);
+
+/// BraceStructure rule for installing `component` into `source` (nullptr: empty), target
+/// T = source + component. A beam *hangs* in a state when exactly one of its end nodes is
+/// installed. The brace is needed when the component is a beam hanging in T, when it is a node
+/// installed at the free end of a beam hanging in `source`, or when T holds any other hanging
+/// beam; the crane holds that beam (first match in this order, lowest index) at its free end:
+/// `hook` is the beam's end point on the side of its missing (or just installed) node.
+CraneStep braceStep(const AssemblyModel& model, const Word* source, int component);
+
+/// RepositionStructure rule: needed when the step closes a cell (model.cells(): every beam of
+/// the cell and every end node of those beams installed) that `source` did not close. The
+/// closing beam is the component itself, or for a node the lowest-index beam of the closed cell
+/// it touches. The braced structure is translated by the joint's nominal misalignment,
+/// min(misalignment * closing beam length, crane.max_reposition), along the closing beam's axis
+/// (dx, dy); `hook` is the centre of the footprint bounds of T.
+CraneStep repositionStep(const AssemblyModel& model, const Word* source, int component,
+                         double misalignment);
+
+/// Planar bounding box of the installed components' boxes of `state` (nullptr or empty: an
+/// empty rectangle at the origin), plus `extra` (a component index or -1).
+Rect structureBounds(const AssemblyModel& model, const Word* state, int extra = -1);
+
+/// Edge evaluator over motion plans.
+///
+/// evaluate() checks, cheapest first: InstallComponent at the approach pose (the robot with the
+/// carried component collides with nothing, the component's centre is within manipulator.reach
+/// of the base centre, the installed component collides with no environment object),
+/// BraceStructure (hook inside crane.workspace), RepositionStructure (the moved structure's
+/// bounds inside crane.workspace), RetrieveComponent (drive from the robot's position to the
+/// pick pose, then the lift at the pick pose) and the carrying drive to the approach pose
+/// (InstallComponent). The first failure makes the edge impassable.
+///
+/// cost = drive_to_storage + drive_to_install + manipulation_cost
+///        + clearance_weight * max(0, clearance_soft - clearance)
+///        + brace_cost [brace needed] + reposition_cost [reposition needed],
+/// which is never below GeometricProxyCost's cost of the same edge (drives are at least the
+/// straight-line distances; with ANY_POSITION drive_to_storage is the proxy's lower bound).
+///
+/// Every evaluation is a deterministic function of (goal, options, observed obstacles, edge):
+/// drive seeds derive from options.seed and the drive's key, never from query order.
+/// Thread-safe: evaluate() may run on several threads (a pool of worlds and planners, one per
+/// concurrent call; caches behind a mutex).
+class MotionEdgeEvaluator : public EdgeCostModel
+{
+public:
+  /// An evaluator with motionCostOptions(model.goal()).
+  explicit MotionEdgeEvaluator(const AssemblyModel& model);
+  MotionEdgeEvaluator(const AssemblyModel& model, const MotionCostOptions& options);
+  ~MotionEdgeEvaluator() override;
+
+  EdgeCost evaluate(const EdgeQuery& query) override;
+  /// GeometricProxyCost's lower bound (every motion cost is at least the proxy cost).
+  double lowerBound(int component) const override;
+  std::string name() const override { return "motion"; }
+
+  /// Adds an obstacle observed during execution to every world and drops the cache entries it
+  /// may change: every impassable entry, every entry with a sampled (non-straight) drive, and
+  /// every entry whose paths or installed component come near the obstacle. Returns how many
+  /// edge and drive entries were dropped.
+  std::size_t addObstacle(const ObstacleSpec& obstacle);
+  /// Forgets every observed obstacle and clears the caches. Returns the dropped entries.
+  std::size_t clearObstacles();
+  std::vector<ObstacleSpec> observedObstacles() const;
+
+  /// Cached edge evaluations.
+  std::size_t cacheSize() const;
+  /// Cached drives (retrieve and carrying drives are shared between edges).
+  std::size_t driveCacheSize() const;
+  /// evaluate() calls answered from the cache.
+  uint64_t cacheHits() const;
+  /// evaluate() calls that computed an evaluation.
+  uint64_t evaluations() const;
+  /// Median duration of the computed evaluations (ms; 0 before the first).
+  double medianEvaluationMs() const;
+  /// Drops every cached evaluation and drive (statistics stay).
+  void clearCache();
+
+  const MotionCostOptions& options() const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace asm_planner

@@ -1,0 +1,15 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>asm_planner</name>
+  <version>0.1.0</version>
+  <description>
+    Assembly planner: goal files, assembly graphs (base and extended), A* search, plan validation.
+    asm_planner_core is ROS-free; the CLIs plan and lattice are thin shells over it.
+  </description>
+  <maintainer email="maintainers@asm-robotics.org">asm maintainers</maintainer>
+  <license>BSD</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>yaml-cpp</depend>
+  <depend>eigen</depend>
+  <test_depend>gtest</test_depend>
+</package>

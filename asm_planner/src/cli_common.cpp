@@ -1,0 +1,117 @@
+#include "cli_common.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace asm_planner
+{
+namespace cli
+{
+std::string jsonQuote(const std::string& s)
+{
+  std::string out = "\"";
+  for (char ch : s)
+  {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    switch (ch)
+    {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      case '\r': out += "\\r"; break;
+      default:
+        if (c < 0x20)
+        {
+          char buf[8];
+          std::snprintf(buf, sizeof(buf), "\\u%04x", c);
+          out += buf;
+        }
+        else
+        {
+          out += ch;
+        }
+    }
+  }
+  return out + "\"";
+}
+
+JsonLine& JsonLine::add(const std::string& key, const std::string& value)
+{
+  fields_.emplace_back(key, jsonQuote(value));
+  return *this;
+}
+
+JsonLine& JsonLine::add(const std::string& key, double value)
+{
+  if (!std::isfinite(value))
+  {
+    fields_.emplace_back(key, "null");
+    return *this;
+  }
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.10g", value);
+  fields_.emplace_back(key, buf);
+  return *this;
+}
+
+JsonLine& JsonLine::add(const std::string& key, int64_t value)
+{
+  fields_.emplace_back(key, std::to_string(value));
+  return *this;
+}
+
+JsonLine& JsonLine::add(const std::string& key, bool value)
+{
+  fields_.emplace_back(key, value ? "true" : "false");
+  return *this;
+}
+
+JsonLine& JsonLine::addRaw(const std::string& key, const std::string& json)
+{
+  fields_.emplace_back(key, json);
+  return *this;
+}
+
+std::string JsonLine::str() const
+{
+  std::string out = "{";
+  for (std::size_t i = 0; i < fields_.size(); ++i)
+  {
+    if (i)
+      out += ", ";
+    out += jsonQuote(fields_[i].first) + ": " + fields_[i].second;
+  }
+  return out + "}";
+}
+
+bool parseInt(const std::string& text, long& value)
+{
+  if (text.empty())
+    return false;
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (errno != 0 || *end != '\0')
+    return false;
+  value = v;
+  return true;
+}
+
+bool parseDouble(const std::string& text, double& value)
+{
+  if (text.empty())
+    return false;
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(text.c_str(), &end);
+  if (errno != 0 || *end != '\0' || !std::isfinite(v))
+    return false;
+  value = v;
+  return true;
+}
+
+}  // namespace cli
+}  // namespace asm_planner

@@ -1,0 +1,46 @@
+/// @file cli_common.h
+/// Small helpers shared by the command-line tools (not part of the core library's API).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace asm_planner
+{
+namespace cli
+{
+/// Exit codes shared by every CLI.
+constexpr int EXIT_OK = 0;
+constexpr int EXIT_NO_PLAN = 1;
+constexpr int EXIT_INVALID = 2;
+
+/// A one-line JSON object built key by key, in insertion order.
+class JsonLine
+{
+public:
+  JsonLine& add(const std::string& key, const std::string& value);
+  JsonLine& add(const std::string& key, const char* value) { return add(key, std::string(value)); }
+  JsonLine& add(const std::string& key, double value);
+  JsonLine& add(const std::string& key, int64_t value);
+  JsonLine& add(const std::string& key, int value) { return add(key, static_cast<int64_t>(value)); }
+  JsonLine& add(const std::string& key, std::size_t value) { return add(key, static_cast<int64_t>(value)); }
+  JsonLine& add(const std::string& key, bool value);
+  /// Adds a value that is already JSON text (a number too large for int64, an array...).
+  JsonLine& addRaw(const std::string& key, const std::string& json);
+  std::string str() const;
+
+private:
+  std::vector<std::pair<std::string, std::string>> fields_;
+};
+
+/// JSON string literal of `s` (quotes included).
+std::string jsonQuote(const std::string& s);
+
+/// Strict number parsing for flags: false when `text` is not entirely a number.
+bool parseInt(const std::string& text, long& value);
+bool parseDouble(const std::string& text, double& value);
+
+}  // namespace cli
+}  // namespace asm_planner

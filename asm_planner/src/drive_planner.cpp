@@ -1,0 +1,398 @@
+#include "asm_planner/drive_planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/StateSampler.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/base/terminationconditions/IterationTerminationCondition.h>
+#include <ompl/datastructures/NearestNeighborsLinear.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+
+namespace asm_planner
+{
+namespace
+{
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using SE2 = ob::SE2StateSpace::StateType;
+
+constexpr double EPS = 1e-9;
+
+Pose2D poseOf(const ob::State* s)
+{
+  const auto* se2 = s->as<SE2>();
+  return {se2->getX(), se2->getY(), se2->getYaw()};
+}
+
+void setPose(ob::State* s, const Pose2D& p)
+{
+  auto* se2 = s->as<SE2>();
+  se2->setXY(p.x, p.y);
+  se2->setYaw(std::remainder(p.yaw, 2.0 * M_PI));
+}
+
+std::string formatPose(const Pose2D& p)
+{
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "(%.2f, %.2f)", p.x, p.y);
+  return buf;
+}
+
+/// Uniform SE(2) sampler with its own seeded generator (OMPL's default samplers draw their seed
+/// from the process-wide seed sequence, which would make results depend on query order).
+class SeededSampler : public ob::StateSampler
+{
+public:
+  SeededSampler(const ob::StateSpace* space, uint32_t seed)
+      : ob::StateSampler(space), bounds_(space->as<ob::SE2StateSpace>()->getBounds())
+  {
+    rng_.setLocalSeed(seed);
+  }
+
+  void sampleUniform(ob::State* s) override
+  {
+    s->as<SE2>()->setXY(rng_.uniformReal(bounds_.low[0], bounds_.high[0]),
+                        rng_.uniformReal(bounds_.low[1], bounds_.high[1]));
+    s->as<SE2>()->setYaw(rng_.uniformReal(-M_PI, M_PI));
+  }
+
+  void sampleUniformNear(ob::State* s, const ob::State* near, double distance) override
+  {
+    const Pose2D n = poseOf(near);
+    set(s, n.x + rng_.uniformReal(-distance, distance), n.y + rng_.uniformReal(-distance, distance),
+        n.yaw + rng_.uniformReal(-distance, distance));
+  }
+
+  void sampleGaussian(ob::State* s, const ob::State* mean, double std_dev) override
+  {
+    const Pose2D m = poseOf(mean);
+    set(s, rng_.gaussian(m.x, std_dev), rng_.gaussian(m.y, std_dev), rng_.gaussian(m.yaw, std_dev));
+  }
+
+private:
+  void set(ob::State* s, double x, double y, double yaw) const
+  {
+    s->as<SE2>()->setXY(std::clamp(x, bounds_.low[0], bounds_.high[0]),
+                        std::clamp(y, bounds_.low[1], bounds_.high[1]));
+    s->as<SE2>()->setYaw(std::remainder(yaw, 2.0 * M_PI));
+  }
+
+  ob::RealVectorBounds bounds_;
+};
+
+/// RRTConnect and PathSimplifier with a per-query seed for their protected generators.
+class SeededRRTConnect : public og::RRTConnect
+{
+public:
+  SeededRRTConnect(const ob::SpaceInformationPtr& si, uint32_t seed) : og::RRTConnect(si)
+  {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+class SeededSimplifier : public og::PathSimplifier
+{
+public:
+  SeededSimplifier(const ob::SpaceInformationPtr& si, uint32_t seed) : og::PathSimplifier(si)
+  {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+/// Number of interpolation steps so that no footprint point moves more than `step` between
+/// consecutive checked poses (translation plus radius times rotation bounds the displacement).
+int stepsFor(const Pose2D& a, const Pose2D& b, double radius, double step)
+{
+  const double d = std::hypot(b.x - a.x, b.y - a.y) +
+                   radius * std::fabs(std::remainder(b.yaw - a.yaw, 2.0 * M_PI));
+  return std::max(1, static_cast<int>(std::ceil(d / step - EPS)));
+}
+
+/// OMPL motion checks through DrivePlanner::motionFree, so that what the planner accepts is
+/// exactly what the planner's output is checked with.
+class WorldMotionValidator : public ob::MotionValidator
+{
+public:
+  WorldMotionValidator(ob::SpaceInformation* si, const DrivePlanner& planner)
+      : ob::MotionValidator(si), planner_(planner)
+  {
+  }
+
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override
+  {
+    const bool ok = planner_.motionFree(poseOf(s1), poseOf(s2));
+    ok ? ++valid_ : ++invalid_;
+    return ok;
+  }
+
+  bool checkMotion(const ob::State* s1, const ob::State* s2,
+                   std::pair<ob::State*, double>& last_valid) const override
+  {
+    const Pose2D a = poseOf(s1);
+    const Pose2D b = poseOf(s2);
+    const int n = stepsFor(a, b, planner_.world().footprintRadius(), planner_.options().resolution);
+    for (int i = 1; i <= n; ++i)
+    {
+      if (planner_.poseFree(DrivePlanner::interpolate(a, b, static_cast<double>(i) / n)))
+        continue;
+      last_valid.second = static_cast<double>(i - 1) / n;
+      if (last_valid.first)
+        setPose(last_valid.first, DrivePlanner::interpolate(a, b, last_valid.second));
+      ++invalid_;
+      return false;
+    }
+    ++valid_;
+    return true;
+  }
+
+private:
+  const DrivePlanner& planner_;
+};
+
+}  // namespace
+
+struct DrivePlanner::Impl
+{
+  std::shared_ptr<ob::SE2StateSpace> space;
+  ob::SpaceInformationPtr si;
+  uint32_t sampler_seed = 0;
+  uint32_t samplers = 0;  // samplers allocated in the current query
+};
+
+DrivePlanner::DrivePlanner(MotionWorld& world, const DriveOptions& options)
+    : world_(world), options_(options), impl_(new Impl)
+{
+  if (ompl::msg::getLogLevel() < ompl::msg::LOG_ERROR)
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);  // failures are reported in DriveResult
+  const Rect& r = world.model().goal().environment.bounds;
+  impl_->space = std::make_shared<ob::SE2StateSpace>();
+  ob::RealVectorBounds bounds(2);
+  bounds.setLow(0, r.min[0]);
+  bounds.setLow(1, r.min[1]);
+  bounds.setHigh(0, std::max(r.max[0], r.min[0] + EPS));
+  bounds.setHigh(1, std::max(r.max[1], r.min[1] + EPS));
+  impl_->space->setBounds(bounds);
+  Impl* impl = impl_.get();
+  impl_->space->setStateSamplerAllocator([impl](const ob::StateSpace* space) {
+    return std::make_shared<SeededSampler>(space, impl->sampler_seed + 0x9e3779b9u * impl->samplers++);
+  });
+  impl_->si = std::make_shared<ob::SpaceInformation>(impl_->space);
+  impl_->si->setStateValidityChecker(
+      [this](const ob::State* s) { return poseFree(poseOf(s)); });
+  impl_->si->setMotionValidator(std::make_shared<WorldMotionValidator>(impl_->si.get(), *this));
+  impl_->si->setup();
+}
+
+DrivePlanner::~DrivePlanner() = default;
+
+Pose2D DrivePlanner::interpolate(const Pose2D& a, const Pose2D& b, double t)
+{
+  if (t >= 1.0)
+    return b;
+  return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y),
+          std::remainder(a.yaw + t * std::remainder(b.yaw - a.yaw, 2.0 * M_PI), 2.0 * M_PI)};
+}
+
+double DrivePlanner::pathLength(const std::vector<Pose2D>& path)
+{
+  double length = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i)
+    length += distance(path[i - 1], path[i]);
+  return length;
+}
+
+bool DrivePlanner::poseFree(const Pose2D& p) const
+{
+  const Rect& r = world_.model().goal().environment.bounds;
+  if (p.x < r.min[0] - EPS || p.x > r.max[0] + EPS || p.y < r.min[1] - EPS || p.y > r.max[1] + EPS)
+    return false;
+  return world_.robotFree(p);
+}
+
+bool DrivePlanner::motionFree(const Pose2D& a, const Pose2D& b) const
+{
+  if (!poseFree(b))
+    return false;
+  const int n = stepsFor(a, b, world_.footprintRadius(), options_.resolution);
+  // Coarse to fine (odd multiples of each power of two): collisions show up early.
+  int top = 1;
+  while (2 * top < n)
+    top *= 2;
+  for (int stride = top; stride >= 1; stride /= 2)
+    for (int i = stride; i < n; i += 2 * stride)
+      if (!poseFree(interpolate(a, b, static_cast<double>(i) / n)))
+        return false;
+  return true;
+}
+
+double DrivePlanner::pathClearance(const std::vector<Pose2D>& path, double cap) const
+{
+  double best = cap;
+  if (path.empty())
+    return best;
+  best = world_.clearance(path.front(), best);
+  for (std::size_t k = 1; k < path.size() && best > 0.0; ++k)
+  {
+    const Pose2D& a = path[k - 1];
+    const Pose2D& b = path[k];
+    const int n = stepsFor(a, b, world_.footprintRadius(), options_.clearance_step);
+    for (int i = 1; i <= n && best > 0.0; ++i)
+      best = world_.clearance(interpolate(a, b, static_cast<double>(i) / n), best);
+  }
+  return best;
+}
+
+std::vector<Pose2D> DrivePlanner::sampledPath(const Pose2D& start, const Pose2D& goal,
+                                              uint32_t seed, std::string& reason)
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  impl_->sampler_seed = seed;
+  impl_->samplers = 0;
+  auto pdef = std::make_shared<ob::ProblemDefinition>(impl_->si);
+  ob::ScopedState<ob::SE2StateSpace> s(impl_->space);
+  ob::ScopedState<ob::SE2StateSpace> g(impl_->space);
+  setPose(s.get(), start);
+  setPose(g.get(), goal);
+  pdef->setStartAndGoalStates(s, g);
+  auto planner = std::make_shared<SeededRRTConnect>(impl_->si, seed ^ 0x85ebca6bu);
+  planner->setProblemDefinition(pdef);
+  // Exact linear nearest neighbours: GNAT's pivot choice draws from an unseeded generator.
+  planner->setNearestNeighbors<ompl::NearestNeighborsLinear>();
+  ob::IterationTerminationCondition iterations(options_.max_iterations);
+  const ob::PlannerTerminationCondition ptc = ob::plannerOrTerminationCondition(
+      iterations, ob::timedPlannerTerminationCondition(options_.time_limit));
+  const ob::PlannerStatus status = planner->solve(ptc);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (status != ob::PlannerStatus::EXACT_SOLUTION)
+  {
+    char buf[128];
+    if (seconds >= options_.time_limit)
+      std::snprintf(buf, sizeof buf, "RRTConnect: time limit %.2f s", options_.time_limit);
+    else
+      std::snprintf(buf, sizeof buf, "RRTConnect: none in %u iterations, %.3f s", options_.max_iterations,
+                    seconds);
+    reason = buf;
+    return {};
+  }
+  og::PathGeometric& solution = *pdef->getSolutionPath()->as<og::PathGeometric>();
+  SeededSimplifier simplifier(impl_->si, seed ^ 0xc2b2ae35u);
+  simplifier.reduceVertices(solution);
+  simplifier.shortcutPath(solution);
+  std::vector<Pose2D> path;
+  for (std::size_t i = 0; i < solution.getStateCount(); ++i)
+    path.push_back(poseOf(solution.getState(i)));
+  if (path.size() < 2)
+    path.resize(2);
+  path.front() = start;
+  path.back() = goal;
+  for (std::size_t i = 1; i < path.size(); ++i)
+  {
+    if (!motionFree(path[i - 1], path[i]))  // guard: should never trigger
+    {
+      reason = "RRTConnect path failed its re-check at waypoint " + std::to_string(i);
+      return {};
+    }
+  }
+  return path;
+}
+
+void DrivePlanner::alignYaws(std::vector<Pose2D>& path) const
+{
+  for (std::size_t i = 1; i + 1 < path.size(); ++i)
+  {
+    const double dx = path[i + 1].x - path[i].x;
+    const double dy = path[i + 1].y - path[i].y;
+    if (std::hypot(dx, dy) < 1e-6)
+      continue;
+    Pose2D p = path[i];
+    p.yaw = std::atan2(dy, dx);
+    if (poseFree(p) && motionFree(path[i - 1], p) && motionFree(p, path[i + 1]))
+      path[i] = p;
+  }
+}
+
+std::vector<Pose2D> DrivePlanner::candidatePath(const Pose2D& start, const Pose2D& goal) const
+{
+  // Fixed candidate list: direct; back out of the start / approach the goal straight along
+  // their headings (by approach_standoff); turn in place first / last.
+  const double d = world_.model().goal().manipulator.approach_standoff;
+  const Pose2D back{start.x - d * std::cos(start.yaw), start.y - d * std::sin(start.yaw), start.yaw};
+  const Pose2D pre{goal.x - d * std::cos(goal.yaw), goal.y - d * std::sin(goal.yaw), goal.yaw};
+  const Pose2D turn_first{start.x, start.y, goal.yaw};
+  const Pose2D turn_last{goal.x, goal.y, start.yaw};
+  const Pose2D pool[] = {start, goal, back, pre, turn_first, turn_last};
+  static const std::vector<std::vector<int>> CANDIDATES = {
+      {0, 1}, {0, 2, 1}, {0, 3, 1}, {0, 2, 3, 1}, {0, 4, 1}, {0, 5, 1}};
+  int memo[6][6];  // segment checks: -1 unknown, 0 blocked, 1 free
+  for (auto& row : memo)
+    std::fill(std::begin(row), std::end(row), -1);
+  for (const std::vector<int>& c : CANDIDATES)
+  {
+    bool ok = true;
+    for (std::size_t k = 1; k < c.size() && ok; ++k)
+    {
+      int& m = memo[c[k - 1]][c[k]];
+      if (m < 0)
+        m = motionFree(pool[c[k - 1]], pool[c[k]]) ? 1 : 0;
+      ok = m == 1;
+    }
+    if (!ok)
+      continue;
+    std::vector<Pose2D> path;
+    for (int i : c)
+      path.push_back(pool[i]);
+    return path;
+  }
+  return {};
+}
+
+DriveResult DrivePlanner::plan(const Pose2D& start, const Pose2D& goal, uint32_t seed)
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  DriveResult r;
+  auto why = [this](const char* what, const Pose2D& p) {
+    const Rect& b = world_.model().goal().environment.bounds;
+    if (p.x < b.min[0] - EPS || p.x > b.max[0] + EPS || p.y < b.min[1] - EPS ||
+        p.y > b.max[1] + EPS)
+      return std::string(what) + " " + formatPose(p) + " is outside the room";
+    bool by_carried = false;
+    const int hit = world_.robotCollision(p, &by_carried);
+    return std::string(what) + " " + formatPose(p) + (by_carried ? ": the carried component" : "") +
+           " collides with " + (hit >= 0 ? world_.objects()[hit].name : std::string("?"));
+  };
+  if (!poseFree(start))
+    r.reason = why("start pose", start);
+  else if (!poseFree(goal))
+    r.reason = why("goal pose", goal);
+  else if (!(r.path = candidatePath(start, goal)).empty())
+    r.found = true;
+  else
+  {
+    std::string detail;
+    r.path = sampledPath(start, goal, seed, detail);
+    r.found = r.sampled = !r.path.empty();
+    if (!r.found)
+      r.reason = detail;
+  }
+  if (r.found)
+  {
+    alignYaws(r.path);
+    r.length = std::max(pathLength(r.path), distance(start, goal));
+    r.clearance = pathClearance(r.path, options_.clearance_cap);
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace asm_planner

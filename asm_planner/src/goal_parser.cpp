@@ -1,0 +1,207 @@
+#include "asm_planner/goal_parser.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cstdio>
+#include <cstring>
+
+#include "goal_internal.h"
+
+namespace asm_planner
+{
+std::string GoalError::str() const
+{
+  std::string out = file;
+  if (line > 0)
+  {
+    out += ":" + std::to_string(line);
+    if (column > 0)
+      out += ":" + std::to_string(column);
+  }
+  out += ": ";
+  if (!field.empty())
+    out += field + ": ";
+  return out + problem;
+}
+
+namespace detail
+{
+void GoalErrorSink::setMark(const std::string& path, int line, int column)
+{
+  marks_.emplace(path, std::make_pair(line, column));
+}
+
+void GoalErrorSink::add(int line, int column, const std::string& path, const std::string& problem)
+{
+  if (full())
+  {
+    dropped_ = true;
+    return;
+  }
+  errors_.push_back(GoalError{file_, line, column, path, problem});
+}
+
+void GoalErrorSink::add(const std::string& path, const std::string& problem)
+{
+  std::string p = path;
+  while (!p.empty())
+  {
+    auto it = marks_.find(p);
+    if (it != marks_.end())
+      return add(it->second.first, it->second.second, path, problem);
+    const std::size_t cut = p.find_last_of(".[");
+    p = cut == std::string::npos ? std::string() : p.substr(0, cut);
+  }
+  add(0, 0, path, problem);
+}
+
+bool GoalErrorSink::clean(const std::string& prefix) const
+{
+  if (full())
+    return false;
+  // True when `a` is `b` or a field below it.
+  auto within = [](const std::string& a, const std::string& b) {
+    return a.compare(0, b.size(), b) == 0 &&
+           (a.size() == b.size() || a[b.size()] == '.' || a[b.size()] == '[');
+  };
+  for (const GoalError& e : errors_)
+  {
+    // An error of an enclosing field (e.g. "robots: missing") spoils its children too.
+    if (within(e.field, prefix) || (!e.field.empty() && within(prefix, e.field)))
+      return false;
+  }
+  return true;
+}
+
+std::vector<GoalError> GoalErrorSink::take()
+{
+  std::vector<GoalError> out = std::move(errors_);
+  if (dropped_)
+    out.push_back(GoalError{file_, 0, 0, "",
+                            "too many errors; stopped after " + std::to_string(MAX_GOAL_ERRORS)});
+  errors_.clear();
+  return out;
+}
+
+std::string formatNumber(double value)
+{
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof(buf), value);
+  return std::string(buf, res.ptr);
+}
+
+}  // namespace detail
+
+namespace
+{
+using detail::GoalErrorSink;
+
+int oneBased(int v)
+{
+  return v >= 0 ? v + 1 : 0;
+}
+
+GoalParseResult parseText(const std::string& text, GoalErrorSink& sink)
+{
+  GoalParseResult result;
+  result.goal.source = sink.file();
+  try
+  {
+    std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    if (docs.empty())
+    {
+      sink.addDocument(
+          "the file is empty (expected a goal mapping with name, structure, "
+          "placement, environment and robots)");
+    }
+    else if (docs.size() > 1)
+    {
+      const YAML::Mark m = docs[1].Mark();
+      sink.add(oneBased(m.line), oneBased(m.column), "",
+               "the file holds " + std::to_string(docs.size()) +
+                   " YAML documents; a goal file holds exactly one");
+    }
+    else
+    {
+      if (detail::readGoal(docs[0], result.goal, sink))
+        detail::validateGoal(result.goal, sink);
+    }
+  }
+  catch (const YAML::Exception& e)
+  {
+    sink.add(oneBased(e.mark.line), oneBased(e.mark.column), "", "YAML syntax error: " + e.msg);
+  }
+  catch (const std::exception& e)
+  {
+    sink.addDocument(std::string("cannot read the YAML: ") + e.what());
+  }
+  catch (...)
+  {
+    sink.addDocument("cannot read the YAML (unknown error)");
+  }
+  result.errors = sink.take();
+  if (result.errors.empty())
+  {
+    result.outcome = Outcome::success("goal '" + result.goal.name + "' read from " + sink.file());
+    return result;
+  }
+  std::string msg = result.errors.front().str();
+  if (result.errors.size() > 1)
+    msg += " (and " + std::to_string(result.errors.size() - 1) + " more errors)";
+  result.outcome = Outcome::failure(StatusCode::INVALID_GOAL, msg);
+  const std::string source = result.goal.source;
+  result.goal = GoalSpec();  // never hand out a partly valid goal
+  result.goal.source = source;
+  return result;
+}
+
+}  // namespace
+
+GoalParseResult parseGoalString(const std::string& yaml_text, const std::string& source_name)
+{
+  try
+  {
+    GoalErrorSink sink(source_name);
+    return parseText(yaml_text, sink);
+  }
+  catch (...)  // e.g. std::bad_alloc: still an answer, never an exception
+  {
+    GoalParseResult result;
+    result.goal.source = source_name;
+    result.errors.push_back(GoalError{source_name, 0, 0, "", "internal error while reading"});
+    result.outcome = Outcome::failure(StatusCode::INVALID_GOAL, result.errors.back().str());
+    return result;
+  }
+}
+
+GoalParseResult parseGoalFile(const std::string& path)
+{
+  std::string text;
+  std::string problem;
+  errno = 0;
+  if (std::FILE* f = std::fopen(path.c_str(), "rb"))
+  {
+    char buf[65536];
+    std::size_t n = 0;
+    while ((n = std::fread(buf, 1, sizeof(buf), f)) > 0)
+      text.append(buf, n);
+    if (std::ferror(f))
+      problem = std::string("cannot read the file: ") + std::strerror(errno ? errno : EIO);
+    std::fclose(f);
+  }
+  else
+  {
+    problem = std::string("cannot open the file: ") + std::strerror(errno ? errno : ENOENT);
+  }
+  if (problem.empty())
+    return parseGoalString(text, path);
+  GoalParseResult result;
+  result.goal.source = path;
+  result.errors.push_back(GoalError{path, 0, 0, "", problem});
+  result.outcome = Outcome::failure(StatusCode::INVALID_GOAL, result.errors.back().str());
+  return result;
+}
+
+}  // namespace asm_planner

@@ -1,0 +1,614 @@
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "geometry2d.h"
+#include "goal_internal.h"
+
+namespace asm_planner
+{
+namespace detail
+{
+namespace
+{
+using geometry::EPS;
+using geometry::OrientedBox;
+using geometry::Vec2;
+using Vec3 = std::array<double, 3>;
+
+std::string quote(const std::string& id)
+{
+  return "'" + id + "'";
+}
+std::string nodePath(std::size_t i)
+{
+  return "structure.nodes[" + std::to_string(i) + "]";
+}
+std::string beamPath(std::size_t i)
+{
+  return "structure.beams[" + std::to_string(i) + "]";
+}
+std::string slotPath(std::size_t i)
+{
+  return "environment.storage.slots[" + std::to_string(i) + "]";
+}
+std::string obstaclePath(std::size_t i)
+{
+  return "environment.obstacles[" + std::to_string(i) + "]";
+}
+
+/// Distance from the centre of a box of half extents `half` to its surface along unit `u`.
+double exitDistance(const Vec3& u, const Vec3& half)
+{
+  double e = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k)
+    if (std::fabs(u[k]) > 1e-12)
+      e = std::min(e, half[k] / std::fabs(u[k]));
+  return e;
+}
+
+/// A beam resolved against its nodes: the part of its axis outside both node boxes.
+struct BeamGeometry
+{
+  int a = -1;  ///< node indices
+  int b = -1;
+  Vec3 p0{}, p1{};      ///< node centres
+  Vec3 s0{}, s1{};      ///< ends of the free span
+  double length = 0.0;  ///< centre to centre
+  double free_length = 0.0;
+};
+
+/// Everything the cross-field checks derive from a structure whose ids and references are sane.
+class StructureModel
+{
+ public:
+  StructureModel(const GoalSpec& goal) : goal_(goal), st_(goal.structure)
+  {
+    for (std::size_t i = 0; i < st_.nodes.size(); ++i)
+      node_index_.emplace(st_.nodes[i].id, static_cast<int>(i));
+  }
+
+  int nodeIndex(const std::string& id) const
+  {
+    auto it = node_index_.find(id);
+    return it == node_index_.end() ? -1 : it->second;
+  }
+
+  BeamGeometry beam(const BeamSpec& spec) const
+  {
+    BeamGeometry g;
+    g.a = nodeIndex(spec.nodes[0]);
+    g.b = nodeIndex(spec.nodes[1]);
+    g.p0 = st_.nodes[g.a].position;
+    g.p1 = st_.nodes[g.b].position;
+    Vec3 d{};
+    for (int k = 0; k < 3; ++k)
+      d[k] = g.p1[k] - g.p0[k];
+    g.length = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    if (g.length <= EPS)
+    {
+      g.s0 = g.s1 = g.p0;
+      return g;
+    }
+    Vec3 u{};
+    for (int k = 0; k < 3; ++k)
+      u[k] = d[k] / g.length;
+    const Vec3 half{{0.5 * st_.node_size[0], 0.5 * st_.node_size[1], 0.5 * st_.node_size[2]}};
+    const double e = exitDistance(u, half);
+    g.free_length = g.length - 2.0 * e;
+    for (int k = 0; k < 3; ++k)
+    {
+      g.s0[k] = g.p0[k] + e * u[k];
+      g.s1[k] = g.p1[k] - e * u[k];
+    }
+    return g;
+  }
+
+  /// Top-view footprints of every component after placement: nodes first, then beams.
+  std::vector<std::pair<std::string, OrientedBox>> placedFootprints() const
+  {
+    std::vector<std::pair<std::string, OrientedBox>> out;
+    const Pose2D& t = goal_.placement;
+    for (const NodeSpec& n : st_.nodes)
+      out.emplace_back(n.id, OrientedBox{geometry::transform(t, {n.position[0], n.position[1]}),
+                                         {0.5 * st_.node_size[0], 0.5 * st_.node_size[1]},
+                                         t.yaw});
+    const double w = st_.beam_section[0];
+    for (const BeamSpec& b : st_.beams)
+    {
+      const BeamGeometry g = beam(b);
+      const Vec2 a{g.s0[0], g.s0[1]};
+      const Vec2 c{g.s1[0], g.s1[1]};
+      const double len = geometry::norm(c - a);
+      const double yaw = len > EPS ? std::atan2(c.y - a.y, c.x - a.x) : 0.0;
+      out.emplace_back(b.id, OrientedBox{geometry::transform(t, 0.5 * (a + c)),
+                                         {0.5 * std::max(len, w), 0.5 * w},
+                                         t.yaw + yaw});
+    }
+    return out;
+  }
+
+  /// Footprint of component `id` lying in storage at `pose` (beams along the slot's yaw, with
+  /// the same length as the assembly model gives them); false for an unknown id.
+  bool storedFootprint(const std::string& id, const Pose2D& pose, OrientedBox& box) const
+  {
+    box.center = {pose.x, pose.y};
+    box.yaw = pose.yaw;
+    if (nodeIndex(id) >= 0)
+    {
+      box.half = {0.5 * st_.node_size[0], 0.5 * st_.node_size[1]};
+      return true;
+    }
+    for (const BeamSpec& b : st_.beams)
+    {
+      if (b.id != id)
+        continue;
+      const double len = std::max(beam(b).length - st_.node_size[0], 1e-3);
+      box.half = {0.5 * len, 0.5 * st_.beam_section[0]};
+      return true;
+    }
+    return false;
+  }
+
+ private:
+  const GoalSpec& goal_;
+  const StructureSpec& st_;
+  std::unordered_map<std::string, int> node_index_;
+};
+
+/// Index pairs (i < j) whose x intervals [lo, hi] intersect, sorted; a sweep keeps big goals fast.
+std::vector<std::pair<int, int>> sweepPairs(const std::vector<std::pair<double, double>>& iv)
+{
+  std::vector<int> order(iv.size());
+  for (std::size_t i = 0; i < order.size(); ++i)
+    order[i] = static_cast<int>(i);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return iv[a].first < iv[b].first; });
+  std::vector<std::pair<int, int>> pairs;
+  for (std::size_t k = 0; k < order.size(); ++k)
+  {
+    for (std::size_t m = k + 1; m < order.size() && iv[order[m]].first <= iv[order[k]].second; ++m)
+      pairs.emplace_back(std::min(order[k], order[m]), std::max(order[k], order[m]));
+  }
+  std::sort(pairs.begin(), pairs.end(),
+            [](const std::pair<int, int>& p, const std::pair<int, int>& q)
+            { return std::make_pair(p.second, p.first) < std::make_pair(q.second, q.first); });
+  return pairs;
+}
+
+std::pair<double, double> xRange(const OrientedBox& b)
+{
+  double lo = b.center.x;
+  double hi = b.center.x;
+  for (const Vec2& c : geometry::corners(b))
+  {
+    lo = std::min(lo, c.x);
+    hi = std::max(hi, c.x);
+  }
+  return {lo, hi};
+}
+
+/// True when segment p0-p1 passes through the open box centre c, half extents g.
+bool segmentThroughBox(const Vec3& p0, const Vec3& p1, const Vec3& c, const Vec3& g)
+{
+  double t0 = 0.0;
+  double t1 = 1.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    const double d = p1[k] - p0[k];
+    const double lo = c[k] - g[k] + EPS;
+    const double hi = c[k] + g[k] - EPS;
+    if (std::fabs(d) < 1e-12)
+    {
+      if (p0[k] <= lo || p0[k] >= hi)
+        return false;
+      continue;
+    }
+    double ta = (lo - p0[k]) / d;
+    double tb = (hi - p0[k]) / d;
+    if (ta > tb)
+      std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 >= t1)
+      return false;
+  }
+  return true;
+}
+
+/// Ids, references and beam lengths: the checks every later one depends on.
+void checkReferences(const GoalSpec& goal, const StructureModel& model, GoalErrorSink& sink)
+{
+  const StructureSpec& st = goal.structure;
+  std::unordered_map<std::string, std::string> owner;  // id -> path of its first use
+  for (std::size_t i = 0; i < st.nodes.size(); ++i)
+  {
+    auto ins = owner.emplace(st.nodes[i].id, nodePath(i));
+    if (!ins.second)
+      sink.add(nodePath(i) + ".id", "duplicate id " + quote(st.nodes[i].id) + " (already used by " +
+                                        ins.first->second + ")");
+  }
+  for (std::size_t i = 0; i < st.beams.size(); ++i)
+  {
+    auto ins = owner.emplace(st.beams[i].id, beamPath(i));
+    if (!ins.second)
+      sink.add(beamPath(i) + ".id", "duplicate id " + quote(st.beams[i].id) + " (already used by " +
+                                        ins.first->second + ")");
+  }
+  std::unordered_map<std::string, std::size_t> pair_owner;
+  for (std::size_t i = 0; i < st.beams.size(); ++i)
+  {
+    const BeamSpec& b = st.beams[i];
+    bool ends_ok = true;
+    for (std::size_t k = 0; k < 2; ++k)
+    {
+      if (model.nodeIndex(b.nodes[k]) >= 0)
+        continue;
+      const std::string path = beamPath(i) + ".nodes[" + std::to_string(k) + "]";
+      auto it = owner.find(b.nodes[k]);
+      if (it != owner.end())
+        sink.add(path, quote(b.nodes[k]) + " is a beam, not a node");
+      else
+        sink.add(path, "unknown node " + quote(b.nodes[k]));
+      ends_ok = false;
+    }
+    if (!ends_ok)
+      continue;
+    if (b.nodes[0] == b.nodes[1])
+    {
+      sink.add(beamPath(i) + ".nodes", "both ends are node " + quote(b.nodes[0]));
+      continue;
+    }
+    const BeamGeometry g = model.beam(b);
+    if (g.length <= EPS)
+    {
+      sink.add(beamPath(i), "zero-length beam: nodes " + quote(b.nodes[0]) + " and " +
+                                quote(b.nodes[1]) + " are at the same position");
+      continue;
+    }
+    if (g.free_length <= EPS)
+    {
+      sink.add(beamPath(i), "zero-length beam: nodes " + quote(b.nodes[0]) + " and " +
+                                quote(b.nodes[1]) +
+                                " are closer than the node size, leaving no room for a beam");
+      continue;
+    }
+    const std::string key =
+        std::min(b.nodes[0], b.nodes[1]) + '\n' + std::max(b.nodes[0], b.nodes[1]);
+    auto ins = pair_owner.emplace(key, i);
+    if (!ins.second)
+      sink.add(beamPath(i) + ".nodes", "beam " + quote(b.id) + " joins the same nodes as beam " +
+                                           quote(st.beams[ins.first->second].id) + " (" +
+                                           beamPath(ins.first->second) + ")");
+  }
+}
+
+/// Components that occupy the same space: node/node, beam through node, beam/beam.
+void checkOverlaps(const GoalSpec& goal, const StructureModel& model, GoalErrorSink& sink)
+{
+  const StructureSpec& st = goal.structure;
+  const Vec3& ns = st.node_size;
+  const double w = st.beam_section[0];
+  const double h = st.beam_section[1];
+  for (std::size_t i = 0; i < st.nodes.size(); ++i)
+  {
+    const double z = st.nodes[i].position[2];
+    if (z < 0.5 * ns[2] - EPS)
+      sink.add(nodePath(i) + ".position",
+               "node " + quote(st.nodes[i].id) + " reaches below the floor (z " + formatNumber(z) +
+                   " is less than half the node height " + formatNumber(0.5 * ns[2]) + ")");
+  }
+
+  std::vector<std::pair<double, double>> iv;
+  for (const NodeSpec& n : st.nodes)
+    iv.emplace_back(n.position[0] - 0.5 * ns[0], n.position[0] + 0.5 * ns[0]);
+  for (const auto& [i, j] : sweepPairs(iv))
+  {
+    const Vec3& a = st.nodes[i].position;
+    const Vec3& b = st.nodes[j].position;
+    if (std::fabs(a[0] - b[0]) < ns[0] - EPS && std::fabs(a[1] - b[1]) < ns[1] - EPS &&
+        std::fabs(a[2] - b[2]) < ns[2] - EPS)
+      sink.add(nodePath(j) + ".position", "node " + quote(st.nodes[j].id) + " overlaps node " +
+                                              quote(st.nodes[i].id) + " (" + nodePath(i) +
+                                              "): their centres are closer than the node size");
+  }
+
+  std::vector<BeamGeometry> beams;
+  for (const BeamSpec& b : st.beams)
+    beams.push_back(model.beam(b));
+  // Nodes in x order, so that each beam only tests the nodes within its x range.
+  std::vector<int> by_x(st.nodes.size());
+  for (std::size_t i = 0; i < by_x.size(); ++i)
+    by_x[i] = static_cast<int>(i);
+  std::sort(by_x.begin(), by_x.end(),
+            [&](int a, int b) { return st.nodes[a].position[0] < st.nodes[b].position[0]; });
+  const Vec3 grown{{0.5 * (ns[0] + w), 0.5 * (ns[1] + w), 0.5 * (ns[2] + h)}};
+  for (std::size_t i = 0; i < beams.size(); ++i)
+  {
+    const BeamGeometry& g = beams[i];
+    const double lo = std::min(g.p0[0], g.p1[0]) - grown[0];
+    const double hi = std::max(g.p0[0], g.p1[0]) + grown[0];
+    auto first = std::lower_bound(by_x.begin(), by_x.end(), lo,
+                                  [&](int n, double v) { return st.nodes[n].position[0] < v; });
+    std::vector<int> hits;
+    for (auto it = first; it != by_x.end() && st.nodes[*it].position[0] <= hi; ++it)
+      if (*it != g.a && *it != g.b && segmentThroughBox(g.p0, g.p1, st.nodes[*it].position, grown))
+        hits.push_back(*it);
+    if (!hits.empty())
+    {
+      const int n = *std::min_element(hits.begin(), hits.end());
+      sink.add(beamPath(i), "beam " + quote(st.beams[i].id) + " passes through node " +
+                                quote(st.nodes[n].id) + ", which is not one of its ends");
+    }
+  }
+
+  iv.clear();
+  for (const BeamGeometry& g : beams)
+    iv.emplace_back(std::min(g.s0[0], g.s1[0]) - w, std::max(g.s0[0], g.s1[0]) + w);
+  for (const auto& [i, j] : sweepPairs(iv))
+  {
+    const BeamGeometry& a = beams[i];
+    const BeamGeometry& b = beams[j];
+    const double a_lo = std::min(a.s0[2], a.s1[2]) - 0.5 * h;
+    const double a_hi = std::max(a.s0[2], a.s1[2]) + 0.5 * h;
+    const double b_lo = std::min(b.s0[2], b.s1[2]) - 0.5 * h;
+    const double b_hi = std::max(b.s0[2], b.s1[2]) + 0.5 * h;
+    if (a_lo >= b_hi - EPS || b_lo >= a_hi - EPS)
+      continue;
+    const double d = geometry::segmentDistance({a.s0[0], a.s0[1]}, {a.s1[0], a.s1[1]},
+                                               {b.s0[0], b.s0[1]}, {b.s1[0], b.s1[1]});
+    if (d >= w - EPS)
+      continue;
+    int shared = -1;
+    if (a.a == b.a || a.a == b.b)
+      shared = a.a;
+    else if (a.b == b.a || a.b == b.b)
+      shared = a.b;
+    if (shared >= 0)
+      sink.add(beamPath(j), "beams " + quote(st.beams[j].id) + " and " + quote(st.beams[i].id) +
+                                " leave node " + quote(st.nodes[shared].id) +
+                                " in the same direction and overlap");
+    else if (d <= EPS)
+      sink.add(beamPath(j), "beam " + quote(st.beams[j].id) + " crosses beam " +
+                                quote(st.beams[i].id) + " (" + beamPath(i) +
+                                ") at an overlapping height");
+    else
+      sink.add(beamPath(j), "beam " + quote(st.beams[j].id) + " overlaps beam " +
+                                quote(st.beams[i].id) + " (" + beamPath(i) + "): their axes come " +
+                                formatNumber(d) +
+                                " m close in the top view, less than the beam width " +
+                                formatNumber(w) + " m, at overlapping heights");
+  }
+}
+
+void checkConnected(const GoalSpec& goal, const StructureModel& model, GoalErrorSink& sink)
+{
+  const StructureSpec& st = goal.structure;
+  std::vector<std::vector<int>> adj(st.nodes.size());
+  for (const BeamSpec& b : st.beams)
+  {
+    const int a = model.nodeIndex(b.nodes[0]);
+    const int c = model.nodeIndex(b.nodes[1]);
+    adj[a].push_back(c);
+    adj[c].push_back(a);
+  }
+  std::vector<char> seen(st.nodes.size(), 0);
+  std::vector<int> stack{0};
+  seen[0] = 1;
+  while (!stack.empty())
+  {
+    const int n = stack.back();
+    stack.pop_back();
+    for (int m : adj[n])
+      if (!seen[m])
+      {
+        seen[m] = 1;
+        stack.push_back(m);
+      }
+  }
+  const std::size_t unreachable = std::count(seen.begin(), seen.end(), 0);
+  if (unreachable == 0)
+    return;
+  const std::size_t first = std::find(seen.begin(), seen.end(), 0) - seen.begin();
+  std::string problem = "the structure is not connected: node " + quote(st.nodes[first].id) +
+                        " cannot be reached from node " + quote(st.nodes[0].id) + " through beams";
+  if (unreachable > 1)
+    problem += " (" + std::to_string(unreachable) + " nodes unreachable)";
+  sink.add("structure", problem);
+}
+
+/// Missing, unknown and duplicate slots; each stored component inside the area, none overlapping.
+void checkSlots(const GoalSpec& goal, const StructureModel& model, bool area_ok,
+                GoalErrorSink& sink)
+{
+  const StructureSpec& st = goal.structure;
+  const StorageSpec& storage = goal.environment.storage;
+  std::unordered_map<std::string, std::size_t> slot_of;
+  std::vector<int> known;  // slot indices with a footprint
+  std::vector<OrientedBox> boxes(storage.slots.size());
+  for (std::size_t i = 0; i < storage.slots.size(); ++i)
+  {
+    const StorageSlotSpec& s = storage.slots[i];
+    if (!model.storedFootprint(s.component, s.pose, boxes[i]))
+    {
+      sink.add(slotPath(i) + ".component", "unknown component " + quote(s.component));
+      continue;
+    }
+    auto ins = slot_of.emplace(s.component, i);
+    if (!ins.second)
+    {
+      sink.add(slotPath(i) + ".component", "second slot for component " + quote(s.component) +
+                                               " (first at " + slotPath(ins.first->second) + ")");
+      continue;
+    }
+    known.push_back(static_cast<int>(i));
+  }
+  std::vector<std::string> missing;
+  for (const NodeSpec& n : st.nodes)
+    if (!slot_of.count(n.id))
+      missing.push_back(n.id);
+  for (const BeamSpec& b : st.beams)
+    if (!slot_of.count(b.id))
+      missing.push_back(b.id);
+  if (missing.size() == 1)
+    sink.add("environment.storage.slots", "missing slot for component " + quote(missing[0]));
+  else if (!missing.empty())
+  {
+    std::string list;
+    for (std::size_t k = 0; k < std::min<std::size_t>(missing.size(), 5); ++k)
+      list += (k ? ", " : "") + quote(missing[k]);
+    if (missing.size() > 5)
+      list += " and " + std::to_string(missing.size() - 5) + " more";
+    sink.add("environment.storage.slots", "missing slots for components " + list);
+  }
+
+  if (area_ok)
+  {
+    for (int i : known)
+      if (!geometry::inside(boxes[i], storage.area))
+        sink.add(slotPath(i) + ".pose", "component " + quote(storage.slots[i].component) +
+                                            " lying here is not inside environment.storage.area");
+  }
+  std::vector<std::pair<double, double>> iv;
+  for (int i : known)
+    iv.push_back(xRange(boxes[i]));
+  for (const auto& [a, b] : sweepPairs(iv))
+  {
+    const int i = known[a];
+    const int j = known[b];
+    if (geometry::overlap(boxes[i], boxes[j]))
+      sink.add(slotPath(j) + ".pose", "component " + quote(storage.slots[j].component) +
+                                          " lying here overlaps component " +
+                                          quote(storage.slots[i].component) + " in " + slotPath(i));
+  }
+}
+
+/// First component of `parts` overlapping `box`, or nullptr.
+const std::string* firstOverlap(const std::vector<std::pair<std::string, OrientedBox>>& parts,
+                                const OrientedBox& box)
+{
+  for (const auto& p : parts)
+    if (geometry::overlap(p.second, box))
+      return &p.first;
+  return nullptr;
+}
+
+}  // namespace
+
+void validateGoal(const GoalSpec& goal, GoalErrorSink& sink)
+{
+  const StructureModel model(goal);
+  bool refs_ok = false;
+  if (sink.clean("structure"))
+  {
+    checkReferences(goal, model, sink);
+    refs_ok = sink.clean("structure");
+    if (refs_ok)
+    {
+      checkOverlaps(goal, model, sink);
+      checkConnected(goal, model, sink);
+    }
+  }
+  const bool structure_ok = sink.clean("structure");
+  const bool bounds_ok = sink.clean("environment.bounds");
+  const bool placed_ok = structure_ok && sink.clean("placement");
+  std::vector<std::pair<std::string, OrientedBox>> placed;
+  if (placed_ok)
+    placed = model.placedFootprints();
+  const Rect& bounds = goal.environment.bounds;
+
+  if (placed_ok && bounds_ok)
+  {
+    std::size_t outside = 0;
+    const std::string* first = nullptr;
+    for (const auto& p : placed)
+      if (!geometry::inside(p.second, bounds) && outside++ == 0)
+        first = &p.first;
+    if (first)
+      sink.add("placement",
+               "the placed structure leaves environment.bounds: component " + quote(*first) +
+                   " is outside" +
+                   (outside > 1 ? " (and " + std::to_string(outside - 1) + " more components)"
+                                : std::string()));
+  }
+
+  const StorageSpec& storage = goal.environment.storage;
+  const bool area_ok = sink.clean("environment.storage.area");
+  if (area_ok && bounds_ok && !geometry::inside(storage.area, bounds))
+    sink.add("environment.storage.area", "lies outside environment.bounds");
+  if (area_ok && placed_ok)
+  {
+    if (const std::string* hit = firstOverlap(placed, geometry::toBox(storage.area)))
+      sink.add("environment.storage.area",
+               "overlaps component " + quote(*hit) + " of the placed structure");
+  }
+  const bool slots_ok = refs_ok && sink.clean("environment.storage.slots");
+  if (slots_ok)
+    checkSlots(goal, model, area_ok, sink);
+  // Footprints of the stored components, for the obstacle and start checks.
+  std::vector<std::pair<std::string, OrientedBox>> stored;
+  if (slots_ok)
+  {
+    for (const StorageSlotSpec& s : storage.slots)
+    {
+      OrientedBox box;
+      if (model.storedFootprint(s.component, s.pose, box))
+        stored.emplace_back(s.component, box);
+    }
+  }
+
+  const ManipulatorSpec& man = goal.manipulator;
+  const bool start_ok = sink.clean("robots.manipulator");
+  const OrientedBox robot{
+      {man.start.x, man.start.y}, {0.5 * man.footprint[0], 0.5 * man.footprint[1]}, man.start.yaw};
+
+  const auto& obstacles = goal.environment.obstacles;
+  if (sink.clean("environment.obstacles"))
+  {
+    std::unordered_map<std::string, std::size_t> first_of;
+    for (std::size_t i = 0; i < obstacles.size(); ++i)
+    {
+      const ObstacleSpec& ob = obstacles[i];
+      auto ins = first_of.emplace(ob.id, i);
+      if (!ins.second)
+        sink.add(obstaclePath(i) + ".id", "duplicate obstacle id " + quote(ob.id) + " (first at " +
+                                              obstaclePath(ins.first->second) + ")");
+      const OrientedBox box{
+          {ob.center[0], ob.center[1]}, {0.5 * ob.size[0], 0.5 * ob.size[1]}, ob.yaw};
+      if (bounds_ok && !geometry::inside(box, bounds))
+        sink.add(obstaclePath(i), "lies outside environment.bounds");
+      if (const std::string* hit = firstOverlap(placed, box))
+        sink.add(obstaclePath(i), "overlaps component " + quote(*hit) + " of the placed structure");
+      for (std::size_t k = 0; k < stored.size(); ++k)
+      {
+        if (!geometry::overlap(stored[k].second, box))
+          continue;
+        sink.add(obstaclePath(i),
+                 "overlaps the storage slot of component " + quote(stored[k].first));
+        break;
+      }
+      if (start_ok && geometry::overlap(robot, box))
+        sink.add(obstaclePath(i),
+                 "overlaps the robot at its start pose (robots.manipulator.start)");
+    }
+  }
+
+  if (start_ok)
+  {
+    if (bounds_ok && !geometry::inside(robot, bounds))
+      sink.add("robots.manipulator.start",
+               "the robot footprint at the start pose is not inside environment.bounds");
+    if (const std::string* hit = firstOverlap(placed, robot))
+      sink.add("robots.manipulator.start", "the robot at its start pose overlaps component " +
+                                               quote(*hit) + " of the placed structure");
+    if (const std::string* hit = firstOverlap(stored, robot))
+      sink.add("robots.manipulator.start",
+               "the robot at its start pose overlaps the storage slot of component " + quote(*hit));
+  }
+}
+
+}  // namespace detail
+}  // namespace asm_planner

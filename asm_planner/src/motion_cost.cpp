@@ -1,0 +1,621 @@
+#include "asm_planner/motion_cost.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <mutex>
+#include <shared_mutex>
+#include <unordered_map>
+
+#include "geometry2d.h"
+
+namespace asm_planner
+{
+namespace
+{
+int wordsFor(const AssemblyModel& model) { return (model.size() + 63) / 64; }
+
+std::string fmt(double v)
+{
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  return buf;
+}
+
+std::string at(const Pose2D& p) { return "(" + fmt(p.x) + ", " + fmt(p.y) + ")"; }
+
+std::string rectText(const Rect& r)
+{
+  return "[" + fmt(r.min[0]) + ", " + fmt(r.max[0]) + "] x [" + fmt(r.min[1]) + ", " +
+         fmt(r.max[1]) + "]";
+}
+
+bool inside(const Pose2D& p, const Rect& r)
+{
+  return p.x >= r.min[0] - geometry::EPS && p.x <= r.max[0] + geometry::EPS &&
+         p.y >= r.min[1] - geometry::EPS && p.y <= r.max[1] + geometry::EPS;
+}
+
+/// The missing end node of beam b when it hangs in s (exactly one end installed), else -1.
+int freeEnd(const AssemblyModel& model, const Word* s, int b)
+{
+  const Component& beam = model.component(b);
+  if (beam.kind != ComponentKind::BEAM || !testBit(s, b))
+    return -1;
+  const bool a_in = testBit(s, beam.ends[0]);
+  const bool b_in = testBit(s, beam.ends[1]);
+  if (a_in == b_in)
+    return -1;
+  return a_in ? beam.ends[1] : beam.ends[0];
+}
+
+bool cellClosed(const AssemblyModel& model, const Word* s, int cell)
+{
+  for (int b : model.cells()[cell].beams)
+  {
+    const Component& beam = model.component(b);
+    if (!testBit(s, b) || !testBit(s, beam.ends[0]) || !testBit(s, beam.ends[1]))
+      return false;
+  }
+  return true;
+}
+
+std::vector<Word> withComponent(const AssemblyModel& model, const Word* source, int component)
+{
+  std::vector<Word> t(wordsFor(model), 0);
+  if (source)
+    std::copy(source, source + t.size(), t.begin());
+  setBit(t.data(), component);
+  return t;
+}
+
+/// Cache key: a state and three small integers.
+struct Key
+{
+  std::vector<Word> state;
+  int a = 0;
+  int b = 0;
+  int c = 0;
+  bool operator==(const Key& o) const
+  {
+    return a == o.a && b == o.b && c == o.c && state == o.state;
+  }
+};
+
+uint64_t mix(uint64_t h, int64_t v)
+{
+  h ^= static_cast<uint64_t>(v) + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+  return (h ^ (h >> 31)) * 0xd6e8feb86659fd93ull;
+}
+
+struct KeyHash
+{
+  std::size_t operator()(const Key& k) const
+  {
+    uint64_t h = hashState(k.state.data(), static_cast<int>(k.state.size()));
+    for (int v : {k.a, k.b, k.c})
+      h = mix(h, v);
+    return static_cast<std::size_t>(h);
+  }
+};
+
+/// Kinds of drive keys (Key::a).
+constexpr int RETRIEVE_DRIVE = 0;  // b: from_position, c: component
+constexpr int CARRY_DRIVE = 1;     // b: component, c: approach
+
+struct EdgeEntry
+{
+  EdgeCost cost;
+  bool sampled = false;  // a drive came from RRTConnect (depends on the whole world)
+};
+
+struct Worker
+{
+  std::unique_ptr<MotionWorld> world;
+  std::unique_ptr<DrivePlanner> planner;
+  std::size_t synced = 0;  // observed obstacles already added to `world`
+  unsigned generation = 0;
+};
+
+bool pathNear(const std::vector<Pose2D>& path, geometry::Vec2 p, double d)
+{
+  for (std::size_t i = 1; i < path.size(); ++i)
+    if (geometry::pointSegmentDistance(p, {path[i - 1].x, path[i - 1].y}, {path[i].x, path[i].y}) <
+        d)
+      return true;
+  return false;
+}
+
+}  // namespace
+
+MotionCostOptions motionCostOptions(const GoalSpec& goal)
+{
+  MotionCostOptions o;
+  o.seed = goal.planner.seed;
+  return o;
+}
+
+CraneStep braceStep(const AssemblyModel& model, const Word* source, int component)
+{
+  const std::vector<Word> t = withComponent(model, source, component);
+  const Component& comp = model.component(component);
+  int beam = -1;
+  int free_end = -1;
+  if (comp.kind == ComponentKind::BEAM)
+  {
+    free_end = freeEnd(model, t.data(), component);
+    beam = free_end >= 0 ? component : -1;
+  }
+  else if (source)
+  {
+    for (int b : model.neighbours(component))  // ascending
+    {
+      if (freeEnd(model, source, b) == component)
+      {
+        beam = b;
+        free_end = component;
+        break;
+      }
+    }
+  }
+  for (int b = model.nodeCount(); beam < 0 && b < model.size(); ++b)
+  {
+    free_end = freeEnd(model, t.data(), b);
+    beam = free_end >= 0 ? b : -1;
+  }
+  CraneStep step;
+  if (beam < 0)
+    return step;
+  const Component& bm = model.component(beam);
+  const Component& end = model.component(free_end);
+  const double dx = end.center[0] - bm.center[0];
+  const double dy = end.center[1] - bm.center[1];
+  const double n = std::max(std::hypot(dx, dy), 1e-12);
+  step.needed = true;
+  step.component = beam;
+  step.hook = {bm.center[0] + 0.5 * bm.size[0] * dx / n, bm.center[1] + 0.5 * bm.size[0] * dy / n,
+               bm.yaw};
+  return step;
+}
+
+Rect structureBounds(const AssemblyModel& model, const Word* state, int extra)
+{
+  Rect r;
+  bool any = false;
+  for (const Component& c : model.components())
+  {
+    if (c.index != extra && !(state && testBit(state, c.index)))
+      continue;
+    const geometry::OrientedBox box{{c.center[0], c.center[1]}, {0.5 * c.size[0], 0.5 * c.size[1]},
+                                    c.yaw};
+    for (const geometry::Vec2& p : geometry::corners(box))
+    {
+      r.min = any ? std::array<double, 2>{{std::min(r.min[0], p.x), std::min(r.min[1], p.y)}}
+                  : std::array<double, 2>{{p.x, p.y}};
+      r.max = any ? std::array<double, 2>{{std::max(r.max[0], p.x), std::max(r.max[1], p.y)}}
+                  : std::array<double, 2>{{p.x, p.y}};
+      any = true;
+    }
+  }
+  return r;
+}
+
+CraneStep repositionStep(const AssemblyModel& model, const Word* source, int component,
+                         double misalignment)
+{
+  const std::vector<Word> t = withComponent(model, source, component);
+  const Component& comp = model.component(component);
+  std::vector<int> beams;  // candidate closing beams, ascending
+  if (comp.kind == ComponentKind::BEAM)
+    beams.push_back(component);
+  else
+    beams = model.neighbours(component);
+  std::vector<Word> empty(wordsFor(model), 0);
+  const Word* before = source ? source : empty.data();
+  int closing = -1;
+  for (int b : beams)
+  {
+    for (int cell : model.cellsOf(b))
+    {
+      if (cellClosed(model, t.data(), cell) && !cellClosed(model, before, cell))
+      {
+        closing = b;
+        break;
+      }
+    }
+    if (closing >= 0)
+      break;
+  }
+  CraneStep step;
+  if (closing < 0)
+    return step;
+  const Component& bm = model.component(closing);
+  const double shift =
+      std::min(misalignment * bm.size[0], std::max(0.0, model.goal().crane.max_reposition));
+  const Rect bounds = structureBounds(model, t.data());
+  step.needed = true;
+  step.component = closing;
+  step.hook = {0.5 * (bounds.min[0] + bounds.max[0]), 0.5 * (bounds.min[1] + bounds.max[1]), 0.0};
+  step.dx = shift * std::cos(bm.yaw);
+  step.dy = shift * std::sin(bm.yaw);
+  return step;
+}
+
+struct MotionEdgeEvaluator::Impl
+{
+  Impl(const AssemblyModel& m, const MotionCostOptions& o) : model(m), options(o), proxy(m) {}
+
+  EdgeCost compute(const EdgeQuery& q, Worker& w, bool& sampled);
+  DriveResult drive(Worker& w, Key key, const Pose2D& from, const Pose2D& to);
+  std::unique_ptr<Worker> acquire();
+  void release(std::unique_ptr<Worker> w);
+  Key edgeKey(const EdgeQuery& q) const;
+
+  const AssemblyModel& model;
+  MotionCostOptions options;
+  GeometricProxyCost proxy;
+  std::vector<double> nearest_to_storage;  // GeometricProxyCost's ANY_POSITION drive
+  double max_radius = 0.0;
+
+  mutable std::shared_mutex world_mutex;  // shared: evaluations; exclusive: obstacle changes
+  std::vector<ObstacleSpec> observed;
+  unsigned generation = 0;
+
+  std::mutex pool_mutex;
+  std::vector<std::unique_ptr<Worker>> idle;
+
+  mutable std::mutex cache_mutex;
+  std::unordered_map<Key, EdgeEntry, KeyHash> edges;
+  std::unordered_map<Key, DriveResult, KeyHash> drives;
+  uint64_t hits = 0;
+  uint64_t evaluations = 0;
+  std::vector<double> durations_ms;
+};
+
+Key MotionEdgeEvaluator::Impl::edgeKey(const EdgeQuery& q) const
+{
+  Key k;
+  k.state.assign(q.source, q.source + wordsFor(model));
+  k.a = q.component;
+  k.b = q.approach;
+  k.c = q.from_position;
+  return k;
+}
+
+std::unique_ptr<Worker> MotionEdgeEvaluator::Impl::acquire()
+{
+  std::unique_ptr<Worker> w;
+  {
+    std::lock_guard<std::mutex> lock(pool_mutex);
+    if (!idle.empty())
+    {
+      w = std::move(idle.back());
+      idle.pop_back();
+    }
+  }
+  if (!w || w->generation != generation)
+  {
+    w = std::make_unique<Worker>();
+    w->world = std::make_unique<MotionWorld>(model);
+    w->planner = std::make_unique<DrivePlanner>(*w->world, options.drive);
+    w->generation = generation;
+  }
+  for (; w->synced < observed.size(); ++w->synced)
+    w->world->addObstacle(observed[w->synced]);
+  return w;
+}
+
+void MotionEdgeEvaluator::Impl::release(std::unique_ptr<Worker> w)
+{
+  std::lock_guard<std::mutex> lock(pool_mutex);
+  idle.push_back(std::move(w));
+}
+
+DriveResult MotionEdgeEvaluator::Impl::drive(Worker& w, Key key, const Pose2D& from,
+                                             const Pose2D& to)
+{
+  {
+    std::lock_guard<std::mutex> lock(cache_mutex);
+    auto it = drives.find(key);
+    if (it != drives.end())
+      return it->second;
+  }
+  const uint32_t seed = static_cast<uint32_t>(mix(KeyHash()(key), options.seed) >> 16);
+  DriveResult d = w.planner->plan(from, to, seed);
+  std::lock_guard<std::mutex> lock(cache_mutex);
+  drives.emplace(std::move(key), d);
+  return d;
+}
+
+EdgeCost MotionEdgeEvaluator::Impl::compute(const EdgeQuery& q, Worker& w, bool& sampled)
+{
+  const GoalSpec& goal = model.goal();
+  const int c = q.component;
+  const Component& comp = model.component(c);
+  const Pose2D& approach = comp.approaches[q.approach];
+  const CarriedComponent carried{c, MotionWorld::carriedYaw(model, c, q.approach)};
+  MotionWorld& world = *w.world;
+  DrivePlanner& planner = *w.planner;
+  EdgeCost e;
+  e.manipulation = goal.planner.manipulation_cost;
+  auto fail = [&e](const char* subtask, const std::string& why) {
+    e.feasible = false;
+    e.failed_subtask = subtask;
+    e.reason = std::string(subtask) + ": " + why;
+    return e;
+  };
+  auto collision = [&world](const Pose2D& p) {
+    if (!inside(p, world.model().goal().environment.bounds))
+      return std::string("is outside the room");
+    bool by_carried = false;
+    const int hit = world.robotCollision(p, &by_carried);
+    return std::string(by_carried ? "(the carried component) " : "") + "collides with " +
+           (hit >= 0 ? world.objects()[hit].name : std::string("?"));
+  };
+
+  // InstallComponent at the approach pose.
+  const std::vector<Word> words(q.source, q.source + wordsFor(model));
+  world.setScene({words.data(), c, carried});
+  const std::string approach_text =
+      "approach pose " + std::to_string(q.approach) + " of " + comp.id + " at " + at(approach);
+  if (!planner.poseFree(approach))
+    return fail("InstallComponent", approach_text + " " + collision(approach));
+  const double reach = std::hypot(comp.center[0] - approach.x, comp.center[1] - approach.y);
+  if (reach > goal.manipulator.reach + geometry::EPS)
+    return fail("InstallComponent", comp.id + " is " + fmt(reach) + " m from " + approach_text +
+                                        ", beyond the manipulator's reach " +
+                                        fmt(goal.manipulator.reach) + " m");
+  const int hit = world.boxCollision(world.installedBox(c), false);
+  if (hit >= 0)
+    return fail("InstallComponent", comp.id + " installed at (" + fmt(comp.center[0]) + ", " +
+                                        fmt(comp.center[1]) + ") collides with " +
+                                        world.objects()[hit].name);
+
+  // Crane steps.
+  const Rect& workspace = goal.crane.workspace;
+  e.brace = braceStep(model, words.data(), c);
+  if (e.brace.needed && !inside(e.brace.hook, workspace))
+    return fail("BraceStructure", "the hook point " + at(e.brace.hook) + " holding the free end of " +
+                                      model.component(e.brace.component).id +
+                                      " is outside the crane workspace " + rectText(workspace));
+  e.reposition = repositionStep(model, words.data(), c, options.misalignment);
+  if (e.reposition.needed)
+  {
+    Rect moved = structureBounds(model, words.data(), c);
+    for (int k = 0; k < 2; ++k)
+    {
+      const double d = k == 0 ? e.reposition.dx : e.reposition.dy;
+      moved.min[k] += d;
+      moved.max[k] += d;
+    }
+    if (!geometry::inside(moved, workspace))
+      return fail("RepositionStructure",
+                  "moving the structure by (" + fmt(e.reposition.dx) + ", " +
+                      fmt(e.reposition.dy) + ") m to close the cell at " +
+                      model.component(e.reposition.component).id + " puts its bounds " +
+                      rectText(moved) + " outside the crane workspace " + rectText(workspace));
+  }
+
+  // RetrieveComponent: drive to the pick pose (the component still in its slot), then lift.
+  world.setScene({words.data(), c, {}});
+  double clearance = options.drive.clearance_cap;
+  if (q.from_position == ANY_POSITION)
+  {
+    e.drive_to_storage = nearest_to_storage[c];
+    if (!planner.poseFree(comp.pick))
+      return fail("RetrieveComponent", "pick pose of " + comp.id + " at " + at(comp.pick) + " " +
+                                           collision(comp.pick));
+  }
+  else
+  {
+    const Pose2D from = positionPose(model, q.from_position);
+    const DriveResult d = drive(w, Key{words, RETRIEVE_DRIVE, q.from_position, c}, from, comp.pick);
+    if (!d.found)
+      return fail("RetrieveComponent", "no path from " + at(from) + " to the pick pose of " +
+                                           comp.id + " at " + at(comp.pick) + " (" + d.reason +
+                                           ")");
+    sampled = sampled || d.sampled;
+    e.retrieve_path = d.path;
+    e.drive_to_storage = d.length;
+    clearance = std::min(clearance, d.clearance);
+  }
+  world.setScene({words.data(), c, carried});
+  if (!planner.poseFree(comp.pick))
+    return fail("RetrieveComponent", "lifting " + comp.id + " at its pick pose " + at(comp.pick) +
+                                         ": " + collision(comp.pick));
+
+  // InstallComponent: the carrying drive.
+  const DriveResult d = drive(w, Key{words, CARRY_DRIVE, c, q.approach}, comp.pick, approach);
+  if (!d.found)
+    return fail("InstallComponent", "no path carrying " + comp.id + " from its pick pose " +
+                                        at(comp.pick) + " to " + approach_text + " (" + d.reason +
+                                        ")");
+  sampled = sampled || d.sampled;
+  e.install_path = d.path;
+  e.drive_to_install = d.length;
+  e.clearance = std::min(clearance, d.clearance);
+
+  // Same summation order as GeometricProxyCost, penalties last: never below the proxy cost.
+  e.cost = e.drive_to_storage + e.drive_to_install + e.manipulation;
+  e.cost += options.clearance_weight * std::max(0.0, options.clearance_soft - e.clearance);
+  if (e.brace.needed)
+    e.cost += options.brace_cost;
+  if (e.reposition.needed)
+    e.cost += options.reposition_cost;
+  return e;
+}
+
+MotionEdgeEvaluator::MotionEdgeEvaluator(const AssemblyModel& model)
+    : MotionEdgeEvaluator(model, motionCostOptions(model.goal()))
+{
+}
+
+MotionEdgeEvaluator::MotionEdgeEvaluator(const AssemblyModel& model,
+                                         const MotionCostOptions& options)
+    : impl_(new Impl(model, options))
+{
+  // GeometricProxyCost's ANY_POSITION drive, computed the same way.
+  const int n = model.size();
+  const int k = model.approachCount();
+  for (int c = 0; c < n; ++c)
+  {
+    const Pose2D& pick = model.component(c).pick;
+    double best = distance(model.goal().manipulator.start, pick);
+    for (int p = 0; p < n * k; ++p)
+      if (p / k != c)
+        best = std::min(best, distance(positionPose(model, p), pick));
+    impl_->nearest_to_storage.push_back(best);
+  }
+  std::unique_ptr<Worker> w = impl_->acquire();
+  impl_->max_radius = w->world->maxFootprintRadius();
+  impl_->release(std::move(w));
+}
+
+MotionEdgeEvaluator::~MotionEdgeEvaluator() = default;
+
+EdgeCost MotionEdgeEvaluator::evaluate(const EdgeQuery& query)
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  Key key = impl_->edgeKey(query);
+  {
+    std::lock_guard<std::mutex> lock(impl_->cache_mutex);
+    auto it = impl_->edges.find(key);
+    if (it != impl_->edges.end())
+    {
+      ++impl_->hits;
+      return it->second.cost;
+    }
+  }
+  // Held until the entry is stored, so that no obstacle change slips in between.
+  std::shared_lock<std::shared_mutex> world_lock(impl_->world_mutex);
+  std::unique_ptr<Worker> w = impl_->acquire();
+  bool sampled = false;
+  EdgeCost e = impl_->compute(query, *w, sampled);
+  impl_->release(std::move(w));
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  std::lock_guard<std::mutex> lock(impl_->cache_mutex);
+  impl_->edges.emplace(std::move(key), EdgeEntry{e, sampled});
+  ++impl_->evaluations;
+  impl_->durations_ms.push_back(ms);
+  return e;
+}
+
+double MotionEdgeEvaluator::lowerBound(int component) const
+{
+  return impl_->proxy.lowerBound(component);
+}
+
+std::size_t MotionEdgeEvaluator::addObstacle(const ObstacleSpec& obstacle)
+{
+  std::unique_lock<std::shared_mutex> world_lock(impl_->world_mutex);
+  ObstacleSpec o = obstacle;
+  if (o.id.empty())
+    o.id = "observed" + std::to_string(impl_->observed.size());
+  impl_->observed.push_back(o);
+  const geometry::Vec2 centre{o.center[0], o.center[1]};
+  const double size = 0.5 * std::hypot(o.size[0], o.size[1]) + 1e-6;
+  const double near = size + impl_->max_radius + impl_->options.drive.clearance_cap;
+  std::lock_guard<std::mutex> lock(impl_->cache_mutex);
+  std::size_t dropped = 0;
+  for (auto it = impl_->edges.begin(); it != impl_->edges.end();)
+  {
+    const EdgeCost& e = it->second.cost;
+    const Component& comp = impl_->model.component(it->first.a);
+    const bool affected =
+        !e.feasible || it->second.sampled || pathNear(e.retrieve_path, centre, near) ||
+        pathNear(e.install_path, centre, near) ||
+        geometry::norm(centre - geometry::Vec2{comp.center[0], comp.center[1]}) <
+            size + 0.5 * std::hypot(comp.size[0], comp.size[1]);
+    if (affected)
+    {
+      it = impl_->edges.erase(it);
+      ++dropped;
+    }
+    else
+      ++it;
+  }
+  for (auto it = impl_->drives.begin(); it != impl_->drives.end();)
+  {
+    const DriveResult& d = it->second;
+    if (!d.found || d.sampled || pathNear(d.path, centre, near))
+    {
+      it = impl_->drives.erase(it);
+      ++dropped;
+    }
+    else
+      ++it;
+  }
+  return dropped;
+}
+
+std::size_t MotionEdgeEvaluator::clearObstacles()
+{
+  std::unique_lock<std::shared_mutex> world_lock(impl_->world_mutex);
+  impl_->observed.clear();
+  ++impl_->generation;  // workers rebuild their worlds
+  std::lock_guard<std::mutex> lock(impl_->cache_mutex);
+  const std::size_t dropped = impl_->edges.size() + impl_->drives.size();
+  impl_->edges.clear();
+  impl_->drives.clear();
+  return dropped;
+}
+
+std::vector<ObstacleSpec> MotionEdgeEvaluator::observedObstacles() const
+{
+  std::shared_lock<std::shared_mutex> lock(impl_->world_mutex);
+  return impl_->observed;
+}
+
+std::size_t MotionEdgeEvaluator::cacheSize() const
+{
+  std::lock_guard<std::mutex> lock(impl_->cache_mutex);
+  return impl_->edges.size();
+}
+
+std::size_t MotionEdgeEvaluator::driveCacheSize() const
+{
+  std::lock_guard<std::mutex> lock(impl_->cache_mutex);
+  return impl_->drives.size();
+}
+
+uint64_t MotionEdgeEvaluator::cacheHits() const
+{
+  std::lock_guard<std::mutex> lock(impl_->cache_mutex);
+  return impl_->hits;
+}
+
+uint64_t MotionEdgeEvaluator::evaluations() const
+{
+  std::lock_guard<std::mutex> lock(impl_->cache_mutex);
+  return impl_->evaluations;
+}
+
+double MotionEdgeEvaluator::medianEvaluationMs() const
+{
+  std::vector<double> d;
+  {
+    std::lock_guard<std::mutex> lock(impl_->cache_mutex);
+    d = impl_->durations_ms;
+  }
+  if (d.empty())
+    return 0.0;
+  auto mid = d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2);
+  std::nth_element(d.begin(), mid, d.end());
+  if (d.size() % 2 == 1)
+    return *mid;
+  return 0.5 * (*mid + *std::max_element(d.begin(), mid));
+}
+
+void MotionEdgeEvaluator::clearCache()
+{
+  std::lock_guard<std::mutex> lock(impl_->cache_mutex);
+  impl_->edges.clear();
+  impl_->drives.clear();
+}
+
+const MotionCostOptions& MotionEdgeEvaluator::options() const { return impl_->options; }
+
+}  // namespace asm_planner

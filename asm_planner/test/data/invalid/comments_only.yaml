@@ -1,0 +1,2 @@
+# a goal file with nothing but a comment
+

@@ -1,0 +1,3 @@
+# The top level is a sequence.
+- name: minimal
+- structure: {}

@@ -1,0 +1,2 @@
+# The top level is a plain string.
+just some text
