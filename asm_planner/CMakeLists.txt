@@ -35,6 +35,7 @@ add_library(asm_planner_core
   src/assignment.cpp
   src/search.cpp
   src/plan.cpp
+  src/plan_io.cpp
   src/plan_validator.cpp
   src/svg.cpp
 )

@@ -7,6 +7,63 @@ namespace asm_planner
 AssemblyGraph::AssemblyGraph(const AssemblyModel& model, InternalRule rule)
   : model_(model), rule_(rule), words_(model.size() > 0 ? (model.size() + 63) / 64 : 1)
 {
+  const int outside = static_cast<int>(model.cells().size());
+  const int n = model.size();
+  regions_of_.assign(n, {});
+  sides_.assign(n, {{-1, -1}});
+  for (int c = 0; c < n; ++c)
+  {
+    if (model.component(c).kind != ComponentKind::BEAM)
+      continue;
+    const std::vector<int>& cells = model.cellsOf(c);
+    // A beam bounding fewer than two cells faces the outside on its free side(s).
+    sides_[c] = {{cells.size() > 0 ? cells[0] : outside, cells.size() > 1 ? cells[1] : outside}};
+    regions_of_[c] = {sides_[c][0], sides_[c][1]};
+  }
+  for (int c = 0; c < n; ++c)
+  {
+    if (model.component(c).kind != ComponentKind::NODE)
+      continue;
+    std::vector<int>& r = regions_of_[c];
+    for (int b : model.neighbours(c))
+      r.insert(r.end(), regions_of_[b].begin(), regions_of_[b].end());
+    if (model.neighbours(c).size() < 2)
+      r.push_back(outside);
+    std::sort(r.begin(), r.end());
+    r.erase(std::unique(r.begin(), r.end()), r.end());
+  }
+}
+
+void AssemblyGraph::reachableRegions(const Word* s, std::vector<char>& reachable) const
+{
+  const int outside = static_cast<int>(model_.cells().size());
+  reachable.assign(outside + 1, 0);
+  reachable[outside] = 1;
+  // Few regions: relax until nothing changes (each pass opens at least one region).
+  bool changed = true;
+  while (changed)
+  {
+    changed = false;
+    for (int b = 0; b < components(); ++b)
+    {
+      if (sides_[b][0] < 0 || testBit(s, b))
+        continue;
+      const int r0 = sides_[b][0], r1 = sides_[b][1];
+      if (reachable[r0] != reachable[r1])
+      {
+        reachable[r0] = reachable[r1] = 1;
+        changed = true;
+      }
+    }
+  }
+}
+
+bool AssemblyGraph::internalGiven(const std::vector<char>& reachable, int c) const
+{
+  for (int r : regions_of_[c])
+    if (reachable[r])
+      return false;
+  return !regions_of_[c].empty();
 }
 
 void AssemblyGraph::goalState(Word* s) const
@@ -82,6 +139,12 @@ bool AssemblyGraph::isInternal(const Word* s, int c) const
 {
   if (rule_ == InternalRule::NONE)
     return false;
+  if (rule_ == InternalRule::UNREACHABLE)
+  {
+    thread_local std::vector<char> reachable;
+    reachableRegions(s, reachable);
+    return internalGiven(reachable, c);
+  }
   const std::vector<int>& cells = model_.cellsOf(c);
   if (cells.size() < 2)
     return false;
@@ -106,7 +169,15 @@ bool AssemblyGraph::canAdd(const Word* s, int c) const
     if (!touches)
       return false;
   }
-  if (rule_ == InternalRule::NONE || model_.cellsOf(c).size() < 2)
+  if (rule_ == InternalRule::NONE)
+    return true;
+  if (rule_ == InternalRule::UNREACHABLE)
+  {
+    std::vector<Word> t(s, s + words_);
+    setBit(t.data(), c);
+    return !isInternal(t.data(), c);
+  }
+  if (model_.cellsOf(c).size() < 2)
     return true;
   // Internal in s + c: one of c's cells holds every beam but c.
   for (int cell : model_.cellsOf(c))
@@ -197,9 +268,18 @@ void AssemblyGraph::removable(const Word* s, std::vector<int>& out) const
     if (root_children >= 2)
       cut[root] = 1;
   }
+  thread_local std::vector<char> reachable;
+  if (rule_ == InternalRule::UNREACHABLE)
+    reachableRegions(s, reachable);
   for (int c : installed)
-    if (!cut[c] && !isInternal(s, c))
+  {
+    if (cut[c])
+      continue;
+    const bool internal =
+        rule_ == InternalRule::UNREACHABLE ? internalGiven(reachable, c) : isInternal(s, c);
+    if (!internal)
       out.push_back(c);
+  }
 }
 
 }  // namespace asm_planner

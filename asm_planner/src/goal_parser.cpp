@@ -1,11 +1,14 @@
 #include "asm_planner/goal_parser.h"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cstdio>
 #include <cstring>
+#include <sstream>
 
 #include "goal_internal.h"
 
@@ -62,7 +65,8 @@ bool GoalErrorSink::clean(const std::string& prefix) const
   if (full())
     return false;
   // True when `a` is `b` or a field below it.
-  auto within = [](const std::string& a, const std::string& b) {
+  auto within = [](const std::string& a, const std::string& b)
+  {
     return a.compare(0, b.size(), b) == 0 &&
            (a.size() == b.size() || a[b.size()] == '.' || a[b.size()] == '[');
   };
@@ -103,29 +107,76 @@ int oneBased(int v)
   return v >= 0 ? v + 1 : 0;
 }
 
+/// Notes where each document starts and ignores everything else.
+class DocumentCounter : public YAML::EventHandler
+{
+ public:
+  std::vector<YAML::Mark> starts;
+
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override
+  {
+  }
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override
+  {
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override
+  {
+  }
+  void OnMapEnd() override {}
+};
+
 GoalParseResult parseText(const std::string& text, GoalErrorSink& sink)
 {
   GoalParseResult result;
   result.goal.source = sink.file();
   try
   {
-    std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    if (docs.empty())
+    // Count the documents first, with a guard: yaml-cpp 0.7 reports a stray token such as a
+    // lone ',' as an endless series of empty documents (YAML::LoadAll never returns).
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentCounter counter;
+    bool stuck = false;
+    for (int round = 0; round < 4 && parser.HandleNextDocument(counter); ++round)
+    {
+      const std::size_t n = counter.starts.size();
+      if (n >= 2 && counter.starts[n - 1].pos == counter.starts[n - 2].pos)
+      {
+        stuck = true;
+        break;
+      }
+    }
+    if (stuck)
+    {
+      const YAML::Mark m = counter.starts.back();
+      const std::size_t pos = static_cast<std::size_t>(std::max(m.pos, 0));
+      sink.add(oneBased(m.line), oneBased(m.column), "",
+               "YAML syntax error: unexpected " +
+                   (pos < text.size() ? "'" + text.substr(pos, 1) + "'" : "end of file"));
+    }
+    else if (counter.starts.empty())
     {
       sink.addDocument(
           "the file is empty (expected a goal mapping with name, structure, "
           "placement, environment and robots)");
     }
-    else if (docs.size() > 1)
+    else if (counter.starts.size() > 1)
     {
-      const YAML::Mark m = docs[1].Mark();
+      const YAML::Mark m = counter.starts[1];
       sink.add(oneBased(m.line), oneBased(m.column), "",
-               "the file holds " + std::to_string(docs.size()) +
-                   " YAML documents; a goal file holds exactly one");
+               "a second YAML document starts here; a goal file holds exactly one");
     }
     else
     {
-      if (detail::readGoal(docs[0], result.goal, sink))
+      const YAML::Node root = YAML::Load(text);
+      if (detail::readGoal(root, result.goal, sink))
         detail::validateGoal(result.goal, sink);
     }
   }

@@ -1,9 +1,10 @@
 #include "asm_planner/plan.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
-#include <yaml-cpp/yaml.h>
 
 namespace asm_planner
 {
@@ -17,19 +18,6 @@ std::string idList(const std::vector<int>& comps, const AssemblyModel& model)
   return out.empty() ? "(empty)" : out;
 }
 
-void emitPose(YAML::Emitter& y, const Pose2D& p)
-{
-  y << YAML::Flow << YAML::BeginMap << YAML::Key << "x" << YAML::Value << p.x << YAML::Key << "y"
-    << YAML::Value << p.y << YAML::Key << "yaw" << YAML::Value << p.yaw << YAML::EndMap;
-}
-
-void emitIds(YAML::Emitter& y, const std::vector<int>& comps, const AssemblyModel& model)
-{
-  y << YAML::Flow << YAML::BeginSeq;
-  for (int c : comps)
-    y << model.component(c).id;
-  y << YAML::EndSeq;
-}
 }  // namespace
 
 std::string planToText(const Plan& plan, const AssemblyModel& model)
@@ -57,46 +45,31 @@ std::string planToText(const Plan& plan, const AssemblyModel& model)
   return out.str();
 }
 
-std::string planToYaml(const Plan& plan, const AssemblyModel& model)
+void fillStepParameters(PlanStep& step, const AssemblyModel& model)
 {
-  YAML::Emitter y;
-  y.SetDoublePrecision(9);
-  y << YAML::BeginMap;
-  y << YAML::Key << "goal" << YAML::Value << plan.goal_name;
-  y << YAML::Key << "graph" << YAML::Value << plan.graph;
-  y << YAML::Key << "search" << YAML::Value << plan.search;
-  y << YAML::Key << "cost_model" << YAML::Value << plan.cost_model;
-  y << YAML::Key << "seed" << YAML::Value << plan.seed;
-  y << YAML::Key << "cost" << YAML::Value << plan.cost;
-  y << YAML::Key << "initial" << YAML::Value;
-  emitIds(y, plan.initial, model);
-  y << YAML::Key << "steps" << YAML::Value << YAML::BeginSeq;
-  for (const PlanStep& s : plan.steps)
+  const Component& comp = model.component(step.component);
+  step.component_id = comp.id;
+  step.storage = comp.storage;
+  if (step.approach >= 0 && step.approach < model.approachCount())
+    step.approach_pose = comp.approaches[step.approach];
+  step.connections.clear();
+  step.align_markers.clear();
+  for (int m = 0; m < MARKERS_PER_COMPONENT; ++m)
+    step.align_markers.push_back(comp.index * MARKERS_PER_COMPONENT + m);
+  for (int nb : model.neighbours(step.component))
   {
-    y << YAML::BeginMap;
-    y << YAML::Key << "component" << YAML::Value << s.component_id;
-    y << YAML::Key << "kind" << YAML::Value
-      << (model.component(s.component).kind == ComponentKind::NODE ? "node" : "beam");
-    y << YAML::Key << "source" << YAML::Value;
-    emitIds(y, s.source, model);
-    y << YAML::Key << "target" << YAML::Value;
-    emitIds(y, s.target, model);
-    y << YAML::Key << "approach" << YAML::Value << s.approach;
-    y << YAML::Key << "robot_from" << YAML::Value;
-    emitPose(y, s.robot_from);
-    y << YAML::Key << "storage" << YAML::Value;
-    emitPose(y, s.storage);
-    y << YAML::Key << "approach_pose" << YAML::Value;
-    emitPose(y, s.approach_pose);
-    y << YAML::Key << "cost" << YAML::Value << s.cost;
-    y << YAML::Key << "sub_costs" << YAML::Value << YAML::Flow << YAML::BeginMap;
-    y << YAML::Key << "drive_to_storage" << YAML::Value << s.drive_to_storage;
-    y << YAML::Key << "drive_to_install" << YAML::Value << s.drive_to_install;
-    y << YAML::Key << "manipulation" << YAML::Value << s.manipulation << YAML::EndMap;
-    y << YAML::EndMap;
+    if (!std::binary_search(step.source.begin(), step.source.end(), nb))
+      continue;
+    step.connections.push_back(model.component(nb).id);
+    for (int m = 0; m < MARKERS_PER_COMPONENT; ++m)
+      step.align_markers.push_back(nb * MARKERS_PER_COMPONENT + m);
   }
-  y << YAML::EndSeq << YAML::EndMap;
-  return std::string(y.c_str()) + "\n";
+  // World -> structure frame.
+  const Pose2D& pl = model.goal().placement;
+  const double c = std::cos(pl.yaw), s = std::sin(pl.yaw);
+  const double dx = comp.center[0] - pl.x, dy = comp.center[1] - pl.y;
+  step.install_pose = {{c * dx + s * dy, -s * dx + c * dy, comp.center[2],
+                        std::remainder(comp.yaw - pl.yaw, 2.0 * M_PI)}};
 }
 
 }  // namespace asm_planner

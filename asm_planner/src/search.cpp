@@ -303,8 +303,8 @@ PlanResult AssemblyPlanner::solveBase(const Word* initial, int start_position)
       step.approach = best_k;
       step.from_position = position;
       step.robot_from = positionPose(graph_.model(), position);
-      step.approach_pose = graph_.model().component(step.component).approaches[best_k];
       applyEvaluation(step, best);
+      fillStepParameters(step, graph_.model());
       plan.cost += step.cost;
       setBit(s.data(), step.component);
       position = step.component * k + best_k;
@@ -517,6 +517,7 @@ PlanResult AssemblyPlanner::extract(uint32_t goal_node, const SearchStats& stats
     setBit(s.data(), node.component);
     step.target = installedList(s.data(), n);
     clearBit(s.data(), node.component);
+    fillStepParameters(step, model);
     if (extended)
     {
       // The evaluator caches, so this returns the evaluation the search used.

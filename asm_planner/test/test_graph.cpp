@@ -142,20 +142,82 @@ TEST(Graph, SingleSquareMatchesPaperExactly)
   EXPECT_EQ(static_cast<uint64_t>(c.ext_traces), 131072u);
 }
 
-TEST(Graph, TwoSquaresAndFourSquaresUnderOurRule)
+TEST(Graph, SingleSquareIsTheSameUnderEveryRule)
+{
+  AssemblyModel m(lattice(1, 1));
+  for (InternalRule rule :
+       {InternalRule::UNREACHABLE, InternalRule::SHARED_BEAM_CLOSED_CELL, InternalRule::NONE})
+  {
+    GraphCounts c;
+    ASSERT_TRUE(countGraph(AssemblyGraph(m, rule), c).ok());
+    EXPECT_EQ(c.vertices, 58u);
+    EXPECT_EQ(c.edges, 112u);
+  }
+}
+
+TEST(Graph, ClosedCellRuleGivesThePapersTwoSquares)
 {
   GraphCounts c;
   AssemblyModel two(lattice(2, 1));
-  ASSERT_TRUE(countGraph(AssemblyGraph(two), c).ok());
+  ASSERT_TRUE(countGraph(AssemblyGraph(two, InternalRule::SHARED_BEAM_CLOSED_CELL), c).ok());
   EXPECT_EQ(c.vertices, 408u);
   EXPECT_EQ(c.edges, 1189u);
   EXPECT_EQ(static_cast<uint64_t>(c.traces), 1218560u);
   AssemblyModel four(lattice(2, 2));
-  ASSERT_TRUE(countGraph(AssemblyGraph(four), c).ok());
+  ASSERT_TRUE(countGraph(AssemblyGraph(four, InternalRule::SHARED_BEAM_CLOSED_CELL), c).ok());
   EXPECT_EQ(c.components, 21);
   EXPECT_EQ(c.vertices, 10525u);
   EXPECT_EQ(c.edges, 51730u);
   EXPECT_EQ(static_cast<uint64_t>(c.traces), 14130207686144ull);
+}
+
+TEST(Graph, UnreachableRuleFigures)
+{
+  GraphCounts c;
+  AssemblyModel two(lattice(2, 1));
+  ASSERT_TRUE(countGraph(AssemblyGraph(two), c).ok());
+  EXPECT_EQ(c.vertices, 456u);
+  EXPECT_EQ(c.edges, 1331u);
+  EXPECT_EQ(static_cast<uint64_t>(c.traces), 1265664u);
+  AssemblyModel four(lattice(2, 2));
+  ASSERT_TRUE(countGraph(AssemblyGraph(four), c).ok());
+  EXPECT_EQ(c.vertices, 19944u);
+  EXPECT_EQ(c.edges, 96881u);
+  // Fewer states than with no rule at all: the rule does forbid something.
+  GraphCounts none;
+  ASSERT_TRUE(countGraph(AssemblyGraph(four, InternalRule::NONE), none).ok());
+  EXPECT_LT(c.vertices, none.vertices);
+}
+
+TEST(Graph, InnerCellOfA3x3LatticeClosesOnlyUnderTheUnreachableRule)
+{
+  AssemblyModel m(lattice(3, 3));
+  AssemblyGraph reach(m);
+  AssemblyGraph closed(m, InternalRule::SHARED_BEAM_CLOSED_CELL);
+  // Everything but the inner cell's top beam bx1_2 and one outer beam of the cell above it.
+  std::vector<Word> s(reach.words(), 0);
+  for (int c = 0; c < m.size(); ++c)
+    if (m.component(c).id != "bx1_2" && m.component(c).id != "bx1_3")
+      setBit(s.data(), c);
+  ASSERT_TRUE(reach.isValid(s.data()));
+  const int last = m.indexOf("bx1_2");
+  EXPECT_TRUE(reach.canAdd(s.data(), last)) << "reachable from the open cell above";
+  EXPECT_FALSE(closed.canAdd(s.data(), last)) << "it would close the inner cell";
+  // With the cell above closed too, the beam is enclosed on both sides.
+  setBit(s.data(), m.indexOf("bx1_3"));
+  EXPECT_FALSE(reach.canAdd(s.data(), last));
+}
+
+TEST(Graph, NodeSurroundedByClosedCellsIsInternal)
+{
+  AssemblyModel m(lattice(2, 2));
+  AssemblyGraph g(m);
+  std::vector<Word> s(g.words(), 0);
+  g.goalState(s.data());
+  EXPECT_TRUE(g.isInternal(s.data(), m.indexOf("n1_1")));
+  EXPECT_FALSE(g.isInternal(s.data(), m.indexOf("n0_1")));
+  EXPECT_FALSE(g.isInternal(s.data(), m.indexOf("bx0_0")));
+  EXPECT_TRUE(g.isInternal(s.data(), m.indexOf("bx0_1")));
 }
 
 TEST(Graph, ScenarioFiguresEqualReadmeTable)
@@ -196,7 +258,7 @@ TEST(Graph, ExtendedFiguresEqualAnExplicitWalk)
   }
 }
 
-TEST(Graph, ValidityRules)
+TEST(Graph, ValidityRulesHoldUnderEveryRule)
 {
   AssemblyModel m(lattice(2, 1));
   AssemblyGraph g(m);
@@ -211,7 +273,7 @@ TEST(Graph, ValidityRules)
 TEST(Graph, SharedBeamCannotBeInstalledIntoAClosedCell)
 {
   AssemblyModel m(lattice(2, 1));
-  AssemblyGraph g(m);
+  AssemblyGraph g(m, InternalRule::SHARED_BEAM_CLOSED_CELL);
   const int middle = m.indexOf("by1_0");
   ASSERT_GE(middle, 0);
   EXPECT_EQ(m.cellsOf(middle).size(), 2u);
@@ -230,7 +292,9 @@ TEST(Graph, SharedBeamCannotBeInstalledIntoAClosedCell)
 TEST(Graph, RemovableAgreesWithBruteForce)
 {
   AssemblyModel m(lattice(2, 1));
-  AssemblyGraph g(m);
+  for (InternalRule rule : {InternalRule::UNREACHABLE, InternalRule::SHARED_BEAM_CLOSED_CELL})
+  {
+  AssemblyGraph g(m, rule);
   const int n = g.components();
   std::vector<int> fast;
   int checked = 0;
@@ -258,7 +322,8 @@ TEST(Graph, RemovableAgreesWithBruteForce)
       ASSERT_EQ(g.canAdd(s.data(), c), reverse) << "bits " << bits << " + " << c;
     }
   }
-  EXPECT_GT(checked, 408);  // every valid state, also those not reachable from the goal
+  EXPECT_EQ(checked, 463);  // every connected state, also those not reachable from the goal
+  }
 }
 
 TEST(Graph, CellsOfALattice)

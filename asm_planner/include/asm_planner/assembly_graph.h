@@ -3,6 +3,7 @@
 /// an edge S -> S + c installs one component. See asm_planner/README.md for the rules.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "asm_planner/assembly_model.h"
@@ -13,8 +14,15 @@ namespace asm_planner
 /// When a component counts as internal (cannot be reached, so cannot be removed / installed).
 enum class InternalRule
 {
+  /// The default. A component is internal when the robot cannot reach any side of it: the
+  /// regions (cells, and the outside) are joined through missing beams, and a component is
+  /// reachable while one of its regions (a beam's two sides; the cells around a node, or the
+  /// outside for a node on the border) is joined to the outside.
+  UNREACHABLE,
   /// A beam bounding two or more cells is internal while any of its cells is closed (holds
-  /// all of its beams). Nodes are never internal. The default.
+  /// all of its beams); nodes never are. Gives the paper's two-square figures, but no lattice
+  /// with an inner cell (3x3 and larger) can be built under it: the last beam of an inner cell
+  /// always closes one of its cells.
   SHARED_BEAM_CLOSED_CELL,
   /// Nothing is internal: every valid sequence is allowed.
   NONE,
@@ -28,8 +36,7 @@ enum class InternalRule
 class AssemblyGraph
 {
 public:
-  explicit AssemblyGraph(const AssemblyModel& model,
-                         InternalRule rule = InternalRule::SHARED_BEAM_CLOSED_CELL);
+  explicit AssemblyGraph(const AssemblyModel& model, InternalRule rule = InternalRule::UNREACHABLE);
 
   const AssemblyModel& model() const { return model_; }
   InternalRule rule() const { return rule_; }
@@ -55,8 +62,17 @@ public:
   /// Every c with canRemove(s, c), ascending; one linear pass (articulation points).
   void removable(const Word* s, std::vector<int>& out) const;
 
+  /// Regions (0 .. cells-1, and cells() for the outside) joined to the outside in state s.
+  void reachableRegions(const Word* s, std::vector<char>& reachable) const;
+
 private:
   bool cellClosed(const Word* s, int cell) const;
+  bool internalGiven(const std::vector<char>& reachable, int c) const;
+
+  /// Per component: the regions it faces (UNREACHABLE rule).
+  std::vector<std::vector<int>> regions_of_;
+  /// Per beam: the two regions it separates (-1 for none).
+  std::vector<std::array<int, 2>> sides_;
 
   const AssemblyModel& model_;
   InternalRule rule_;

@@ -22,6 +22,7 @@ struct DriveOptions
   double time_limit = 0.2;        ///< RRTConnect wall-clock guard (s); only hit when overloaded
   double clearance_step = 0.1;    ///< spacing of the clearance samples along a path (m)
   double clearance_cap = 1.0;     ///< clearances are reported up to this value (m)
+  double grid_resolution = 0.1;   ///< cell size of the connectivity pre-check (m; <= 0: off)
 };
 
 /// A planned drive.
@@ -74,6 +75,7 @@ public:
 private:
   struct Impl;
 
+  bool connected(const Pose2D& a, const Pose2D& b) const;
   std::vector<Pose2D> candidatePath(const Pose2D& start, const Pose2D& goal) const;
   std::vector<Pose2D> sampledPath(const Pose2D& start, const Pose2D& goal, uint32_t seed,
                                   std::string& reason);

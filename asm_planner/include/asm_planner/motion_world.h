@@ -94,6 +94,9 @@ public:
   void setScene(const WorldScene& scene);
   const WorldScene& scene() const { return scene_; }
 
+  /// True when object `i` counts as an obstacle for the robot base in the current scene.
+  bool counts(int i) const { return active_[i] != 0; }
+
   /// True when the robot at `pose` (and what it carries) collides with no counted object.
   bool robotFree(const Pose2D& pose) const;
   /// The lowest-index object the robot (or what it carries) collides with at `pose`, or -1.

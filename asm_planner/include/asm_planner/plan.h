@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "asm_planner/assembly_model.h"
+#include "asm_planner/outcome.h"
 
 namespace asm_planner
 {
@@ -60,9 +61,21 @@ struct Plan
   double cost = 0.0;
 };
 
+/// Visual markers: component c carries MARKERS_PER_COMPONENT markers with ids
+/// c * MARKERS_PER_COMPONENT + 0 .. 3 (one on each side).
+constexpr int MARKERS_PER_COMPONENT = 4;
+
+/// Fills the parameters that follow from the model and the step's source state alone:
+/// connections (installed neighbours), Align markers (the component's and its connections'),
+/// the install pose in the `structure` frame, storage slot and approach pose.
+void fillStepParameters(PlanStep& step, const AssemblyModel& model);
+
 /// Readable multi-line description of a plan.
 std::string planToText(const Plan& plan, const AssemblyModel& model);
-/// YAML form of a plan (what `plan --out` writes).
+/// YAML form of a plan (what `plan --out` writes; see README, "Plan files").
 std::string planToYaml(const Plan& plan, const AssemblyModel& model);
+/// Reads a plan file written by planToYaml for `model`. INVALID_REQUEST naming the file, the
+/// field and the problem when it is malformed or names components the model does not have.
+Outcome readPlanYaml(const std::string& path, const AssemblyModel& model, Plan& plan);
 
 }  // namespace asm_planner
