@@ -11,6 +11,8 @@ add_compile_options(-Wall -Wextra)
 find_package(catkin REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 REQUIRED)
+find_package(ompl REQUIRED)
+find_package(fcl REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -37,14 +39,27 @@ add_library(asm_planner_core
   src/plan.cpp
   src/plan_io.cpp
   src/plan_validator.cpp
+  src/recovery.cpp
   src/svg.cpp
+  src/motion_world.cpp
+  src/drive_planner.cpp
+  src/motion_cost.cpp
 )
-target_link_libraries(asm_planner_core ${YAML_CPP_LIBRARIES} Eigen3::Eigen)
+target_include_directories(asm_planner_core SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
+target_link_libraries(asm_planner_core ${YAML_CPP_LIBRARIES} Eigen3::Eigen ${OMPL_LIBRARIES} fcl)
 
-add_executable(plan src/plan_main.cpp src/cli_common.cpp)
-target_link_libraries(plan asm_planner_core)
-add_executable(lattice src/lattice_main.cpp src/cli_common.cpp)
-target_link_libraries(lattice asm_planner_core)
+add_library(asm_planner_cli STATIC src/cli_common.cpp src/cli_session.cpp)
+target_link_libraries(asm_planner_cli asm_planner_core)
+add_executable(plan src/plan_main.cpp)
+target_link_libraries(plan asm_planner_cli)
+add_executable(repair src/recovery_main.cpp)
+target_compile_definitions(repair PRIVATE ASM_RECOVERY_TOOL="repair")
+target_link_libraries(repair asm_planner_cli)
+add_executable(replan src/recovery_main.cpp)
+target_compile_definitions(replan PRIVATE ASM_RECOVERY_TOOL="replan")
+target_link_libraries(replan asm_planner_cli)
+add_executable(lattice src/lattice_main.cpp)
+target_link_libraries(lattice asm_planner_cli)
 add_executable(benchmark_graph tools/benchmark_graph.cpp)
 target_link_libraries(benchmark_graph asm_planner_core)
 
@@ -61,6 +76,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_search test/test_search.cpp)
   target_link_libraries(test_search asm_planner_core ${GTEST_MAIN_LIBRARIES})
   target_compile_definitions(test_search PRIVATE ${ASM_TEST_DEFS})
+  catkin_add_gtest(test_motion test/test_motion.cpp)
+  target_link_libraries(test_motion asm_planner_core ${GTEST_MAIN_LIBRARIES})
+  target_compile_definitions(test_motion PRIVATE ${ASM_TEST_DEFS})
   catkin_add_gtest(test_svg test/test_svg.cpp)
   target_link_libraries(test_svg asm_planner_core ${GTEST_MAIN_LIBRARIES})
 endif()

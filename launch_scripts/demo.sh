@@ -6,7 +6,9 @@ export PATH="/usr/bin:/bin:/usr/sbin:/sbin:${PATH}"
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/launch_scripts/setup.sh"
 # shellcheck disable=SC1091
+set +u
 source "$root/build/devel/setup.bash"
+set -u
 
 goal="$root/asm_planner/scenarios/four_square_lattice.yaml"
 extra=()

@@ -8,7 +8,9 @@ cd "$root"
 
 "$root/launch_scripts/setup.sh" || { echo "test: setup failed"; echo "0 passed, 1 failed"; exit 1; }
 # shellcheck disable=SC1091
+set +u
 source "$root/build/devel/setup.bash"
+set -u
 export ROS_HOSTNAME=localhost
 
 rm -rf build/test_results

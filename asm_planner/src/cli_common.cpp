@@ -4,6 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iostream>
 
 namespace asm_planner
 {
@@ -85,6 +88,35 @@ std::string JsonLine::str() const
     out += jsonQuote(fields_[i].first) + ": " + fields_[i].second;
   }
   return out + "}";
+}
+
+int invalidRequest(bool json, const std::string& message)
+{
+  std::cerr << message << "\n";
+  if (json)
+    std::cout << JsonLine().add("status", "INVALID_REQUEST").add("message", message).str() << std::endl;
+  return EXIT_INVALID;
+}
+
+bool writeWhole(const std::string& path, const std::string& text, std::string& error)
+{
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    if (!f || !(f << text) || !f.flush())
+    {
+      error = "cannot write " + path + ": " + std::strerror(errno);
+      std::remove(tmp.c_str());
+      return false;
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+  {
+    error = "cannot write " + path + ": " + std::strerror(errno);
+    std::remove(tmp.c_str());
+    return false;
+  }
+  return true;
 }
 
 bool parseInt(const std::string& text, long& value)

@@ -38,6 +38,13 @@ private:
 /// JSON string literal of `s` (quotes included).
 std::string jsonQuote(const std::string& s);
 
+/// Prints `message` to stderr (and a JSON line with status INVALID_REQUEST when `json`);
+/// returns EXIT_INVALID.
+int invalidRequest(bool json, const std::string& message);
+
+/// Writes `text` to `path` through a temporary file and a rename: whole or not at all.
+bool writeWhole(const std::string& path, const std::string& text, std::string& error);
+
 /// Strict number parsing for flags: false when `text` is not entirely a number.
 bool parseInt(const std::string& text, long& value);
 bool parseDouble(const std::string& text, double& value);

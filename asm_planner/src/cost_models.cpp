@@ -72,6 +72,20 @@ double GeometricProxyCost::retrieveLowerBound(int from_position, int component) 
   return distance(positionPose(model_, from_position), model_.component(component).pick);
 }
 
+double GeometricProxyCost::retrieveLowerBoundFromPose(const Pose2D& pose, int component) const
+{
+  return distance(pose, model_.component(component).pick);
+}
+
+EdgeCost EdgeCostModel::evaluateDrive(const Word*, const Pose2D& from, const Pose2D& to, int)
+{
+  EdgeCost e;
+  e.retrieve_path = {from, to};
+  e.drive_to_storage = distance(from, to);
+  e.cost = e.drive_to_storage;
+  return e;
+}
+
 EdgeCost GeometricProxyCost::evaluate(const EdgeQuery& q)
 {
   const Component& comp = model_.component(q.component);
@@ -80,13 +94,22 @@ EdgeCost GeometricProxyCost::evaluate(const EdgeQuery& q)
   if (!blocked.empty())
   {
     e.feasible = false;
+    e.failed_subtask = "InstallComponent";
     e.reason = blocked;
     return e;
   }
-  e.drive_to_storage = q.from_position == ANY_POSITION
-                           ? nearest_to_storage_[q.component]
-                           : distance(positionPose(model_, q.from_position), comp.pick);
-  e.drive_to_install = distance(comp.pick, comp.approaches[q.approach]);
+  if (q.carrying && q.from_pose)
+  {
+    e.drive_to_install = distance(*q.from_pose, comp.approaches[q.approach]);
+  }
+  else
+  {
+    const Pose2D from = q.from_pose ? *q.from_pose : positionPose(model_, q.from_position);
+    e.drive_to_storage = q.from_position == ANY_POSITION && !q.from_pose
+                             ? nearest_to_storage_[q.component]
+                             : distance(from, comp.pick);
+    e.drive_to_install = distance(comp.pick, comp.approaches[q.approach]);
+  }
   e.manipulation = model_.goal().planner.manipulation_cost;
   e.cost = e.drive_to_storage + e.drive_to_install + e.manipulation;
   return e;

@@ -20,7 +20,6 @@
 
 namespace asm_planner
 {
-double DBG_STATS[4], DBG_TIME[4];
 namespace
 {
 namespace ob = ompl::base;
@@ -269,7 +268,8 @@ std::vector<Pose2D> DrivePlanner::sampledPath(const Pose2D& start, const Pose2D&
   auto planner = std::make_shared<SeededRRTConnect>(impl_->si, seed ^ 0x85ebca6bu);
   planner->setProblemDefinition(pdef);
   // Exact linear nearest neighbours: GNAT's pivot choice draws from an unseeded generator.
-  planner->setNearestNeighbors<ompl::NearestNeighborsLinear>();
+  //planner->setNearestNeighbors<ompl::NearestNeighborsLinear>();
+  planner->setup();
   ob::IterationTerminationCondition iterations(options_.max_iterations);
   const ob::PlannerTerminationCondition ptc = ob::plannerOrTerminationCondition(
       iterations, ob::timedPlannerTerminationCondition(options_.time_limit));
@@ -403,10 +403,11 @@ bool DrivePlanner::connected(const Pose2D& a, const Pose2D& b) const
   return false;
 }
 
-std::vector<Pose2D> DrivePlanner::candidatePath(const Pose2D& start, const Pose2D& goal) const
+std::vector<Pose2D> DrivePlanner::candidatePath(const Pose2D& start, const Pose2D& goal,
+                                                bool detours) const
 {
-  // Fixed candidates: direct; back out of the start / approach the goal straight along their
-  // headings (by approach_standoff); turn in place first / last.
+  // Fixed candidates (!detours): direct; back out of the start / approach the goal straight
+  // along their headings (by approach_standoff); turn in place first / last.
   const double d = world_.model().goal().manipulator.approach_standoff;
   std::vector<Pose2D> pool = {
       start,
@@ -415,13 +416,14 @@ std::vector<Pose2D> DrivePlanner::candidatePath(const Pose2D& start, const Pose2
       {goal.x - d * std::cos(goal.yaw), goal.y - d * std::sin(goal.yaw), goal.yaw},
       {start.x, start.y, goal.yaw},
       {goal.x, goal.y, start.yaw}};
-  std::vector<std::vector<int>> candidates = {{0, 1}, {0, 2, 1}, {0, 3, 1},
-                                              {0, 2, 3, 1}, {0, 4, 1}, {0, 5, 1}};
+  std::vector<std::vector<int>> candidates;
+  if (!detours)
+    candidates = {{0, 1}, {0, 2, 1}, {0, 3, 1}, {0, 2, 3, 1}, {0, 4, 1}, {0, 5, 1}};
   // Detours round the installed structure: via one corner, or two adjacent corners, of its
   // bounds grown by the footprint radius, shortest first.
   bool any = false;
   Rect r;
-  for (std::size_t i = 0; i < world_.objects().size(); ++i)
+  for (std::size_t i = 0; detours && i < world_.objects().size(); ++i)
   {
     const WorldObject& o = world_.objects()[i];
     if (o.kind != WorldObjectKind::INSTALLED || !world_.counts(static_cast<int>(i)))
@@ -515,16 +517,17 @@ DriveResult DrivePlanner::plan(const Pose2D& start, const Pose2D& goal, uint32_t
     r.reason = why("start pose", start);
   else if (!poseFree(goal))
     r.reason = why("goal pose", goal);
-  else if (!(r.path = candidatePath(start, goal)).empty())
+  else if (!(r.path = candidatePath(start, goal, false)).empty())
     r.found = true;
   else if (!connected(start, goal))
     r.reason = "no free corridor for the robot's base connects them";
+  else if (!(r.path = candidatePath(start, goal, true)).empty())
+    r.found = true;
   else
   {
     std::string detail;
     r.path = sampledPath(start, goal, seed, detail);
     r.found = r.sampled = !r.path.empty();
-    if (getenv("SHOWRRT") && rand() % 500 == 0) fprintf(stderr, "RRT %s -> %s carry %d n=%zu\n", formatPose(start).c_str(), formatPose(goal).c_str(), world_.scene().carried.component, r.path.size());
     if (!r.found)
       r.reason = detail;
   }
@@ -535,8 +538,6 @@ DriveResult DrivePlanner::plan(const Pose2D& start, const Pose2D& goal, uint32_t
     r.clearance = pathClearance(r.path, options_.clearance_cap);
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  DBG_STATS[r.found ? (r.sampled ? 2 : (r.path.size() == 2 ? 0 : 1)) : 3] += 1;
-  DBG_TIME[r.found ? (r.sampled ? 2 : (r.path.size() == 2 ? 0 : 1)) : 3] += r.seconds;
   return r;
 }
 

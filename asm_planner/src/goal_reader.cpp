@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 
 #include "goal_internal.h"
@@ -106,8 +107,10 @@ class Parser
   bool openSequence(const Item& at, const std::string& what, std::vector<Item>& elements);
 
   bool readDouble(const Item& at, double& out);
-  bool readPositive(const Item& at, double& out);
-  bool readNonNegative(const Item& at, double& out);
+  /// A number > 0 (or >= 0 when `zero_allowed`).
+  bool readLimited(const Item& at, double& out, bool zero_allowed);
+  bool readPositive(const Item& at, double& out) { return readLimited(at, out, false); }
+  bool readNonNegative(const Item& at, double& out) { return readLimited(at, out, true); }
   bool readInt(const Item& at, long long& out);
   bool readString(const Item& at, std::string& out);
   bool readId(const Item& at, std::string& out);
@@ -221,8 +224,15 @@ bool Parser::readDouble(const Item& at, double& out)
   const auto res = std::from_chars(text.data(), end, v);
   if (res.ec == std::errc::result_out_of_range && res.ptr == end)
   {
-    error(at, "must be a finite number, found " + at.node.Scalar());
-    return false;
+    // Too large is an error; too small (1e-400) is zero, as strtod reads it.
+    v = std::strtod(text.c_str(), nullptr);
+    if (!std::isfinite(v) || std::fabs(v) >= 1.0)
+    {
+      error(at, "must be a finite number, found " + at.node.Scalar());
+      return false;
+    }
+    out = v;
+    return true;
   }
   if (text.empty() || res.ec != std::errc() || res.ptr != end)
   {
@@ -238,28 +248,15 @@ bool Parser::readDouble(const Item& at, double& out)
   return true;
 }
 
-bool Parser::readPositive(const Item& at, double& out)
+bool Parser::readLimited(const Item& at, double& out, bool zero_allowed)
 {
   double v = 0.0;
   if (!readDouble(at, v))
     return false;
-  if (!(v > 0.0))
+  if (zero_allowed ? v < 0.0 : !(v > 0.0))
   {
-    error(at, "must be > 0, found " + detail::formatNumber(v));
-    return false;
-  }
-  out = v;
-  return true;
-}
-
-bool Parser::readNonNegative(const Item& at, double& out)
-{
-  double v = 0.0;
-  if (!readDouble(at, v))
-    return false;
-  if (v < 0.0)
-  {
-    error(at, "must be >= 0, found " + detail::formatNumber(v));
+    error(at, std::string(zero_allowed ? "must be >= 0" : "must be > 0") + ", found " +
+                  detail::formatNumber(v));
     return false;
   }
   out = v;
@@ -588,7 +585,8 @@ void Parser::parseRobots(const Item& at, GoalSpec& goal)
 void Parser::parsePlanner(const Item& at, PlannerOptionsSpec& planner)
 {
   Fields f;
-  if (!openMap(at, {"graph", "search", "seed", "manipulation_cost", "time_limit"}, {}, f))
+  if (!openMap(at, {"graph", "search", "internal_rule", "seed", "manipulation_cost", "time_limit"},
+               {}, f))
     return;
   std::string s;
   if (const Item* it = find(f, "graph"); it && readString(*it, s))
@@ -604,6 +602,13 @@ void Parser::parsePlanner(const Item& at, PlannerOptionsSpec& planner)
       planner.search = s;
     else
       error(*it, "must be 'lazy' or 'eager', found " + quoteScalar(s));
+  }
+  if (const Item* it = find(f, "internal_rule"); it && readString(*it, s))
+  {
+    if (s == "unreachable" || s == "closed_cell" || s == "none")
+      planner.internal_rule = s;
+    else
+      error(*it, "must be 'unreachable', 'closed_cell' or 'none', found " + quoteScalar(s));
   }
   long long seed = 0;
   if (const Item* it = find(f, "seed"); it && readInt(*it, seed))

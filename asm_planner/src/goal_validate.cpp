@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -66,10 +67,12 @@ struct BeamGeometry
 class StructureModel
 {
  public:
-  StructureModel(const GoalSpec& goal) : goal_(goal), st_(goal.structure)
+  explicit StructureModel(const GoalSpec& goal) : goal_(goal), st_(goal.structure)
   {
     for (std::size_t i = 0; i < st_.nodes.size(); ++i)
       node_index_.emplace(st_.nodes[i].id, static_cast<int>(i));
+    for (std::size_t i = 0; i < st_.beams.size(); ++i)
+      beam_index_.emplace(st_.beams[i].id, static_cast<int>(i));
   }
 
   int nodeIndex(const std::string& id) const
@@ -143,35 +146,40 @@ class StructureModel
       box.half = {0.5 * st_.node_size[0], 0.5 * st_.node_size[1]};
       return true;
     }
-    for (const BeamSpec& b : st_.beams)
-    {
-      if (b.id != id)
-        continue;
-      const double len = std::max(beam(b).length - st_.node_size[0], 1e-3);
-      box.half = {0.5 * len, 0.5 * st_.beam_section[0]};
-      return true;
-    }
-    return false;
+    auto it = beam_index_.find(id);
+    if (it == beam_index_.end())
+      return false;
+    const double len = std::max(beam(st_.beams[it->second]).length - st_.node_size[0], 1e-3);
+    box.half = {0.5 * len, 0.5 * st_.beam_section[0]};
+    return true;
   }
 
  private:
   const GoalSpec& goal_;
   const StructureSpec& st_;
   std::unordered_map<std::string, int> node_index_;
+  std::unordered_map<std::string, int> beam_index_;
 };
 
-/// Index pairs (i < j) whose x intervals [lo, hi] intersect, sorted; a sweep keeps big goals fast.
-std::vector<std::pair<int, int>> sweepPairs(const std::vector<std::pair<double, double>>& iv)
+/// Index pairs (i < j) whose boxes touch or overlap, sorted by (j, i); a sweep along x keeps big
+/// goals fast.
+std::vector<std::pair<int, int>> sweepPairs(const std::vector<Rect>& boxes)
 {
-  std::vector<int> order(iv.size());
+  std::vector<int> order(boxes.size());
   for (std::size_t i = 0; i < order.size(); ++i)
     order[i] = static_cast<int>(i);
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return iv[a].first < iv[b].first; });
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return boxes[a].min[0] < boxes[b].min[0]; });
   std::vector<std::pair<int, int>> pairs;
   for (std::size_t k = 0; k < order.size(); ++k)
   {
-    for (std::size_t m = k + 1; m < order.size() && iv[order[m]].first <= iv[order[k]].second; ++m)
-      pairs.emplace_back(std::min(order[k], order[m]), std::max(order[k], order[m]));
+    const Rect& a = boxes[order[k]];
+    for (std::size_t m = k + 1; m < order.size() && boxes[order[m]].min[0] <= a.max[0]; ++m)
+    {
+      const Rect& b = boxes[order[m]];
+      if (b.min[1] <= a.max[1] && a.min[1] <= b.max[1])
+        pairs.emplace_back(std::min(order[k], order[m]), std::max(order[k], order[m]));
+    }
   }
   std::sort(pairs.begin(), pairs.end(),
             [](const std::pair<int, int>& p, const std::pair<int, int>& q)
@@ -179,16 +187,16 @@ std::vector<std::pair<int, int>> sweepPairs(const std::vector<std::pair<double, 
   return pairs;
 }
 
-std::pair<double, double> xRange(const OrientedBox& b)
+/// Axis-aligned bounds of an oriented box.
+Rect aabb(const OrientedBox& b)
 {
-  double lo = b.center.x;
-  double hi = b.center.x;
+  Rect r{{{b.center.x, b.center.y}}, {{b.center.x, b.center.y}}};
   for (const Vec2& c : geometry::corners(b))
   {
-    lo = std::min(lo, c.x);
-    hi = std::max(hi, c.x);
+    r.min = {{std::min(r.min[0], c.x), std::min(r.min[1], c.y)}};
+    r.max = {{std::max(r.max[0], c.x), std::max(r.max[1], c.y)}};
   }
-  return {lo, hi};
+  return r;
 }
 
 /// True when segment p0-p1 passes through the open box centre c, half extents g.
@@ -302,9 +310,10 @@ void checkOverlaps(const GoalSpec& goal, const StructureModel& model, GoalErrorS
                    " is less than half the node height " + formatNumber(0.5 * ns[2]) + ")");
   }
 
-  std::vector<std::pair<double, double>> iv;
+  std::vector<Rect> iv;
   for (const NodeSpec& n : st.nodes)
-    iv.emplace_back(n.position[0] - 0.5 * ns[0], n.position[0] + 0.5 * ns[0]);
+    iv.push_back({{{n.position[0] - 0.5 * ns[0], n.position[1] - 0.5 * ns[1]}},
+                  {{n.position[0] + 0.5 * ns[0], n.position[1] + 0.5 * ns[1]}}});
   for (const auto& [i, j] : sweepPairs(iv))
   {
     const Vec3& a = st.nodes[i].position;
@@ -347,7 +356,8 @@ void checkOverlaps(const GoalSpec& goal, const StructureModel& model, GoalErrorS
 
   iv.clear();
   for (const BeamGeometry& g : beams)
-    iv.emplace_back(std::min(g.s0[0], g.s1[0]) - w, std::max(g.s0[0], g.s1[0]) + w);
+    iv.push_back({{{std::min(g.s0[0], g.s1[0]) - w, std::min(g.s0[1], g.s1[1]) - w}},
+                  {{std::max(g.s0[0], g.s1[0]) + w, std::max(g.s0[1], g.s1[1]) + w}}});
   for (const auto& [i, j] : sweepPairs(iv))
   {
     const BeamGeometry& a = beams[i];
@@ -472,9 +482,9 @@ void checkSlots(const GoalSpec& goal, const StructureModel& model, bool area_ok,
         sink.add(slotPath(i) + ".pose", "component " + quote(storage.slots[i].component) +
                                             " lying here is not inside environment.storage.area");
   }
-  std::vector<std::pair<double, double>> iv;
+  std::vector<Rect> iv;
   for (int i : known)
-    iv.push_back(xRange(boxes[i]));
+    iv.push_back(aabb(boxes[i]));
   for (const auto& [a, b] : sweepPairs(iv))
   {
     const int i = known[a];

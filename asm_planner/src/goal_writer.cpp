@@ -107,6 +107,7 @@ std::string goalToYaml(const GoalSpec& goal)
   out << "planner:\n";
   out << "  graph: " << scalar(goal.planner.graph) << "\n";
   out << "  search: " << scalar(goal.planner.search) << "\n";
+  out << "  internal_rule: " << scalar(goal.planner.internal_rule) << "\n";
   out << "  seed: " << goal.planner.seed << "\n";
   out << "  manipulation_cost: " << formatNumber(goal.planner.manipulation_cost) << "\n";
   out << "  time_limit: " << formatNumber(goal.planner.time_limit) << "\n";

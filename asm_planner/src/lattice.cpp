@@ -25,7 +25,8 @@ constexpr double MIN_STORAGE_DEPTH = 0.5;
 constexpr double MAX_STORAGE_DEPTH = 50.0;
 constexpr int MAX_OBSTACLES = 200;
 constexpr double SLOT_GAP = 0.3;             // free floor between stored components in a row
-constexpr double ROW_PITCH = 0.5;            // storage rows
+constexpr double AISLE_CLEARANCE = 0.6;      // between a picking robot's back and the next row
+constexpr double WALL_CLEARANCE = 0.3;       // between a picking robot's side and a wall
 constexpr double STRUCTURE_CLEARANCE = 1.5;  // obstacle-free floor around the structure
 constexpr double STORAGE_CLEARANCE = 1.0;    // obstacle-free floor around the storage area
 constexpr double START_CLEARANCE = 0.5;      // obstacle-free floor around the robot start
@@ -89,14 +90,20 @@ Outcome checkOptions(const LatticeOptions& o, double node_size)
 }
 
 /// Lays the slots out in rows from the north edge of the storage strip: node rows first, then
-/// beam rows (beams along x). Returns the strip depth the rows need.
+/// beam rows (beams along x). Each row has an aisle north of it where the robot stands to pick
+/// (the pick pose lies approach_standoff north of a slot of yaw 0). Returns the strip depth.
 double layOutSlots(GoalSpec& goal, double room_width, double beam_length)
 {
   const StructureSpec& st = goal.structure;
+  const double row_pitch =
+      goal.manipulator.approach_standoff + 0.5 * goal.manipulator.footprint[0] + AISLE_CLEARANCE;
   const double node_pitch = st.node_size[0] + SLOT_GAP;
   const double beam_pitch = beam_length + SLOT_GAP;
-  const int nodes_per_row = std::max(1, static_cast<int>(std::floor(room_width / node_pitch)));
-  const int beams_per_row = std::max(1, static_cast<int>(std::floor(room_width / beam_pitch)));
+  // Keep the picking robot (its width across the aisle) off the side walls.
+  const double side = 0.5 * goal.manipulator.footprint[1] + WALL_CLEARANCE;
+  const double usable = std::max(room_width - 2.0 * side, beam_pitch);
+  const int nodes_per_row = std::max(1, static_cast<int>(std::floor(usable / node_pitch)));
+  const int beams_per_row = std::max(1, static_cast<int>(std::floor(usable / beam_pitch)));
   const int node_rows = (static_cast<int>(st.nodes.size()) + nodes_per_row - 1) / nodes_per_row;
   const int beam_rows = (static_cast<int>(st.beams.size()) + beams_per_row - 1) / beams_per_row;
   auto& slots = goal.environment.storage.slots;
@@ -107,16 +114,16 @@ double layOutSlots(GoalSpec& goal, double room_width, double beam_length)
     const int row = static_cast<int>(k) / nodes_per_row;
     const int col = static_cast<int>(k) % nodes_per_row;
     slots.push_back(
-        {st.nodes[k].id, {tidy(node_pitch * (col + 0.5)), -ROW_PITCH * (row + 0.5), 0.0}});
+        {st.nodes[k].id, {tidy(side + node_pitch * (col + 0.5)), -row_pitch * (row + 0.5), 0.0}});
   }
   for (std::size_t k = 0; k < st.beams.size(); ++k)
   {
     const int row = node_rows + static_cast<int>(k) / beams_per_row;
     const int col = static_cast<int>(k) % beams_per_row;
     slots.push_back(
-        {st.beams[k].id, {tidy(beam_pitch * (col + 0.5)), -ROW_PITCH * (row + 0.5), 0.0}});
+        {st.beams[k].id, {tidy(side + beam_pitch * (col + 0.5)), -row_pitch * (row + 0.5), 0.0}});
   }
-  return ROW_PITCH * (node_rows + beam_rows);
+  return row_pitch * (node_rows + beam_rows);
 }
 
 }  // namespace
@@ -156,7 +163,7 @@ Outcome makeLatticeGoal(const LatticeOptions& options, GoalSpec& goal)
   const double foot_w = w * s + st.node_size[0];
   const double foot_h = h * s + st.node_size[1];
   const double room_w = tidy(foot_w + 2.0 * options.margin);
-  const double depth = std::max(options.storage_depth, layOutSlots(g, room_w, s - ns));
+  const double depth = tidy(std::max(options.storage_depth, layOutSlots(g, room_w, s - ns)));
   for (StorageSlotSpec& slot : g.environment.storage.slots)
     slot.pose.y = tidy(slot.pose.y + depth);
   const double room_h = tidy(depth + 2.0 * options.margin + foot_h);

@@ -248,7 +248,8 @@ struct MotionEdgeEvaluator::Impl
   Impl(const AssemblyModel& m, const MotionCostOptions& o) : model(m), options(o), proxy(m) {}
 
   EdgeCost compute(const EdgeQuery& q, Worker& w, bool& sampled);
-  DriveResult drive(Worker& w, Key key, const Pose2D& from, const Pose2D& to);
+  DriveResult drive(Worker& w, const Key& key, const Pose2D& from, const Pose2D& to,
+                    const WorldScene& scene);
   std::unique_ptr<Worker> acquire();
   void release(std::unique_ptr<Worker> w);
   Key edgeKey(const EdgeQuery& q) const;
@@ -256,7 +257,6 @@ struct MotionEdgeEvaluator::Impl
   const AssemblyModel& model;
   MotionCostOptions options;
   GeometricProxyCost proxy;
-  std::vector<double> nearest_to_storage;  // GeometricProxyCost's ANY_POSITION drive
   double max_radius = 0.0;
 
   mutable std::shared_mutex world_mutex;  // shared: evaluations; exclusive: obstacle changes
@@ -313,8 +313,8 @@ void MotionEdgeEvaluator::Impl::release(std::unique_ptr<Worker> w)
   idle.push_back(std::move(w));
 }
 
-DriveResult MotionEdgeEvaluator::Impl::drive(Worker& w, Key key, const Pose2D& from,
-                                             const Pose2D& to)
+DriveResult MotionEdgeEvaluator::Impl::drive(Worker& w, const Key& key, const Pose2D& from,
+                                             const Pose2D& to, const WorldScene& scene)
 {
   {
     std::lock_guard<std::mutex> lock(cache_mutex);
@@ -322,10 +322,12 @@ DriveResult MotionEdgeEvaluator::Impl::drive(Worker& w, Key key, const Pose2D& f
     if (it != drives.end())
       return it->second;
   }
+  // The seed is a function of the drive's key only: independent of the evaluation order.
   const uint32_t seed = static_cast<uint32_t>(mix(KeyHash()(key), options.seed) >> 16);
+  w.world->setScene(scene);
   DriveResult d = w.planner->plan(from, to, seed);
   std::lock_guard<std::mutex> lock(cache_mutex);
-  drives.emplace(std::move(key), d);
+  drives.emplace(key, d);
   return d;
 }
 
@@ -399,11 +401,13 @@ EdgeCost MotionEdgeEvaluator::Impl::compute(const EdgeQuery& q, Worker& w, bool&
   }
 
   // RetrieveComponent: drive to the pick pose (the component still in its slot), then lift.
-  world.setScene({words.data(), c, {}});
+  const WorldScene retrieve_scene{words.data(), c, {}};
+  const WorldScene carry_scene{words.data(), c, carried};
+  world.setScene(retrieve_scene);
   double clearance = options.drive.clearance_cap;
   if (q.from_position == ANY_POSITION)
   {
-    e.drive_to_storage = nearest_to_storage[c];
+    e.drive_to_storage = proxy.retrieveLowerBound(ANY_POSITION, c);  // GeometricProxyCost's
     if (!planner.poseFree(comp.pick))
       return fail("RetrieveComponent", "pick pose of " + comp.id + " at " + at(comp.pick) + " " +
                                            collision(comp.pick));
@@ -411,7 +415,8 @@ EdgeCost MotionEdgeEvaluator::Impl::compute(const EdgeQuery& q, Worker& w, bool&
   else
   {
     const Pose2D from = positionPose(model, q.from_position);
-    const DriveResult d = drive(w, Key{words, RETRIEVE_DRIVE, q.from_position, c}, from, comp.pick);
+    const DriveResult d =
+        drive(w, Key{words, RETRIEVE_DRIVE, q.from_position, c}, from, comp.pick, retrieve_scene);
     if (!d.found)
       return fail("RetrieveComponent", "no path from " + at(from) + " to the pick pose of " +
                                            comp.id + " at " + at(comp.pick) + " (" + d.reason +
@@ -421,13 +426,14 @@ EdgeCost MotionEdgeEvaluator::Impl::compute(const EdgeQuery& q, Worker& w, bool&
     e.drive_to_storage = d.length;
     clearance = std::min(clearance, d.clearance);
   }
-  world.setScene({words.data(), c, carried});
+  world.setScene(carry_scene);
   if (!planner.poseFree(comp.pick))
     return fail("RetrieveComponent", "lifting " + comp.id + " at its pick pose " + at(comp.pick) +
                                          ": " + collision(comp.pick));
 
   // InstallComponent: the carrying drive.
-  const DriveResult d = drive(w, Key{words, CARRY_DRIVE, c, q.approach}, comp.pick, approach);
+  const DriveResult d =
+      drive(w, Key{words, CARRY_DRIVE, c, q.approach}, comp.pick, approach, carry_scene);
   if (!d.found)
     return fail("InstallComponent", "no path carrying " + comp.id + " from its pick pose " +
                                         at(comp.pick) + " to " + approach_text + " (" + d.reason +
@@ -456,18 +462,6 @@ MotionEdgeEvaluator::MotionEdgeEvaluator(const AssemblyModel& model,
                                          const MotionCostOptions& options)
     : impl_(new Impl(model, options))
 {
-  // GeometricProxyCost's ANY_POSITION drive, computed the same way.
-  const int n = model.size();
-  const int k = model.approachCount();
-  for (int c = 0; c < n; ++c)
-  {
-    const Pose2D& pick = model.component(c).pick;
-    double best = distance(model.goal().manipulator.start, pick);
-    for (int p = 0; p < n * k; ++p)
-      if (p / k != c)
-        best = std::min(best, distance(positionPose(model, p), pick));
-    impl_->nearest_to_storage.push_back(best);
-  }
   std::unique_ptr<Worker> w = impl_->acquire();
   impl_->max_radius = w->world->maxFootprintRadius();
   impl_->release(std::move(w));
@@ -506,6 +500,16 @@ EdgeCost MotionEdgeEvaluator::evaluate(const EdgeQuery& query)
 double MotionEdgeEvaluator::lowerBound(int component) const
 {
   return impl_->proxy.lowerBound(component);
+}
+
+double MotionEdgeEvaluator::retrieveLowerBound(int from_position, int component) const
+{
+  return impl_->proxy.retrieveLowerBound(from_position, component);
+}
+
+double MotionEdgeEvaluator::installLowerBound(int component) const
+{
+  return impl_->proxy.installLowerBound(component);
 }
 
 std::size_t MotionEdgeEvaluator::addObstacle(const ObstacleSpec& obstacle)

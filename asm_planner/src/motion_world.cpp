@@ -184,7 +184,8 @@ void MotionWorld::setScene(const WorldScene& scene)
   for (std::size_t i = 0; i < objects_.size(); ++i)
   {
     const WorldObject& o = objects_[i];
-    bool installed = o.component >= 0 && scene.installed && testBit(scene.installed, o.component);
+    const bool installed =
+        o.component >= 0 && scene.installed && testBit(scene.installed, o.component);
     switch (o.kind)
     {
       case WorldObjectKind::STORED:

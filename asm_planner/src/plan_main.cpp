@@ -1,213 +1,165 @@
-// rosrun asm_planner plan GOAL.yaml [--graph base|extended] [--count] [--json] [--out plan.yaml]
-//                                   [--seed N] [--time-limit S]
-#include <cstdio>
-#include <cstring>
-#include <fstream>
+// rosrun asm_planner plan GOAL.yaml [--graph base|extended] [--search lazy|eager] [--count]
+//                                   [--json] [--out plan.yaml] [--svg plan.svg] [--seed N] ...
 #include <iostream>
 #include <string>
 
-#include "asm_planner/goal_parser.h"
 #include "asm_planner/graph_counter.h"
 #include "asm_planner/plan_validator.h"
-#include "asm_planner/search.h"
+#include "asm_planner/svg.h"
 #include "cli_common.h"
+#include "cli_session.h"
 
 using namespace asm_planner;
 
 namespace
 {
-const char* USAGE =
-    "usage: plan GOAL.yaml [--graph base|extended] [--count] [--json] [--out PLAN.yaml]\n"
-    "            [--seed N] [--time-limit S]\n"
-    "  Plans the assembly of GOAL.yaml with A* over the assembly graph and prints the plan.\n"
-    "  --graph      base or extended (default: the goal's planner.graph, else extended)\n"
-    "  --count      also walk the whole graph and print vertices, edges and traces\n"
-    "  --json       end stdout with one JSON line of the results\n"
-    "  --out FILE   write the plan as YAML (written whole or not at all)\n"
-    "  --seed N     tie-breaking seed (default: planner.seed)\n"
-    "  --time-limit S  search time limit in seconds (default: planner.time_limit)\n"
-    "exit status: 0 plan found, 1 no plan (INFEASIBLE / TIMEOUT), 2 invalid input\n";
+const std::string USAGE = std::string(
+                              "usage: plan GOAL.yaml [options]\n"
+                              "  Plans the assembly of GOAL.yaml and prints the plan; every edge the plan uses\n"
+                              "  was evaluated by the motion planner before the plan is printed.\n"
+                              "  --count      also walk the whole graph: vertices, edges, traces\n"
+                              "  --json       end stdout with one JSON line of the results\n"
+                              "  --out FILE   write the plan as YAML (whole or not at all)\n"
+                              "  --svg FILE   write a top view of the plan as SVG\n") +
+                          cli::SESSION_FLAGS_HELP +
+                          "exit status: 0 plan found, 1 no plan (INFEASIBLE, TIMEOUT), 2 invalid input\n";
 
-int invalid(bool json, const std::string& status, const std::string& message)
-{
-  std::cerr << message << "\n";
-  if (json)
-    std::cout << cli::JsonLine().add("status", status).add("message", message).str() << std::endl;
-  return cli::EXIT_INVALID;
-}
-
-bool writeWhole(const std::string& path, const std::string& text, std::string& error)
-{
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f || !(f << text) || !(f.flush()))
-    {
-      error = "cannot write " + path + ": " + std::strerror(errno);
-      std::remove(tmp.c_str());
-      return false;
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-  {
-    error = "cannot write " + path + ": " + std::strerror(errno);
-    std::remove(tmp.c_str());
-    return false;
-  }
-  return true;
-}
+/// Extended-graph edges for edges_total: counted when the graph has at most this many states.
+constexpr uint64_t EDGES_TOTAL_STATE_LIMIT = 2000000;
 }  // namespace
 
 int main(int argc, char** argv)
 {
-  std::string goal_path, out_path, graph_flag;
+  std::string goal_path, out_path, svg_path;
   bool json = false, count = false;
-  long seed = -1;
-  double time_limit = -1.0;
-  bool have_time_limit = false;
+  cli::SessionFlags flags;
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
-    auto value = [&](std::string& v) {
-      if (i + 1 >= argc)
-        return false;
-      v = argv[++i];
-      return true;
-    };
-    std::string v;
+    std::string error;
+    const int shared = cli::parseSessionFlag(argc, argv, i, flags, error);
+    if (shared < 0)
+      return cli::invalidRequest(json, error);
+    if (shared > 0)
+      continue;
     if (arg == "--help" || arg == "-h")
     {
       std::cout << USAGE;
       return cli::EXIT_OK;
     }
-    else if (arg == "--json")
+    if (arg == "--json")
       json = true;
     else if (arg == "--count")
       count = true;
-    else if (arg == "--graph")
+    else if (arg == "--out" || arg == "--svg")
     {
-      if (!value(graph_flag) || (graph_flag != "base" && graph_flag != "extended"))
-        return invalid(json, "INVALID_REQUEST", "--graph takes base or extended\n" + std::string(USAGE));
-    }
-    else if (arg == "--out")
-    {
-      if (!value(out_path) || out_path.empty())
-        return invalid(json, "INVALID_REQUEST", "--out takes a file name\n" + std::string(USAGE));
-    }
-    else if (arg == "--seed")
-    {
-      if (!value(v) || !cli::parseInt(v, seed) || seed < 0 || seed > 0xffffffffL)
-        return invalid(json, "INVALID_REQUEST", "--seed takes a non-negative integer");
-    }
-    else if (arg == "--time-limit")
-    {
-      if (!value(v) || !cli::parseDouble(v, time_limit) || time_limit <= 0)
-        return invalid(json, "INVALID_REQUEST", "--time-limit takes a positive number of seconds");
-      have_time_limit = true;
+      if (i + 1 >= argc || std::string(argv[i + 1]).empty())
+        return cli::invalidRequest(json, arg + " takes a file name");
+      (arg == "--out" ? out_path : svg_path) = argv[++i];
     }
     else if (!arg.empty() && arg[0] == '-')
-      return invalid(json, "INVALID_REQUEST", "unknown option " + arg + "\n" + USAGE);
+      return cli::invalidRequest(json, "unknown option " + arg + "\n" + USAGE);
     else if (goal_path.empty())
       goal_path = arg;
     else
-      return invalid(json, "INVALID_REQUEST", "more than one goal file given\n" + std::string(USAGE));
+      return cli::invalidRequest(json, "more than one goal file given\n" + USAGE);
   }
   if (goal_path.empty())
-    return invalid(json, "INVALID_REQUEST", std::string("no goal file given\n") + USAGE);
+    return cli::invalidRequest(json, "no goal file given\n" + USAGE);
 
-  GoalParseResult parsed = parseGoalFile(goal_path);
-  if (!parsed.outcome.ok())
-  {
-    for (const GoalError& e : parsed.errors)
-      std::cerr << e.str() << "\n";
-    const std::string first = parsed.errors.empty() ? parsed.outcome.message : parsed.errors[0].str();
-    if (json)
-      std::cout << cli::JsonLine()
-                       .add("status", statusName(parsed.outcome.code))
-                       .add("message", first)
-                       .add("errors", parsed.errors.size())
-                       .str()
-                << std::endl;
+  cli::Session session;
+  if (!cli::openSession(goal_path, flags, json, session))
     return cli::EXIT_INVALID;
-  }
-  const GoalSpec& goal = parsed.goal;
-  AssemblyModel model(goal);
-  AssemblyGraph graph(model);
+  const AssemblyModel& model = *session.model;
+  const AssemblyGraph& graph = *session.graph;
 
-  SearchOptions options;
-  const std::string graph_name = graph_flag.empty() ? goal.planner.graph : graph_flag;
-  options.graph = graph_name == "base" ? GraphKind::BASE : GraphKind::EXTENDED;
-  options.seed = seed >= 0 ? static_cast<unsigned>(seed) : goal.planner.seed;
-  options.time_limit = have_time_limit ? time_limit : goal.planner.time_limit;
-
-  cli::JsonLine line;
   GraphCounts counts;
+  bool counted = false;
+  if (count || session.options.graph == GraphKind::EXTENDED)
+  {
+    const Outcome co = countGraph(graph, counts, count ? 0 : EDGES_TOTAL_STATE_LIMIT);
+    counted = co.ok();
+    if (count && !co.ok())
+      return cli::invalidRequest(json, "counting failed: " + co.message);
+  }
   if (count)
   {
-    const Outcome co = countGraph(graph, counts);
-    if (!co.ok())
-      return invalid(json, statusName(co.code), "counting failed: " + co.message);
-    std::printf("graph figures for '%s' (%d components, %d approach positions each):\n",
-                goal.name.c_str(), counts.components, counts.approach_positions);
+    std::printf("graph figures for '%s' (%d components, %d approach positions each, %s rule):\n",
+                session.goal.name.c_str(), counts.components, counts.approach_positions,
+                session.goal.planner.internal_rule.c_str());
     std::printf("  base:     %llu vertices, %llu edges, %s traces\n",
                 static_cast<unsigned long long>(counts.vertices),
                 static_cast<unsigned long long>(counts.edges), formatCount(counts.traces).c_str());
     std::printf("  extended: %llu vertices, %llu edges, %s traces\n",
                 static_cast<unsigned long long>(counts.ext_vertices),
-                static_cast<unsigned long long>(counts.ext_edges),
-                formatCount(counts.ext_traces).c_str());
+                static_cast<unsigned long long>(counts.ext_edges), formatCount(counts.ext_traces).c_str());
     std::printf("  counted in %.3f s\n", counts.seconds);
   }
 
-  GeometricProxyCost costs(model);
-  AssemblyPlanner planner(graph, costs);
-  planner.setup(options);
+  AssemblyPlanner planner(graph, session.costs(), session.optimistic());
+  planner.setup(session.options);
   PlanResult result = planner.solve();
-  int exit_code = cli::EXIT_OK;
   if (result.outcome.ok())
   {
     const Outcome valid = validatePlan(graph, result.plan);
-    if (!valid.ok())
-    {
-      // A planner bug, never a user error: report it loudly rather than print a bad plan.
-      result.outcome = Outcome::failure(StatusCode::INFEASIBLE, "internal error: the plan failed validation: " + valid.message);
-    }
+    if (!valid.ok())  // a planner bug, never a user error: refuse to print a bad plan
+      result.outcome = Outcome::failure(StatusCode::INFEASIBLE,
+                                        "internal error: the plan failed validation: " + valid.message);
   }
+  int exit_code = cli::EXIT_OK;
   if (result.outcome.ok())
   {
     std::cout << planToText(result.plan, model);
+    std::string error;
+    if (!out_path.empty() && !cli::writeWhole(out_path, planToYaml(result.plan, model), error))
+      return cli::invalidRequest(json, error);
+    if (!svg_path.empty() && !cli::writeWhole(svg_path, planToSvg(result.plan, model), error))
+      return cli::invalidRequest(json, error);
     if (!out_path.empty())
-    {
-      std::string error;
-      if (!writeWhole(out_path, planToYaml(result.plan, model), error))
-        return invalid(json, "INVALID_REQUEST", error);
       std::cout << "plan written to " << out_path << "\n";
-    }
+    if (!svg_path.empty())
+      std::cout << "top view written to " << svg_path << "\n";
   }
   else
   {
     std::cerr << statusName(result.outcome.code) << ": " << result.outcome.message << "\n";
     exit_code = cli::EXIT_NO_PLAN;
   }
-  std::printf("search: %s graph, %llu expansions, %llu edges evaluated, %.3f s\n",
-              graphName(options.graph), static_cast<unsigned long long>(result.stats.expansions),
-              static_cast<unsigned long long>(result.stats.edges_evaluated), result.stats.seconds);
+  const SearchStats& st = result.stats;
+  std::printf("search: %s graph, %s, %s costs: %llu expansions, %llu edges evaluated, %.3f s\n",
+              graphName(session.options.graph),
+              session.options.graph == GraphKind::BASE ? "iterative" : modeName(session.options.mode),
+              session.costs().name().c_str(), static_cast<unsigned long long>(st.expansions),
+              static_cast<unsigned long long>(st.edges_evaluated), st.seconds);
 
   if (json)
   {
+    cli::JsonLine line;
     line.add("status", statusName(result.outcome.code))
         .add("message", result.outcome.message)
-        .add("goal", goal.name)
-        .add("graph", graphName(options.graph))
-        .add("seed", static_cast<int64_t>(options.seed))
+        .add("goal", session.goal.name)
+        .add("graph", graphName(session.options.graph))
+        .add("search", session.options.graph == GraphKind::BASE ? "iterative" : modeName(session.options.mode))
+        .add("cost_model", session.costs().name())
+        .add("internal_rule", session.goal.planner.internal_rule)
+        .add("seed", static_cast<int64_t>(session.options.seed))
         .add("components", model.size())
         .add("plan_steps", result.plan.steps.size())
         .add("plan_cost", result.outcome.ok() ? result.plan.cost : 0.0)
-        .add("expansions", static_cast<int64_t>(result.stats.expansions))
-        .add("edges_evaluated", static_cast<int64_t>(result.stats.edges_evaluated))
-        .add("planning_time_s", result.stats.seconds);
+        .add("expansions", static_cast<int64_t>(st.expansions))
+        .add("edges_evaluated", static_cast<int64_t>(st.edges_evaluated))
+        .add("edges_impassable", static_cast<int64_t>(st.edges_impassable))
+        .add("iterations", st.iterations)
+        .add("planning_time_s", st.seconds);
+    if (session.motion)
+      line.add("edges_computed", static_cast<int64_t>(session.motion->evaluations()))
+          .add("edges_reused", static_cast<int64_t>(session.motion->cacheHits()))
+          .add("edge_eval_median_ms", session.motion->medianEvaluationMs());
+    if (counted)
+      line.add("edges_total", static_cast<int64_t>(session.options.graph == GraphKind::BASE ? counts.edges : counts.ext_edges));
+    else
+      line.addRaw("edges_total", "null");
     if (count)
-    {
       line.add("vertices", static_cast<int64_t>(counts.vertices))
           .add("edges", static_cast<int64_t>(counts.edges))
           .addRaw("traces", formatCount(counts.traces))
@@ -215,7 +167,6 @@ int main(int argc, char** argv)
           .add("ext_edges", static_cast<int64_t>(counts.ext_edges))
           .addRaw("ext_traces", formatCount(counts.ext_traces))
           .add("count_time_s", counts.seconds);
-    }
     std::cout << line.str() << std::endl;
   }
   return exit_code;

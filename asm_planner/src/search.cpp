@@ -153,7 +153,7 @@ double AssemblyPlanner::heuristic(const Word* state, int position) const
     // Each missing component comes from the nearest place the robot can still stand.
     for (int c : missing)
     {
-      double retrieve = costs_.retrieveLowerBound(position, c);
+      double retrieve = retrieveBound(position, c);
       for (const auto& [bound, p] : predecessors_[c])
       {
         if (bound >= retrieve)
@@ -179,11 +179,33 @@ double AssemblyPlanner::heuristic(const Word* state, int position) const
   {
     const int c = missing[r];
     double* row = &cost[static_cast<std::size_t>(r) * size];
-    row[0] = costs_.retrieveLowerBound(position, c);
+    row[0] = retrieveBound(position, c);
     for (int j = 0; j < m; ++j)
       row[j + 1] = j == r ? FORBIDDEN : nearest_[static_cast<std::size_t>(missing[j]) * n + c];
   }
   return h + minCostAssignment(cost, size);
+}
+
+EdgeQuery AssemblyPlanner::query(const Word* source, int component, int approach, int position) const
+{
+  EdgeQuery q{source, component, approach, position};
+  if (position == START_POSITION && options_.use_start_pose)
+    q.from_pose = &options_.start_pose;
+  return q;
+}
+
+double AssemblyPlanner::retrieveBound(int position, int component) const
+{
+  if (position == START_POSITION && options_.use_start_pose)
+    return costs_.retrieveLowerBoundFromPose(options_.start_pose, component);
+  return costs_.retrieveLowerBound(position, component);
+}
+
+Pose2D AssemblyPlanner::robotPose(int position) const
+{
+  if (position == START_POSITION && options_.use_start_pose)
+    return options_.start_pose;
+  return positionPose(graph_.model(), position);
 }
 
 bool AssemblyPlanner::isImpassable(const Word* source, int component, int approach,
@@ -280,7 +302,7 @@ PlanResult AssemblyPlanner::solveBase(const Word* initial, int start_position)
       {
         if (isImpassable(s.data(), step.component, a, impassable))
           continue;
-        const EdgeCost e = costs_.evaluate(EdgeQuery{s.data(), step.component, a, position});
+        const EdgeCost e = costs_.evaluate(query(s.data(), step.component, a, position));
         ++total.edges_evaluated;
         if (!e.feasible)
         {
@@ -302,7 +324,7 @@ PlanResult AssemblyPlanner::solveBase(const Word* initial, int start_position)
       }
       step.approach = best_k;
       step.from_position = position;
-      step.robot_from = positionPose(graph_.model(), position);
+      step.robot_from = robotPose(position);
       applyEvaluation(step, best);
       fillStepParameters(step, graph_.model());
       plan.cost += step.cost;
@@ -390,7 +412,7 @@ PlanResult AssemblyPlanner::search(const Word* initial, int start_position, doub
       // Lazy: the search wants this edge now; evaluate it and re-queue with its true cost.
       const Node& parent = nodes_[node.parent];
       std::copy(states_.state(parent.state), states_.state(parent.state) + words, s.begin());
-      const EdgeCost e = costs_.evaluate(EdgeQuery{s.data(), node.component, node.approach, parent.position});
+      const EdgeCost e = costs_.evaluate(query(s.data(), node.component, node.approach, parent.position));
       ++stats.edges_evaluated;
       if (!e.feasible)
       {
@@ -432,7 +454,7 @@ PlanResult AssemblyPlanner::search(const Word* initial, int start_position, doub
       {
         if (isImpassable(s.data(), c, a, impassable))
           continue;
-        const EdgeCost e = generate_model->evaluate(EdgeQuery{s.data(), c, a, node.position});
+        const EdgeCost e = generate_model->evaluate(query(s.data(), c, a, node.position));
         if (generate_model == &costs_)
           ++stats.edges_evaluated;
         if (!e.feasible)
@@ -510,7 +532,7 @@ PlanResult AssemblyPlanner::extract(uint32_t goal_node, const SearchStats& stats
     step.component_id = model.component(node.component).id;
     step.approach = node.approach;
     step.from_position = position;
-    step.robot_from = positionPose(model, position);
+    step.robot_from = robotPose(position);
     step.storage = model.component(node.component).storage;
     step.approach_pose = model.component(node.component).approaches[node.approach];
     step.source = installedList(s.data(), n);
@@ -521,7 +543,7 @@ PlanResult AssemblyPlanner::extract(uint32_t goal_node, const SearchStats& stats
     if (extended)
     {
       // The evaluator caches, so this returns the evaluation the search used.
-      applyEvaluation(step, costs_.evaluate(EdgeQuery{s.data(), node.component, node.approach, position}));
+      applyEvaluation(step, costs_.evaluate(query(s.data(), node.component, node.approach, position)));
       plan.cost += step.cost;
       position = node.component * k + node.approach;
     }

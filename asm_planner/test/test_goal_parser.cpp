@@ -126,6 +126,7 @@ void expectSameGoal(const GoalSpec& a, const GoalSpec& b)
   EXPECT_EQ(a.crane.max_reposition, b.crane.max_reposition);
   EXPECT_EQ(a.planner.graph, b.planner.graph);
   EXPECT_EQ(a.planner.search, b.planner.search);
+  EXPECT_EQ(a.planner.internal_rule, b.planner.internal_rule);
   EXPECT_EQ(a.planner.seed, b.planner.seed);
   EXPECT_EQ(a.planner.manipulation_cost, b.planner.manipulation_cost);
   EXPECT_EQ(a.planner.time_limit, b.planner.time_limit);
@@ -288,7 +289,8 @@ TEST(GoalParser, ScenariosParse)
     const char* file;
     std::size_t nodes;
     std::size_t beams;
-  } cases[] = {{"single_square.yaml", 4, 4}, {"two_squares.yaml", 6, 7},
+  } cases[] = {{"single_square.yaml", 4, 4},
+               {"two_squares.yaml", 6, 7},
                {"four_square_lattice.yaml", 9, 12}};
   for (const auto& c : cases)
   {
@@ -359,6 +361,7 @@ TEST(GoalWriter, AwkwardValuesRoundTrip)
   g.planner.seed = 4294967295u;
   g.planner.graph = "base";
   g.planner.search = "eager";
+  g.planner.internal_rule = "closed_cell";
   expectRoundTrip(g);
 }
 
@@ -373,8 +376,7 @@ TEST(Lattice, ComponentCounts)
     const Outcome o = makeLatticeGoal(latticeOptions(c[0], c[1]), g);
     ASSERT_TRUE(o.ok()) << o.message;
     EXPECT_EQ(g.structure.nodes.size(), static_cast<std::size_t>((c[0] + 1) * (c[1] + 1)));
-    EXPECT_EQ(g.structure.nodes.size() + g.structure.beams.size(),
-              static_cast<std::size_t>(c[2]));
+    EXPECT_EQ(g.structure.nodes.size() + g.structure.beams.size(), static_cast<std::size_t>(c[2]));
     EXPECT_EQ(g.environment.storage.slots.size(), static_cast<std::size_t>(c[2]));
     EXPECT_EQ(g.name, "lattice_" + std::to_string(c[0]) + "x" + std::to_string(c[1]));
   }
@@ -423,8 +425,8 @@ TEST(Lattice, GeneratedGoalsAlwaysValidate)
             const Outcome made = makeLatticeGoal(o, g);
             ASSERT_TRUE(made.ok()) << made.message;
             const GoalParseResult r = parseGoalString(goalToYaml(g), "lattice.yaml");
-            ASSERT_TRUE(r.outcome.ok()) << w << "x" << h << " spacing " << spacing << " margin "
-                                        << margin << allErrors(r);
+            ASSERT_TRUE(r.outcome.ok())
+                << w << "x" << h << " spacing " << spacing << " margin " << margin << allErrors(r);
           }
   for (const auto& wh : {std::make_pair(10, 10), std::make_pair(30, 2), std::make_pair(1, 40)})
   {
@@ -443,8 +445,30 @@ TEST(Lattice, StorageGrowsWhenTheSlotsNeedIt)
   GoalSpec big;
   ASSERT_TRUE(makeLatticeGoal(latticeOptions(1, 1), small).ok());
   ASSERT_TRUE(makeLatticeGoal(latticeOptions(10, 10), big).ok());
-  EXPECT_DOUBLE_EQ(small.environment.storage.area.max[1], 2.0);
-  EXPECT_GT(big.environment.storage.area.max[1], 2.0);
+  // 1x1: one row of 4 nodes, two rows of beams (3 fit across the room), 2.1 m per row.
+  EXPECT_NEAR(small.environment.storage.area.max[1], 6.3, 1e-9);
+  EXPECT_GT(big.environment.storage.area.max[1], small.environment.storage.area.max[1]);
+  // Every row has its picking aisle: the pick pose (approach_standoff north of the slot) of
+  // each slot keeps the robot clear of every other stored component and inside the room.
+  for (const GoalSpec* g : {&small, &big})
+  {
+    const auto& slots = g->environment.storage.slots;
+    const double standoff = g->manipulator.approach_standoff;
+    for (const auto& a : slots)
+    {
+      const double pick_y = a.pose.y + standoff;
+      EXPECT_LT(pick_y + 0.5 * g->manipulator.footprint[0], g->environment.bounds.max[1]);
+      EXPECT_GE(a.pose.x - 0.5 * g->manipulator.footprint[1], g->environment.bounds.min[0] + 0.25);
+      for (const auto& b : slots)
+      {
+        if (&a == &b || std::abs(b.pose.y - a.pose.y) < 1e-9)
+          continue;
+        // Rows other than its own lie outside the robot's footprint band at the pick pose.
+        EXPECT_GT(std::abs(b.pose.y - pick_y), 0.5 * g->manipulator.footprint[0] + 0.15)
+            << a.component << " picked over " << b.component;
+      }
+    }
+  }
 }
 
 TEST(Lattice, SameSeedSameGoal)

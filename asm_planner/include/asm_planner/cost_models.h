@@ -25,6 +25,11 @@ struct EdgeQuery
   int component = -1;
   int approach = 0;
   int from_position = START_POSITION;
+  /// Repair and re-plan: the robot stands here instead of at `from_position` (not cached).
+  const Pose2D* from_pose = nullptr;
+  /// Repair: the robot already carries the component from `from_pose`; RetrieveComponent is
+  /// done and only the carrying drive and the installation remain.
+  bool carrying = false;
 };
 
 /// The evaluation of an edge: feasible with a cost, its parts and the parameters the executive
@@ -59,8 +64,25 @@ public:
   /// installLowerBound(component). The defaults put the whole bound in the second part.
   virtual double retrieveLowerBound(int /*from_position*/, int /*component*/) const { return 0.0; }
   virtual double installLowerBound(int component) const { return lowerBound(component); }
+  /// retrieveLowerBound from an arbitrary robot pose (re-plan from where the robot stopped).
+  virtual double retrieveLowerBoundFromPose(const Pose2D& /*pose*/, int /*component*/) const
+  {
+    return 0.0;
+  }
   /// Short name for reports ("proxy", "random", "motion").
   virtual std::string name() const = 0;
+
+  /// Takes an obstacle observed during execution into account from now on. Returns how many
+  /// cached evaluations it invalidated. The default ignores it (models without geometry).
+  virtual std::size_t addObstacle(const ObstacleSpec& /*obstacle*/) { return 0; }
+  /// Plans one drive of the robot (carrying component `carried` unless -1) from `from` to `to`
+  /// with the partial structure `state` as obstacle, for setup tasks. The path goes into
+  /// `retrieve_path`, its length into `drive_to_storage`; infeasible with a reason when there
+  /// is none. The default drives straight.
+  virtual EdgeCost evaluateDrive(const Word* state, const Pose2D& from, const Pose2D& to, int carried);
+  /// Evaluator work so far: evaluations computed and answered from a cache.
+  virtual uint64_t computedEvaluations() const { return 0; }
+  virtual uint64_t reusedEvaluations() const { return 0; }
 };
 
 /// The robot pose a position stands for (START_POSITION: the start pose).
@@ -78,6 +100,7 @@ public:
   double lowerBound(int component) const override { return lower_bound_[component]; }
   double retrieveLowerBound(int from_position, int component) const override;
   double installLowerBound(int component) const override { return install_bound_[component]; }
+  double retrieveLowerBoundFromPose(const Pose2D& pose, int component) const override;
   std::string name() const override { return "proxy"; }
 
 private:

@@ -17,7 +17,7 @@ namespace asm_planner
 /// Options of the drive planner.
 struct DriveOptions
 {
-  double resolution = 0.03;       ///< max displacement of any footprint point between checks (m)
+  double resolution = 0.04;       ///< max displacement of any footprint point between checks (m)
   unsigned max_iterations = 4000; ///< RRTConnect iteration budget (the deterministic limit)
   double time_limit = 0.2;        ///< RRTConnect wall-clock guard (s); only hit when overloaded
   double clearance_step = 0.1;    ///< spacing of the clearance samples along a path (m)
@@ -56,8 +56,9 @@ public:
   MotionWorld& world() { return world_; }
   const MotionWorld& world() const { return world_; }
 
-  /// Plans from `start` to `goal` in the world's current scene; `seed` seeds every random
-  /// choice (RRTConnect's sampler and the path simplifier).
+  /// Plans from `start` to `goal` in the world's current scene: pose checks, the fixed
+  /// candidates, the connectivity pre-check, detours round the installed structure, then
+  /// RRTConnect; `seed` seeds every random choice (its sampler and the path simplifier).
   DriveResult plan(const Pose2D& start, const Pose2D& goal, uint32_t seed);
 
   /// True when `pose` keeps the robot's centre in the room and collides with nothing.
@@ -76,7 +77,7 @@ private:
   struct Impl;
 
   bool connected(const Pose2D& a, const Pose2D& b) const;
-  std::vector<Pose2D> candidatePath(const Pose2D& start, const Pose2D& goal) const;
+  std::vector<Pose2D> candidatePath(const Pose2D& start, const Pose2D& goal, bool detours) const;
   std::vector<Pose2D> sampledPath(const Pose2D& start, const Pose2D& goal, uint32_t seed,
                                   std::string& reason);
   void alignYaws(std::vector<Pose2D>& path) const;

@@ -106,6 +106,7 @@ struct PlannerOptionsSpec
 {
   std::string graph = "extended";  ///< "base" or "extended"
   std::string search = "lazy";     ///< "lazy" or "eager" (motion-evaluated search)
+  std::string internal_rule = "unreachable";  ///< "unreachable", "closed_cell" or "none"
   unsigned seed = 0;
   double manipulation_cost = 2.0;  ///< constant cost per installation (metres-equivalent)
   double time_limit = 60.0;        ///< seconds

@@ -79,8 +79,10 @@ public:
   ~MotionEdgeEvaluator() override;
 
   EdgeCost evaluate(const EdgeQuery& query) override;
-  /// GeometricProxyCost's lower bound (every motion cost is at least the proxy cost).
+  /// GeometricProxyCost's bounds (every motion cost is at least the proxy cost).
   double lowerBound(int component) const override;
+  double retrieveLowerBound(int from_position, int component) const override;
+  double installLowerBound(int component) const override;
   std::string name() const override { return "motion"; }
 
   /// Adds an obstacle observed during execution to every world and drops the cache entries it

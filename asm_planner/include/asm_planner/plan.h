@@ -48,6 +48,17 @@ struct PlanStep
   std::array<double, 4> install_pose{{0, 0, 0, 0}};  ///< x, y, z, yaw in the `structure` frame
 };
 
+/// A setup task that returns the robots to a clean state before a re-planned sequence.
+struct SetupTask
+{
+  std::string type;            ///< "ReturnComponent" (drive it back to its slot) or "ReleaseBrace"
+  int component = -1;          ///< the carried / braced component
+  std::string component_id;
+  std::vector<Pose2D> path;    ///< ReturnComponent: Goto waypoints to the pick pose
+  Pose2D slot;                 ///< ReturnComponent: where it is put down
+  double cost = 0.0;
+};
+
 /// A whole plan.
 struct Plan
 {
@@ -57,6 +68,7 @@ struct Plan
   std::string cost_model;
   unsigned seed = 0;
   std::vector<int> initial;  ///< installed components before the first step
+  std::vector<SetupTask> setup;  ///< re-plans: run these before the first step
   std::vector<PlanStep> steps;
   double cost = 0.0;
 };

@@ -52,6 +52,9 @@ struct SearchOptions
   bool use_heuristic = true;  ///< false: Dijkstra (h = 0)
   int max_iterations = 1000;  ///< BASE: most candidate sequences instantiated
   std::vector<ImpassableEdge> impassable;
+  /// Re-plan: the robot starts at `start_pose` instead of the goal's start pose.
+  bool use_start_pose = false;
+  Pose2D start_pose;
 };
 
 /// Work done by a search.
@@ -115,6 +118,10 @@ private:
   PlanResult extract(uint32_t goal_node, const SearchStats& stats) const;
   bool isImpassable(const Word* source, int component, int approach,
                     const std::vector<ImpassableEdge>& impassable) const;
+  /// The query of an edge, with the re-plan start pose when the robot is at START_POSITION.
+  EdgeQuery query(const Word* source, int component, int approach, int position) const;
+  double retrieveBound(int position, int component) const;
+  Pose2D robotPose(int position) const;
 
   void prepareHeuristic();
 

@@ -32,7 +32,7 @@ else
   fail "count single square" "$(tail -n 1 <<<"$out")"
 fi
 out=$(rosrun asm_planner plan "$scen/four_square_lattice.yaml" --count --graph base --json 2>/dev/null)
-[ "$(echo "$out" | json_field vertices)" = 10525 ] && [ "$(echo "$out" | json_field graph)" = base ] \
+[ "$(echo "$out" | json_field vertices)" = 19944 ] && [ "$(echo "$out" | json_field graph)" = base ] \
   && pass "count four squares, base graph" || fail "count four squares" "$(tail -n 1 <<<"$out")"
 
 # 3. --out writes a YAML plan; the same seed gives the same file.

@@ -1,0 +1,89 @@
+/// @file recovery.h
+/// Plan repair and re-planning (the paper's levels 2 and 3), reusing the planner's evaluator
+/// and its cached evaluations.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "asm_planner/search.h"
+
+namespace asm_planner
+{
+/// What the executive learned from a failed step.
+struct FailureReport
+{
+  int step = -1;              ///< 0-based index into the plan's steps
+  std::string subtask;        ///< RetrieveComponent, BraceStructure, RepositionStructure, InstallComponent
+  std::string behaviour;      ///< Goto, Align or Manipulate ("" when unknown)
+  std::string failure;        ///< the behaviour's failure type (BLOCKED, STALLED, ...)
+  bool has_robot_pose = false;
+  Pose2D robot_pose;          ///< where the robot stopped (world)
+  bool carrying = false;      ///< the robot holds the step's component
+  double progress = 0.0;      ///< fraction of the sub-task done when it failed, 0 .. 1
+  std::vector<ObstacleSpec> obstacles;  ///< observed obstacles (new knowledge)
+};
+
+/// Evaluator work done by a recovery call.
+struct RecoveryStats
+{
+  uint64_t edges_evaluated = 0;  ///< evaluations computed
+  uint64_t edges_reused = 0;     ///< evaluations answered from the cache
+  double seconds = 0.0;
+};
+
+/// Repair: SUCCESS with the plan re-parameterised from the failed step on, NO_REPAIR with the
+/// reason, or INVALID_REQUEST.
+struct RepairResult
+{
+  Outcome outcome;
+  Plan plan;
+  RecoveryStats stats;
+};
+
+/// The state a re-plan starts from.
+struct ReplanRequest
+{
+  std::vector<int> installed;  ///< component indices of the current structure
+  bool has_robot_pose = false;
+  Pose2D robot_pose;           ///< default: the goal's start pose
+  int carried = -1;            ///< component the robot holds, or -1
+  int braced = -1;             ///< component the crane braces, or -1
+  std::vector<ImpassableEdge> impassable;
+  std::vector<ObstacleSpec> obstacles;
+};
+
+/// Re-plan: SUCCESS with setup tasks and steps from the current state to the goal.
+struct ReplanResult
+{
+  Outcome outcome;
+  Plan plan;
+  SearchStats search;
+  RecoveryStats stats;
+};
+
+/// Repairs and re-plans against one graph and evaluator (shared with the planner that made the
+/// plan, so cached evaluations are reused).
+class RecoveryPlanner
+{
+public:
+  RecoveryPlanner(const AssemblyGraph& graph, EdgeCostModel& costs, EdgeCostModel* optimistic,
+                  const SearchOptions& options);
+
+  /// Another parameterisation of the failed step (another approach pose or path, the same end
+  /// state), consistent with the rest of the plan under everything now known.
+  RepairResult repair(const Plan& plan, const FailureReport& failure);
+  /// A new sequence from the request's state to the goal, prefixed by the setup tasks.
+  ReplanResult replan(const ReplanRequest& request);
+
+private:
+  Outcome checkObstacles(const std::vector<ObstacleSpec>& obstacles) const;
+
+  const AssemblyGraph& graph_;
+  EdgeCostModel& costs_;
+  EdgeCostModel* optimistic_;
+  SearchOptions options_;
+};
+
+}  // namespace asm_planner

@@ -1,0 +1,132 @@
+#include "cli_session.h"
+
+#include <iostream>
+
+#include "cli_common.h"
+
+namespace asm_planner
+{
+namespace cli
+{
+const char* SESSION_FLAGS_HELP =
+    "  --graph base|extended    graph to search (default: the goal's planner.graph)\n"
+    "  --search lazy|eager      extended graph: evaluate edges when the search wants them (lazy)\n"
+    "                           or when their source is expanded (eager; default: planner.search)\n"
+    "  --cost proxy|motion      edge evaluator: the straight-line proxy (default) or OMPL + FCL\n"
+    "                           motion plans (every edge of the plan motion-checked)\n"
+    "  --internal-rule unreachable|closed_cell|none  (default: planner.internal_rule)\n"
+    "  --seed N                 seed of every random choice (default: planner.seed)\n"
+    "  --time-limit S           search time limit in seconds (default: planner.time_limit)\n";
+
+InternalRule internalRuleFromName(const std::string& name)
+{
+  if (name == "closed_cell")
+    return InternalRule::SHARED_BEAM_CLOSED_CELL;
+  if (name == "none")
+    return InternalRule::NONE;
+  return InternalRule::UNREACHABLE;
+}
+
+int parseSessionFlag(int argc, char** argv, int& i, SessionFlags& flags, std::string& error)
+{
+  const std::string arg = argv[i];
+  auto value = [&](std::string& v) {
+    if (i + 1 >= argc)
+      return false;
+    v = argv[++i];
+    return true;
+  };
+  std::string v;
+  auto one_of = [&](std::string& out, std::initializer_list<const char*> allowed) {
+    if (!value(v))
+    {
+      error = arg + " needs a value";
+      return -1;
+    }
+    for (const char* a : allowed)
+      if (v == a)
+      {
+        out = v;
+        return 1;
+      }
+    error = arg + ": '" + v + "' is not one of";
+    for (const char* a : allowed)
+      error += std::string(" ") + a;
+    return -1;
+  };
+  if (arg == "--graph")
+    return one_of(flags.graph, {"base", "extended"});
+  if (arg == "--search")
+    return one_of(flags.search, {"lazy", "eager"});
+  if (arg == "--cost")
+    return one_of(flags.cost, {"motion", "proxy"});
+  if (arg == "--internal-rule")
+    return one_of(flags.internal_rule, {"unreachable", "closed_cell", "none"});
+  if (arg == "--seed")
+  {
+    if (!value(v) || !parseInt(v, flags.seed) || flags.seed < 0 || flags.seed > 0xffffffffL)
+    {
+      error = "--seed takes a non-negative integer";
+      return -1;
+    }
+    return 1;
+  }
+  if (arg == "--time-limit")
+  {
+    if (!value(v) || !parseDouble(v, flags.time_limit) || flags.time_limit <= 0)
+    {
+      error = "--time-limit takes a positive number of seconds";
+      return -1;
+    }
+    return 1;
+  }
+  return 0;
+}
+
+bool openSession(const std::string& goal_path, const SessionFlags& flags, bool json, Session& session)
+{
+  GoalParseResult parsed = parseGoalFile(goal_path);
+  if (!parsed.outcome.ok())
+  {
+    for (const GoalError& e : parsed.errors)
+      std::cerr << e.str() << "\n";
+    const std::string first = parsed.errors.empty() ? parsed.outcome.message : parsed.errors[0].str();
+    if (parsed.errors.empty())
+      std::cerr << first << "\n";
+    if (json)
+      std::cout << JsonLine()
+                       .add("status", statusName(parsed.outcome.code))
+                       .add("message", first)
+                       .add("errors", parsed.errors.size())
+                       .str()
+                << std::endl;
+    return false;
+  }
+  session.goal = parsed.goal;
+  GoalSpec& goal = session.goal;
+  if (flags.seed >= 0)
+    goal.planner.seed = static_cast<unsigned>(flags.seed);
+  if (flags.time_limit > 0)
+    goal.planner.time_limit = flags.time_limit;
+  if (!flags.graph.empty())
+    goal.planner.graph = flags.graph;
+  if (!flags.search.empty())
+    goal.planner.search = flags.search;
+  if (!flags.internal_rule.empty())
+    goal.planner.internal_rule = flags.internal_rule;
+
+  session.model = std::make_unique<AssemblyModel>(goal);
+  session.graph = std::make_unique<AssemblyGraph>(*session.model, internalRuleFromName(goal.planner.internal_rule));
+  session.proxy = std::make_unique<GeometricProxyCost>(*session.model);
+  if (flags.cost == "motion")
+    session.motion = std::make_unique<MotionEdgeEvaluator>(*session.model);
+  SearchOptions& o = session.options;
+  o.graph = goal.planner.graph == "base" ? GraphKind::BASE : GraphKind::EXTENDED;
+  o.mode = goal.planner.search == "eager" ? SearchMode::EAGER : SearchMode::LAZY;
+  o.seed = goal.planner.seed;
+  o.time_limit = goal.planner.time_limit;
+  return true;
+}
+
+}  // namespace cli
+}  // namespace asm_planner

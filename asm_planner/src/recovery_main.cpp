@@ -1,0 +1,263 @@
+// rosrun asm_planner repair GOAL.yaml PLAN.yaml --step K [--obstacle "x y sx sy"] [--robot "x y yaw"]
+//          [--subtask S] [--behaviour B] [--progress P] [--carrying] [--json] [--out FILE]
+// rosrun asm_planner replan GOAL.yaml PLAN.yaml --step K [--carrying] [--braced]
+//          [--robot "x y yaw"] [--obstacle "x y sx sy"] [--json] [--out FILE]
+// One source for both tools: ASM_RECOVERY_TOOL is "repair" or "replan".
+#include <iostream>
+#include <sstream>
+#include <string>
+
+#include "asm_planner/recovery.h"
+#include "asm_planner/svg.h"
+#include "cli_common.h"
+#include "cli_session.h"
+
+using namespace asm_planner;
+
+namespace
+{
+const bool REPAIR = std::string(ASM_RECOVERY_TOOL) == "repair";
+
+std::string usage()
+{
+  std::string u = REPAIR ? "usage: repair GOAL.yaml PLAN.yaml --step K [options]\n"
+                           "  Finds another parameterisation of step K (1-based) of PLAN.yaml: another\n"
+                           "  approach pose or path with the same end state, or NO_REPAIR.\n"
+                         : "usage: replan GOAL.yaml PLAN.yaml --step K [options]\n"
+                           "  Plans from the state before step K (1-based) to the goal with step K's edge\n"
+                           "  impassable, prefixed by the setup tasks that return the robots to a clean state.\n";
+  u += "  --obstacle \"x y sx sy\"  an obstacle observed at (x, y) of size sx x sy (repeatable)\n"
+       "  --robot \"x y yaw\"      where the robot stopped (default: where the step started;\n"
+       "                         with --carrying, the middle of the step's carrying drive)\n"
+       "  --carrying             the robot holds the step's component\n";
+  if (REPAIR)
+    u += "  --subtask S            RetrieveComponent, BraceStructure, RepositionStructure or\n"
+         "                         InstallComponent (default RetrieveComponent, or InstallComponent\n"
+         "                         with --carrying)\n"
+         "  --behaviour B          Goto, Align or Manipulate (default Goto)\n"
+         "  --progress P           fraction of the sub-task done, 0..1 (default 0)\n";
+  else
+    u += "  --braced               the crane braces the structure (the step's brace)\n";
+  u += "  --json                 end stdout with one JSON line\n"
+       "  --out FILE             write the repaired / re-planned plan as YAML\n";
+  u += cli::SESSION_FLAGS_HELP;
+  u += "exit status: 0 success, 1 NO_REPAIR / INFEASIBLE / TIMEOUT, 2 invalid input\n";
+  return u;
+}
+
+bool parseNumbers(const std::string& text, std::size_t count, std::vector<double>& out)
+{
+  std::istringstream in(text);
+  out.clear();
+  std::string tok;
+  while (in >> tok)
+  {
+    double v;
+    if (!cli::parseDouble(tok, v))
+      return false;
+    out.push_back(v);
+  }
+  return out.size() == count;
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  std::string goal_path, plan_path, out_path;
+  bool json = false, carrying = false, braced = false, have_robot = false;
+  long step = 0;
+  double progress = 0.0;
+  std::string subtask, behaviour = "Goto";
+  Pose2D robot;
+  std::vector<ObstacleSpec> obstacles;
+  cli::SessionFlags flags;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    std::string error;
+    const int shared = cli::parseSessionFlag(argc, argv, i, flags, error);
+    if (shared < 0)
+      return cli::invalidRequest(json, error);
+    if (shared > 0)
+      continue;
+    auto value = [&](std::string& v) {
+      if (i + 1 >= argc)
+        return false;
+      v = argv[++i];
+      return true;
+    };
+    std::string v;
+    std::vector<double> nums;
+    if (arg == "--help" || arg == "-h")
+    {
+      std::cout << usage();
+      return cli::EXIT_OK;
+    }
+    if (arg == "--json")
+      json = true;
+    else if (arg == "--carrying")
+      carrying = true;
+    else if (arg == "--braced" && !REPAIR)
+      braced = true;
+    else if (arg == "--step")
+    {
+      if (!value(v) || !cli::parseInt(v, step) || step < 1)
+        return cli::invalidRequest(json, "--step takes a step number (1, 2, ...)");
+    }
+    else if (arg == "--obstacle")
+    {
+      if (!value(v) || !parseNumbers(v, 4, nums) || nums[2] <= 0 || nums[3] <= 0)
+        return cli::invalidRequest(json, "--obstacle takes \"x y sx sy\" with positive sizes");
+      ObstacleSpec o;
+      o.id = "observed_" + std::to_string(obstacles.size());
+      o.center = {{nums[0], nums[1]}};
+      o.size = {{nums[2], nums[3]}};
+      obstacles.push_back(o);
+    }
+    else if (arg == "--robot")
+    {
+      if (!value(v) || !parseNumbers(v, 3, nums))
+        return cli::invalidRequest(json, "--robot takes \"x y yaw\"");
+      robot = Pose2D{nums[0], nums[1], nums[2]};
+      have_robot = true;
+    }
+    else if (REPAIR && arg == "--subtask")
+    {
+      if (!value(subtask))
+        return cli::invalidRequest(json, "--subtask needs a value");
+    }
+    else if (REPAIR && arg == "--behaviour")
+    {
+      if (!value(behaviour) || (behaviour != "Goto" && behaviour != "Align" && behaviour != "Manipulate"))
+        return cli::invalidRequest(json, "--behaviour takes Goto, Align or Manipulate");
+    }
+    else if (REPAIR && arg == "--progress")
+    {
+      if (!value(v) || !cli::parseDouble(v, progress) || progress < 0 || progress > 1)
+        return cli::invalidRequest(json, "--progress takes a number in [0, 1]");
+    }
+    else if (arg == "--out")
+    {
+      if (!value(out_path) || out_path.empty())
+        return cli::invalidRequest(json, "--out takes a file name");
+    }
+    else if (!arg.empty() && arg[0] == '-')
+      return cli::invalidRequest(json, "unknown option " + arg + "\n" + usage());
+    else if (goal_path.empty())
+      goal_path = arg;
+    else if (plan_path.empty())
+      plan_path = arg;
+    else
+      return cli::invalidRequest(json, "too many arguments\n" + usage());
+  }
+  if (goal_path.empty() || plan_path.empty() || step < 1)
+    return cli::invalidRequest(json, "a goal file, a plan file and --step K are required\n" + usage());
+
+  cli::Session session;
+  if (!cli::openSession(goal_path, flags, json, session))
+    return cli::EXIT_INVALID;
+  const AssemblyModel& model = *session.model;
+  Plan plan;
+  const Outcome read = readPlanYaml(plan_path, model, plan);
+  if (!read.ok())
+    return cli::invalidRequest(json, read.message);
+  if (step > static_cast<long>(plan.steps.size()))
+    return cli::invalidRequest(json, "--step " + std::to_string(step) + ": the plan has " +
+                                         std::to_string(plan.steps.size()) + " steps");
+  const PlanStep& failed = plan.steps[step - 1];
+  if (!have_robot)
+  {
+    robot = failed.robot_from;
+    if (carrying && !failed.install_path.empty())
+      robot = failed.install_path[failed.install_path.size() / 2];
+    else if (carrying)
+      robot = model.component(failed.component).pick;
+  }
+
+  // The planner node keeps its evaluations across calls; this one-shot tool rebuilds them by
+  // planning the goal again first, so that the figures below show what a repair reuses.
+  EdgeCostModel& costs = session.costs();
+  {
+    AssemblyPlanner warm(*session.graph, costs, session.optimistic());
+    warm.setup(session.options);
+    warm.solve();
+  }
+  const uint64_t warm_edges = costs.computedEvaluations();
+
+  RecoveryPlanner recovery(*session.graph, costs, session.optimistic(), session.options);
+  Outcome outcome;
+  Plan result_plan;
+  RecoveryStats stats;
+  uint64_t expansions = 0;
+  if (REPAIR)
+  {
+    FailureReport f;
+    f.step = static_cast<int>(step - 1);
+    f.subtask = subtask.empty() ? (carrying ? "InstallComponent" : "RetrieveComponent") : subtask;
+    f.behaviour = behaviour;
+    f.failure = obstacles.empty() ? "" : "BLOCKED";
+    f.has_robot_pose = true;
+    f.robot_pose = robot;
+    f.carrying = carrying;
+    f.progress = progress;
+    f.obstacles = obstacles;
+    const RepairResult r = recovery.repair(plan, f);
+    outcome = r.outcome;
+    result_plan = r.plan;
+    stats = r.stats;
+  }
+  else
+  {
+    ReplanRequest req;
+    req.installed = failed.source;
+    req.has_robot_pose = true;
+    req.robot_pose = robot;
+    req.carried = carrying ? failed.component : -1;
+    req.braced = braced && failed.brace.needed ? failed.brace.component : -1;
+    req.impassable.push_back(ImpassableEdge{failed.source, failed.component, -1});
+    req.obstacles = obstacles;
+    const ReplanResult r = recovery.replan(req);
+    outcome = r.outcome;
+    result_plan = r.plan;
+    stats = r.stats;
+    expansions = r.search.expansions;
+  }
+
+  int exit_code = cli::EXIT_OK;
+  if (outcome.ok())
+  {
+    std::cout << outcome.message << "\n";
+    for (const SetupTask& t : result_plan.setup)
+      std::cout << "  setup: " << t.type << " " << t.component_id << "\n";
+    std::cout << planToText(result_plan, model);
+    std::string error;
+    if (!out_path.empty() && !cli::writeWhole(out_path, planToYaml(result_plan, model), error))
+      return cli::invalidRequest(json, error);
+  }
+  else
+  {
+    std::cerr << statusName(outcome.code) << ": " << outcome.message << "\n";
+    exit_code = outcome.code == StatusCode::INVALID_REQUEST ? cli::EXIT_INVALID : cli::EXIT_NO_PLAN;
+  }
+  if (json)
+  {
+    cli::JsonLine line;
+    line.add("status", statusName(outcome.code))
+        .add("message", outcome.message)
+        .add("step", static_cast<int64_t>(step))
+        .add("component", failed.component_id)
+        .add("plan_steps", result_plan.steps.size())
+        .add("setup_tasks", result_plan.setup.size())
+        .add("plan_cost", outcome.ok() ? result_plan.cost : 0.0)
+        .add("edges_evaluated", static_cast<int64_t>(stats.edges_evaluated))
+        .add("edges_reused", static_cast<int64_t>(stats.edges_reused))
+        .add("warmup_edges_evaluated", static_cast<int64_t>(warm_edges))
+        .add("planning_time_s", stats.seconds);
+    if (!REPAIR)
+      line.add("expansions", static_cast<int64_t>(expansions));
+    if (REPAIR && outcome.ok())
+      line.add("approach", result_plan.steps[step - 1].approach);
+    std::cout << line.str() << std::endl;
+  }
+  return exit_code;
+}

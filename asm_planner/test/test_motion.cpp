@@ -1,0 +1,516 @@
+// The motion-evaluated edge evaluator: FCL world, drive planner, crane rules, costs, caching.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <thread>
+
+#include "asm_planner/assembly_graph.h"
+#include "asm_planner/lattice.h"
+#include "asm_planner/motion_cost.h"
+
+using namespace asm_planner;
+
+namespace
+{
+/// Re-lays a goal's storage in two rows along the south and north walls, every pick pose facing
+/// open floor, the room widened to fit (the lattice generator's compact rows put pick poses on
+/// top of the neighbouring rows and the walls, which the motion evaluator rightly rejects).
+void spreadStorage(GoalSpec& g)
+{
+  const AssemblyModel model(g);
+  const double gap = 0.3, aisle = 1.0, strip = 2.0;
+  double total = 0.0;
+  for (const Component& c : model.components())
+    total += c.size[0] + gap;
+  double acc = 0.0, len[2] = {0.0, 0.0};
+  std::vector<int> row(model.size());
+  for (const Component& c : model.components())
+  {
+    row[c.index] = acc + 0.5 * (c.size[0] + gap) > 0.5 * total ? 1 : 0;
+    acc += c.size[0] + gap;
+    len[row[c.index]] += c.size[0] + gap;
+  }
+  Rect& b = g.environment.bounds;
+  const double old_w = b.max[0] - b.min[0];
+  const double w = std::max(old_w, std::max(len[0], len[1]) + 2 * aisle);
+  const double dx = 0.5 * (w - old_w);
+  b.max[0] = b.min[0] + w;
+  b.max[1] += strip;
+  g.placement.x += dx;
+  g.manipulator.start.x += dx;
+  for (ObstacleSpec& o : g.environment.obstacles)
+    o.center[0] += dx;
+  g.environment.storage.area = b;
+  g.crane.workspace = b;
+  double cursor[2] = {0.5 * (w - len[0]), 0.5 * (w - len[1])};
+  g.environment.storage.slots.clear();
+  for (const Component& c : model.components())
+  {
+    const int r = row[c.index];
+    const double x = cursor[r] + 0.5 * (c.size[0] + gap);
+    cursor[r] += c.size[0] + gap;
+    g.environment.storage.slots.push_back(
+        {c.id, r == 0 ? Pose2D{x, b.min[1] + 0.25, 0.0} : Pose2D{x, b.max[1] - 0.25, M_PI}});
+  }
+}
+
+GoalSpec lattice(int w, int h)
+{
+  LatticeOptions o;
+  o.width = w;
+  o.height = h;
+  GoalSpec g;
+  EXPECT_TRUE(makeLatticeGoal(o, g).ok());
+  spreadStorage(g);
+  return g;
+}
+
+std::vector<Word> state(const AssemblyModel& m, const std::vector<std::string>& ids)
+{
+  std::vector<Word> s((m.size() + 63) / 64, 0);
+  for (const std::string& id : ids)
+  {
+    EXPECT_GE(m.indexOf(id), 0) << id;
+    setBit(s.data(), m.indexOf(id));
+  }
+  return s;
+}
+
+ObstacleSpec box(const std::string& id, double x, double y, double sx, double sy)
+{
+  ObstacleSpec o;
+  o.id = id;
+  o.center = {{x, y}};
+  o.size = {{sx, sy}};
+  return o;
+}
+
+/// Independent dense re-check of a path: every 5 mm of footprint motion.
+bool pathFreeDense(MotionWorld& world, const std::vector<Pose2D>& path)
+{
+  const double r = world.footprintRadius();
+  for (std::size_t i = 1; i < path.size(); ++i)
+  {
+    const Pose2D& a = path[i - 1];
+    const Pose2D& b = path[i];
+    const double dyaw = std::remainder(b.yaw - a.yaw, 2 * M_PI);
+    const int n = 1 + static_cast<int>((std::hypot(b.x - a.x, b.y - a.y) + r * std::fabs(dyaw)) / 0.005);
+    for (int k = 0; k <= n; ++k)
+    {
+      const double t = static_cast<double>(k) / n;
+      const Pose2D p{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.yaw + t * dyaw};
+      if (!world.robotFree(p))
+        return false;
+    }
+  }
+  return true;
+}
+
+void expectSame(const EdgeCost& a, const EdgeCost& b)
+{
+  EXPECT_EQ(a.feasible, b.feasible);
+  EXPECT_EQ(a.cost, b.cost);
+  EXPECT_EQ(a.reason, b.reason);
+  ASSERT_EQ(a.retrieve_path.size(), b.retrieve_path.size());
+  ASSERT_EQ(a.install_path.size(), b.install_path.size());
+  for (std::size_t i = 0; i < a.retrieve_path.size(); ++i)
+  {
+    EXPECT_EQ(a.retrieve_path[i].x, b.retrieve_path[i].x);
+    EXPECT_EQ(a.retrieve_path[i].y, b.retrieve_path[i].y);
+    EXPECT_EQ(a.retrieve_path[i].yaw, b.retrieve_path[i].yaw);
+  }
+  for (std::size_t i = 0; i < a.install_path.size(); ++i)
+  {
+    EXPECT_EQ(a.install_path[i].x, b.install_path[i].x);
+    EXPECT_EQ(a.install_path[i].y, b.install_path[i].y);
+    EXPECT_EQ(a.install_path[i].yaw, b.install_path[i].yaw);
+  }
+}
+
+}  // namespace
+
+TEST(MotionWorld, WallsObstaclesStorageAndStructure)
+{
+  GoalSpec g = lattice(1, 1);
+  g.environment.obstacles.push_back(box("crate", 3.0, 8.0, 0.6, 0.6));
+  const AssemblyModel m(g);
+  MotionWorld world(m);
+  const Rect& room = g.environment.bounds;
+
+  world.setScene({nullptr, -1, {}});
+  EXPECT_TRUE(world.robotFree(g.manipulator.start));
+  bool by_carried = true;
+  const int wall = world.robotCollision({room.min[0] + 0.2, 8.0, 0.0}, &by_carried);
+  ASSERT_GE(wall, 0);
+  EXPECT_EQ(world.objects()[wall].name, "wall west");
+  EXPECT_FALSE(by_carried);
+  const int crate = world.robotCollision({3.0, 8.0, 0.3});
+  ASSERT_GE(crate, 0);
+  EXPECT_EQ(world.objects()[crate].name, "obstacle crate");
+  // Clearance to the west wall: the box's west face is 0.3 m from it.
+  EXPECT_NEAR(world.clearance({room.min[0] + 0.8, 8.0, 0.0}, 1.0), 0.3, 1e-6);
+  EXPECT_EQ(world.clearance({room.min[0] + 0.8, 8.0, 0.0}, 0.2), 0.2);
+
+  // A structure component counts only once installed.
+  const Component& n = m.component(m.indexOf("n0_0"));
+  const Pose2D on_node{n.center[0], n.center[1], 0.0};
+  EXPECT_TRUE(world.robotFree(on_node));
+  const std::vector<Word> s = state(m, {"n0_0"});
+  world.setScene({s.data(), -1, {}});
+  const int hit = world.robotCollision(on_node);
+  ASSERT_GE(hit, 0);
+  EXPECT_EQ(world.objects()[hit].name, "structure component n0_0");
+
+  // A stored component counts while it lies in storage and is not the one being handled.
+  const Component& beam = m.component(m.indexOf("bx0_0"));
+  const Pose2D on_slot{beam.storage.x, beam.storage.y + 0.45, 0.0};  // clear of the south wall
+  world.setScene({nullptr, -1, {}});
+  const int stored = world.robotCollision(on_slot);
+  ASSERT_GE(stored, 0);
+  EXPECT_EQ(world.objects()[stored].name, "stored component bx0_0");
+  world.setScene({nullptr, beam.index, {}});
+  EXPECT_TRUE(world.robotFree(on_slot));
+  const std::vector<Word> installed = state(m, {"bx0_0"});
+  world.setScene({installed.data(), -1, {}});
+  EXPECT_TRUE(world.robotFree(on_slot));
+
+  // The carried component sits approach_standoff ahead and collides on its own.
+  const CarriedComponent carried{beam.index, MotionWorld::carriedYaw(m, beam.index, 0)};
+  world.setScene({nullptr, beam.index, carried});
+  const Pose2D facing_crate{3.0 - g.manipulator.approach_standoff, 8.0, 0.0};
+  const int carried_hit = world.robotCollision(facing_crate, &by_carried);
+  ASSERT_GE(carried_hit, 0);
+  EXPECT_EQ(world.objects()[carried_hit].name, "obstacle crate");
+  EXPECT_TRUE(by_carried);
+
+  // Observed obstacles count from the moment they are added.
+  const Pose2D p{5.0, 9.0, 0.0};
+  world.setScene({nullptr, -1, {}});
+  EXPECT_TRUE(world.robotFree(p));
+  world.addObstacle(box("seen", 5.0, 9.0, 0.2, 0.2));
+  world.setScene({nullptr, -1, {}});
+  const int seen = world.robotCollision(p);
+  ASSERT_GE(seen, 0);
+  EXPECT_EQ(world.objects()[seen].name, "observed obstacle seen");
+}
+
+TEST(DrivePlanner, PlansAroundAnObstacle)
+{
+  GoalSpec g = lattice(1, 1);
+  const Pose2D a{1.5, 9.5, 0.0};
+  const Pose2D b{7.0, 9.5, 0.0};
+  g.environment.obstacles.push_back(box("wall_piece", 4.2, 9.5, 0.4, 2.0));
+  const AssemblyModel m(g);
+  MotionWorld world(m);
+  world.setScene({nullptr, -1, {}});
+  DrivePlanner planner(world);
+  ASSERT_FALSE(planner.motionFree(a, b));
+  const DriveResult r = planner.plan(a, b, 7);
+  ASSERT_TRUE(r.found) << r.reason;
+  ASSERT_GE(r.path.size(), 3u);
+  EXPECT_EQ(r.path.front().x, a.x);
+  EXPECT_EQ(r.path.front().y, a.y);
+  EXPECT_EQ(r.path.back().x, b.x);
+  EXPECT_EQ(r.path.back().yaw, b.yaw);
+  EXPECT_TRUE(pathFreeDense(world, r.path));
+  EXPECT_GE(r.length, distance(a, b));
+  EXPECT_NEAR(r.length, DrivePlanner::pathLength(r.path), 1e-9);
+  EXPECT_GT(r.clearance, 0.0);
+  EXPECT_LE(r.clearance, planner.options().clearance_cap);
+
+  // Same query, same seed: the same path, whatever ran in between.
+  planner.plan({1.5, 8.5, 1.0}, {7.0, 10.5, -2.0}, 3);
+  const DriveResult again = planner.plan(a, b, 7);
+  ASSERT_EQ(again.path.size(), r.path.size());
+  for (std::size_t i = 0; i < r.path.size(); ++i)
+  {
+    EXPECT_EQ(again.path[i].x, r.path[i].x);
+    EXPECT_EQ(again.path[i].y, r.path[i].y);
+    EXPECT_EQ(again.path[i].yaw, r.path[i].yaw);
+  }
+
+  // Enclosed goal: the corridor pre-check rejects it without sampling.
+  g.environment.obstacles = {box("n", 6, 10.2, 3, 0.2), box("s", 6, 7.8, 3, 0.2),
+                             box("w", 4.6, 9, 0.2, 2.6), box("e", 7.4, 9, 0.2, 2.6)};
+  const AssemblyModel walled(g);
+  MotionWorld walled_world(walled);
+  walled_world.setScene({nullptr, -1, {}});
+  DrivePlanner walled_planner(walled_world);
+  const DriveResult none = walled_planner.plan(a, {6.0, 9.0, 0.0}, 1);
+  EXPECT_FALSE(none.found);
+  EXPECT_NE(none.reason.find("no free corridor"), std::string::npos) << none.reason;
+}
+
+TEST(MotionCost, DeterministicAndOrderIndependent)
+{
+  GoalSpec g = lattice(1, 1);
+  g.environment.obstacles.push_back(box("crate", 7.0, 4.0, 0.8, 0.8));
+  const AssemblyModel m(g);
+  const std::vector<Word> s = state(m, {"n0_0", "bx0_0"});
+  std::vector<EdgeQuery> queries;
+  for (int c : {m.indexOf("n1_0"), m.indexOf("by0_0")})
+    for (int a = 0; a < m.approachCount(); ++a)
+      for (int from : {START_POSITION, ANY_POSITION, m.indexOf("n0_0") * m.approachCount() + 1})
+        queries.push_back({s.data(), c, a, from});
+  MotionEdgeEvaluator first(m);
+  MotionEdgeEvaluator second(m);
+  std::vector<EdgeCost> forward;
+  for (const EdgeQuery& q : queries)
+    forward.push_back(first.evaluate(q));
+  std::vector<EdgeCost> backward(queries.size());
+  for (std::size_t i = queries.size(); i-- > 0;)
+    backward[i] = second.evaluate(queries[i]);
+  for (std::size_t i = 0; i < queries.size(); ++i)
+    expectSame(forward[i], backward[i]);
+
+  // Two threads on a third evaluator agree too.
+  MotionEdgeEvaluator shared(m);
+  std::vector<EdgeCost> threaded(queries.size());
+  auto run = [&](std::size_t parity) {
+    for (std::size_t i = parity; i < queries.size(); i += 2)
+      threaded[i] = shared.evaluate(queries[i]);
+  };
+  std::thread t0(run, 0), t1(run, 1);
+  t0.join();
+  t1.join();
+  for (std::size_t i = 0; i < queries.size(); ++i)
+    expectSame(forward[i], threaded[i]);
+}
+
+TEST(MotionCost, NeverBelowTheProxy)
+{
+  const GoalSpec g = lattice(2, 2);
+  const AssemblyModel m(g);
+  const AssemblyGraph graph(m);
+  GeometricProxyCost proxy(m);
+  MotionEdgeEvaluator motion(m);
+  const int k = m.approachCount();
+  // Breadth-first over the first three levels of the graph, a few states per level.
+  std::vector<std::vector<Word>> level{std::vector<Word>(graph.words(), 0)};
+  int compared = 0;
+  int infeasible = 0;
+  std::vector<int> add;
+  for (int depth = 0; depth < 3; ++depth)
+  {
+    std::vector<std::vector<Word>> next;
+    for (const std::vector<Word>& s : level)
+    {
+      graph.addable(s.data(), add);
+      std::vector<int> positions{START_POSITION, ANY_POSITION};
+      for (int i = 0; i < m.size(); ++i)
+        if (testBit(s.data(), i))
+          for (int a = 0; a < k; ++a)
+            positions.push_back(i * k + a);
+      for (int c : add)
+      {
+        for (int a = 0; a < k; ++a)
+        {
+          for (int from : positions)
+          {
+            const EdgeQuery q{s.data(), c, a, from};
+            const EdgeCost e = motion.evaluate(q);
+            const EdgeCost p = proxy.evaluate(q);
+            if (!e.feasible)
+            {
+              ++infeasible;
+              EXPECT_FALSE(e.failed_subtask.empty());
+              EXPECT_EQ(e.reason.rfind(e.failed_subtask + ": ", 0), 0u) << e.reason;
+              continue;
+            }
+            // The bounds add up in another order than the costs: allow for rounding.
+            EXPECT_GE(e.cost * (1 + 1e-12), motion.lowerBound(c));
+            EXPECT_GE(e.cost * (1 + 1e-12),
+                      motion.retrieveLowerBound(from, c) + motion.installLowerBound(c));
+            if (!p.feasible)
+              continue;
+            ++compared;
+            EXPECT_GE(e.cost, p.cost) << m.component(c).id << " a" << a << " from " << from;
+            EXPECT_GE(e.drive_to_storage, p.drive_to_storage);
+            EXPECT_GE(e.drive_to_install, p.drive_to_install);
+            EXPECT_EQ(e.install_path.empty(), false);
+            EXPECT_EQ(e.retrieve_path.empty(), from == ANY_POSITION);
+          }
+        }
+        if (next.size() < 4)
+        {
+          std::vector<Word> t = s;
+          setBit(t.data(), c);
+          next.push_back(t);
+        }
+      }
+    }
+    level = next;
+  }
+  EXPECT_GT(compared, 200);
+  EXPECT_LT(infeasible, compared);
+  EXPECT_GT(motion.medianEvaluationMs(), 0.0);
+}
+
+TEST(MotionCost, ApproachInsideAnObstacleIsImpassable)
+{
+  GoalSpec g = lattice(1, 1);
+  const AssemblyModel plain(g);
+  const Component& beam = plain.component(plain.indexOf("bx0_0"));
+  const Pose2D a1 = beam.approaches[1];
+  g.environment.obstacles.push_back(box("crate", a1.x, a1.y, 0.4, 0.4));
+  const AssemblyModel m(g);
+  MotionEdgeEvaluator motion(m);
+  const std::vector<Word> s = state(m, {"n0_0"});
+  const EdgeCost e = motion.evaluate({s.data(), beam.index, 1, START_POSITION});
+  EXPECT_FALSE(e.feasible);
+  EXPECT_EQ(e.failed_subtask, "InstallComponent");
+  EXPECT_EQ(e.reason.rfind("InstallComponent: approach pose 1 of bx0_0 at (", 0), 0u) << e.reason;
+  EXPECT_NE(e.reason.find("collides with obstacle crate"), std::string::npos) << e.reason;
+  // The other side is fine.
+  EXPECT_TRUE(motion.evaluate({s.data(), beam.index, 0, START_POSITION}).feasible);
+}
+
+TEST(MotionCost, WalledOffStorageIsImpassable)
+{
+  GoalSpec g = lattice(1, 1);
+  const Rect room = g.environment.bounds;
+  // A wall across the room between the south storage row and everything else.
+  g.environment.obstacles.push_back(
+      box("fence", 0.5 * (room.min[0] + room.max[0]), room.min[1] + 2.2, room.max[0] - room.min[0], 0.2));
+  const AssemblyModel m(g);
+  MotionEdgeEvaluator motion(m);
+  const int c = m.indexOf("n0_0");
+  ASSERT_LT(m.component(c).storage.y, room.min[1] + 1.0);  // in the south row
+  const std::vector<Word> empty(1, 0);
+  const EdgeCost e = motion.evaluate({empty.data(), c, 0, START_POSITION});
+  EXPECT_FALSE(e.feasible);
+  EXPECT_EQ(e.failed_subtask, "RetrieveComponent");
+  EXPECT_EQ(e.reason.rfind("RetrieveComponent: no path from (", 0), 0u) << e.reason;
+  EXPECT_NE(e.reason.find("to the pick pose of n0_0 at ("), std::string::npos) << e.reason;
+}
+
+TEST(MotionCost, BraceAndRepositionRules)
+{
+  GoalSpec g = lattice(1, 1);
+  const AssemblyModel m(g);
+  const int bx = m.indexOf("bx0_0");
+  const int n1 = m.indexOf("n1_0");
+  const Component& beam = m.component(bx);
+  const Component& free_node = m.component(n1);
+
+  // A beam hanging from one node: braced at its free end (towards n1_0).
+  const std::vector<Word> one = state(m, {"n0_0"});
+  CraneStep brace = braceStep(m, one.data(), bx);
+  ASSERT_TRUE(brace.needed);
+  EXPECT_EQ(brace.component, bx);
+  EXPECT_NEAR(std::hypot(brace.hook.x - free_node.center[0], brace.hook.y - free_node.center[1]),
+              0.5 * g.structure.node_size[0], 1e-9);
+  // A node installed at the free end of the hanging beam: the crane still holds the beam.
+  const std::vector<Word> hanging = state(m, {"n0_0", "bx0_0"});
+  brace = braceStep(m, hanging.data(), n1);
+  ASSERT_TRUE(brace.needed);
+  EXPECT_EQ(brace.component, bx);
+  // Nothing hangs, nothing closes: a lone node, a beam between two installed nodes.
+  const std::vector<Word> empty(1, 0);
+  EXPECT_FALSE(braceStep(m, empty.data(), n1).needed);
+  EXPECT_FALSE(repositionStep(m, empty.data(), n1, 0.01).needed);
+  const std::vector<Word> nodes = state(m, {"n0_0", "n1_0"});
+  EXPECT_FALSE(braceStep(m, nodes.data(), bx).needed);
+
+  // The last beam of the cell closes it: reposition along its axis by 1 % of its length.
+  const std::vector<Word> open =
+      state(m, {"n0_0", "n1_0", "n0_1", "n1_1", "bx0_0", "by0_0", "by1_0"});
+  const int last = m.indexOf("bx0_1");
+  const CraneStep rep = repositionStep(m, open.data(), last, 0.01);
+  ASSERT_TRUE(rep.needed);
+  EXPECT_EQ(rep.component, last);
+  EXPECT_NEAR(std::hypot(rep.dx, rep.dy), 0.01 * m.component(last).size[0], 1e-12);
+  EXPECT_NEAR(rep.dx * std::sin(m.component(last).yaw) - rep.dy * std::cos(m.component(last).yaw),
+              0.0, 1e-12);
+
+  MotionEdgeEvaluator motion(m);
+  const EdgeCost braced = motion.evaluate({one.data(), bx, 0, START_POSITION});
+  ASSERT_TRUE(braced.feasible) << braced.reason;
+  EXPECT_TRUE(braced.brace.needed);
+  EXPECT_FALSE(braced.reposition.needed);
+  const EdgeCost closing = motion.evaluate({open.data(), last, 0, START_POSITION});
+  ASSERT_TRUE(closing.feasible) << closing.reason;
+  EXPECT_TRUE(closing.reposition.needed);
+  EXPECT_FALSE(closing.brace.needed);
+  const double base = closing.drive_to_storage + closing.drive_to_install + closing.manipulation;
+  EXPECT_GE(closing.cost, base + motion.options().reposition_cost - 1e-9);
+
+  // The hook outside the crane's workspace: BraceStructure fails.
+  GoalSpec small = g;
+  small.crane.workspace = {{{beam.center[0] - 2.0, beam.center[1] - 2.0}},
+                           {{beam.center[0], beam.center[1] + 2.0}}};  // west half only
+  const AssemblyModel ms(small);
+  MotionEdgeEvaluator small_motion(ms);
+  const EdgeCost out = small_motion.evaluate({one.data(), bx, 0, START_POSITION});
+  EXPECT_FALSE(out.feasible);
+  EXPECT_EQ(out.failed_subtask, "BraceStructure");
+  EXPECT_NE(out.reason.find("bx0_0"), std::string::npos) << out.reason;
+
+  // A workspace that is exactly the structure's bounds: the repositioned structure leaves it.
+  GoalSpec tight = g;
+  const std::vector<Word> full = state(m, {"n0_0", "n1_0", "n0_1", "n1_1", "bx0_0", "by0_0",
+                                           "by1_0", "bx0_1"});
+  tight.crane.workspace = structureBounds(m, full.data());
+  const AssemblyModel mt(tight);
+  MotionEdgeEvaluator tight_motion(mt);
+  const EdgeCost moved = tight_motion.evaluate({open.data(), last, 0, START_POSITION});
+  EXPECT_FALSE(moved.feasible);
+  EXPECT_EQ(moved.failed_subtask, "RepositionStructure");
+}
+
+TEST(MotionCost, CacheAndObservedObstacles)
+{
+  const GoalSpec g = lattice(1, 1);
+  const AssemblyModel m(g);
+  MotionEdgeEvaluator motion(m);
+  EXPECT_EQ(motion.name(), "motion");
+  const std::vector<Word> s = state(m, {"n0_0"});
+  const EdgeQuery q{s.data(), m.indexOf("bx0_0"), 0, START_POSITION};
+  const EdgeCost e = motion.evaluate(q);
+  ASSERT_TRUE(e.feasible) << e.reason;
+  EXPECT_EQ(motion.evaluations(), 1u);
+  EXPECT_EQ(motion.cacheHits(), 0u);
+  expectSame(motion.evaluate(q), e);
+  EXPECT_EQ(motion.evaluations(), 1u);
+  EXPECT_EQ(motion.cacheHits(), 1u);
+  EXPECT_EQ(motion.cacheSize(), 1u);
+  EXPECT_GE(motion.driveCacheSize(), 2u);
+  ASSERT_GE(e.retrieve_path.size(), 2u);
+  EXPECT_EQ(e.retrieve_path.front().x, g.manipulator.start.x);
+  EXPECT_EQ(e.retrieve_path.back().x, m.component(q.component).pick.x);
+  EXPECT_EQ(e.install_path.back().x, m.component(q.component).approaches[0].x);
+
+  // An obstacle far from every path keeps the entry; one on the retrieve path drops it.
+  const Rect& room = g.environment.bounds;
+  EXPECT_EQ(motion.addObstacle(box("far", room.max[0] - 0.3, room.max[1] - 3.0, 0.2, 0.2)), 0u);
+  EXPECT_EQ(motion.evaluate(q).cost, e.cost);
+  const Pose2D& mid = e.retrieve_path[e.retrieve_path.size() / 2];
+  const Pose2D& prev = e.retrieve_path[e.retrieve_path.size() / 2 - 1];
+  const ObstacleSpec seen =
+      box("seen", 0.5 * (mid.x + prev.x), 0.5 * (mid.y + prev.y), 0.3, 0.3);
+  EXPECT_GE(motion.addObstacle(seen), 1u);
+  EXPECT_EQ(motion.observedObstacles().size(), 2u);
+  const EdgeCost repaired = motion.evaluate(q);
+  EXPECT_EQ(motion.evaluations(), 2u);
+
+  // The same as an evaluator that knew both obstacles from the start.
+  GoalSpec known = g;
+  known.environment.obstacles.push_back(box("far", room.max[0] - 0.3, room.max[1] - 3.0, 0.2, 0.2));
+  known.environment.obstacles.push_back(seen);
+  const AssemblyModel mk(known);
+  MotionEdgeEvaluator fresh(mk);
+  const EdgeCost f = fresh.evaluate(q);
+  EXPECT_EQ(repaired.feasible, f.feasible);
+  EXPECT_EQ(repaired.cost, f.cost);
+  EXPECT_EQ(repaired.retrieve_path.size(), f.retrieve_path.size());
+  if (repaired.feasible)
+  {
+    EXPECT_GT(repaired.cost, e.cost);
+    MotionWorld world(mk);
+    world.setScene({s.data(), q.component, {}});
+    EXPECT_TRUE(pathFreeDense(world, repaired.retrieve_path));
+  }
+  EXPECT_GT(motion.clearObstacles(), 0u);
+  expectSame(motion.evaluate(q), e);
+}
