@@ -53,7 +53,7 @@ std::string formatPose(const Pose2D& p)
 /// from the process-wide seed sequence, which would make results depend on query order).
 class SeededSampler : public ob::StateSampler
 {
-public:
+ public:
   SeededSampler(const ob::StateSpace* space, uint32_t seed)
       : ob::StateSampler(space), bounds_(space->as<ob::SE2StateSpace>()->getBounds())
   {
@@ -80,7 +80,7 @@ public:
     set(s, rng_.gaussian(m.x, std_dev), rng_.gaussian(m.y, std_dev), rng_.gaussian(m.yaw, std_dev));
   }
 
-private:
+ private:
   void set(ob::State* s, double x, double y, double yaw) const
   {
     s->as<SE2>()->setXY(std::clamp(x, bounds_.low[0], bounds_.high[0]),
@@ -94,7 +94,7 @@ private:
 /// RRTConnect and PathSimplifier with a per-query seed for their protected generators.
 class SeededRRTConnect : public og::RRTConnect
 {
-public:
+ public:
   SeededRRTConnect(const ob::SpaceInformationPtr& si, uint32_t seed) : og::RRTConnect(si)
   {
     rng_.setLocalSeed(seed);
@@ -103,7 +103,7 @@ public:
 
 class SeededSimplifier : public og::PathSimplifier
 {
-public:
+ public:
   SeededSimplifier(const ob::SpaceInformationPtr& si, uint32_t seed) : og::PathSimplifier(si)
   {
     rng_.setLocalSeed(seed);
@@ -123,7 +123,7 @@ int stepsFor(const Pose2D& a, const Pose2D& b, double radius, double step)
 /// exactly what the planner's output is checked with.
 class WorldMotionValidator : public ob::MotionValidator
 {
-public:
+ public:
   WorldMotionValidator(ob::SpaceInformation* si, const DrivePlanner& planner)
       : ob::MotionValidator(si), planner_(planner)
   {
@@ -156,7 +156,7 @@ public:
     return true;
   }
 
-private:
+ private:
   const DrivePlanner& planner_;
 };
 
@@ -184,12 +184,14 @@ DrivePlanner::DrivePlanner(MotionWorld& world, const DriveOptions& options)
   bounds.setHigh(1, std::max(r.max[1], r.min[1] + EPS));
   impl_->space->setBounds(bounds);
   Impl* impl = impl_.get();
-  impl_->space->setStateSamplerAllocator([impl](const ob::StateSpace* space) {
-    return std::make_shared<SeededSampler>(space, impl->sampler_seed + 0x9e3779b9u * impl->samplers++);
-  });
+  impl_->space->setStateSamplerAllocator(
+      [impl](const ob::StateSpace* space)
+      {
+        return std::make_shared<SeededSampler>(space,
+                                               impl->sampler_seed + 0x9e3779b9u * impl->samplers++);
+      });
   impl_->si = std::make_shared<ob::SpaceInformation>(impl_->space);
-  impl_->si->setStateValidityChecker(
-      [this](const ob::State* s) { return poseFree(poseOf(s)); });
+  impl_->si->setStateValidityChecker([this](const ob::State* s) { return poseFree(poseOf(s)); });
   impl_->si->setMotionValidator(std::make_shared<WorldMotionValidator>(impl_->si.get(), *this));
   impl_->si->setup();
 }
@@ -268,8 +270,7 @@ std::vector<Pose2D> DrivePlanner::sampledPath(const Pose2D& start, const Pose2D&
   auto planner = std::make_shared<SeededRRTConnect>(impl_->si, seed ^ 0x85ebca6bu);
   planner->setProblemDefinition(pdef);
   // Exact linear nearest neighbours: GNAT's pivot choice draws from an unseeded generator.
-  //planner->setNearestNeighbors<ompl::NearestNeighborsLinear>();
-  planner->setup();
+  planner->setNearestNeighbors<ompl::NearestNeighborsLinear>();
   ob::IterationTerminationCondition iterations(options_.max_iterations);
   const ob::PlannerTerminationCondition ptc = ob::plannerOrTerminationCondition(
       iterations, ob::timedPlannerTerminationCondition(options_.time_limit));
@@ -278,12 +279,12 @@ std::vector<Pose2D> DrivePlanner::sampledPath(const Pose2D& start, const Pose2D&
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (status != ob::PlannerStatus::EXACT_SOLUTION)
   {
+    // No measured time in the reason: it must be a deterministic function of the query.
     char buf[128];
     if (seconds >= options_.time_limit)
       std::snprintf(buf, sizeof buf, "RRTConnect: time limit %.2f s", options_.time_limit);
     else
-      std::snprintf(buf, sizeof buf, "RRTConnect: none in %u iterations, %.3f s", options_.max_iterations,
-                    seconds);
+      std::snprintf(buf, sizeof buf, "RRTConnect: none in %u iterations", options_.max_iterations);
     reason = buf;
     return {};
   }
@@ -337,9 +338,8 @@ bool DrivePlanner::connected(const Pose2D& a, const Pose2D& b) const
   const int nx = std::max(1, static_cast<int>(std::ceil((room.max[0] - room.min[0]) / res)));
   const int ny = std::max(1, static_cast<int>(std::ceil((room.max[1] - room.min[1]) / res)));
   std::vector<uint8_t> cell(static_cast<std::size_t>(nx) * ny, 0);  // 1 blocked, 2 reached
-  auto clampIndex = [](double v, int n) {
-    return std::clamp(static_cast<int>(std::floor(v)), 0, n - 1);
-  };
+  auto clampIndex = [](double v, int n)
+  { return std::clamp(static_cast<int>(std::floor(v)), 0, n - 1); };
   for (std::size_t i = 0; i < world_.objects().size(); ++i)
   {
     if (!world_.counts(static_cast<int>(i)))
@@ -466,16 +466,16 @@ std::vector<Pose2D> DrivePlanner::candidatePath(const Pose2D& start, const Pose2
         }
       }
     }
-    auto length = [&pool](const std::vector<int>& c) {
+    auto length = [&pool](const std::vector<int>& c)
+    {
       double l = 0.0;
       for (std::size_t k = 1; k < c.size(); ++k)
         l += distance(pool[c[k - 1]], pool[c[k]]);
       return l;
     };
     std::stable_sort(detours.begin(), detours.end(),
-                     [&](const std::vector<int>& x, const std::vector<int>& y) {
-                       return length(x) < length(y);
-                     });
+                     [&](const std::vector<int>& x, const std::vector<int>& y)
+                     { return length(x) < length(y); });
     candidates.insert(candidates.end(), detours.begin(), detours.end());
   }
   std::vector<int8_t> memo(pool.size() * pool.size(), -1);  // segment: -1 unknown, 0/1
@@ -503,7 +503,8 @@ DriveResult DrivePlanner::plan(const Pose2D& start, const Pose2D& goal, uint32_t
 {
   const auto t0 = std::chrono::steady_clock::now();
   DriveResult r;
-  auto why = [this](const char* what, const Pose2D& p) {
+  auto why = [this](const char* what, const Pose2D& p)
+  {
     const Rect& b = world_.model().goal().environment.bounds;
     if (p.x < b.min[0] - EPS || p.x > b.max[0] + EPS || p.y < b.min[1] - EPS ||
         p.y > b.max[1] + EPS)

@@ -39,84 +39,88 @@ Outcome countGraph(const AssemblyGraph& graph, GraphCounts& counts, uint64_t max
   const auto t0 = std::chrono::steady_clock::now();
   const int n = graph.components();
   const int words = graph.words();
-  const int k = graph.model().approachCount();
+  const uint64_t k = static_cast<uint64_t>(graph.model().approachCount());
   counts = GraphCounts();
   counts.components = n;
-  counts.approach_positions = k;
+  counts.approach_positions = static_cast<int>(k);
 
-  StateTable table(n);
+  // One table per level (states of j components): the walk goes down level by level and the
+  // trace count back up, so each level needs only its own ids and its neighbour's.
+  std::vector<StateTable> levels;
+  levels.reserve(n + 1);
+  for (int j = 0; j <= n; ++j)
+    levels.emplace_back(n);
   std::vector<Word> s(words), t(words);
   graph.goalState(s.data());
-  // Levels by size: levels[j] holds the ids of the states with j components.
-  std::vector<std::vector<uint32_t>> levels(n + 1);
-  levels[n].push_back(table.intern(s.data()));
-  std::vector<uint32_t> indeg{0}, outdeg{0};
+  levels[n].intern(s.data());
+  std::vector<uint32_t> outdeg(1, 0), next_outdeg;
   std::vector<int> comps;
-  for (int size = n; size > 0; --size)
+  std::size_t peak_bytes = 0;
+  uint64_t states = 1;
+  for (int size = n; size >= 0; --size)
   {
-    for (uint32_t id : levels[size])
+    StateTable& level = levels[size];
+    next_outdeg.assign(0, 0);
+    for (uint32_t id = 0; id < level.size(); ++id)
     {
-      std::copy(table.state(id), table.state(id) + words, s.begin());
-      graph.removable(s.data(), comps);
-      indeg[id] = static_cast<uint32_t>(comps.size());
+      std::copy(level.state(id), level.state(id) + words, s.begin());
+      if (size > 0)
+        graph.removable(s.data(), comps);
+      else
+        comps.clear();
+      // Extended graph: a vertex is (S, where the robot stands) = (S, approach pose of the
+      // component installed last), plus (empty, start); each of them has outdeg * k out-edges.
+      const uint64_t at_s = k * comps.size() + (size == 0 ? 1 : 0);
+      counts.ext_vertices += at_s;
+      counts.ext_edges += at_s * outdeg[id] * k;
       counts.edges += comps.size();
       for (int c : comps)
       {
         t = s;
         clearBit(t.data(), c);
         bool inserted = false;
-        const uint32_t pid = table.intern(t.data(), &inserted);
+        const uint32_t pid = levels[size - 1].intern(t.data(), &inserted);
         if (inserted)
         {
-          levels[size - 1].push_back(pid);
-          indeg.push_back(0);
-          outdeg.push_back(0);
-          if (max_states && table.size() > max_states)
-            return Outcome::failure(StatusCode::TIMEOUT,
-                                    "graph larger than the limit of " + std::to_string(max_states) +
-                                        " states");
+          next_outdeg.push_back(0);
+          if (max_states && ++states > max_states)
+            return Outcome::failure(StatusCode::TIMEOUT, "graph larger than the limit of " +
+                                                             std::to_string(max_states) + " states");
         }
-        ++outdeg[pid];
+        ++next_outdeg[pid];
       }
     }
+    outdeg.swap(next_outdeg);
+    std::size_t bytes = outdeg.capacity() * 4 + next_outdeg.capacity() * 4;
+    for (const StateTable& l : levels)
+      bytes += l.memoryBytes();
+    peak_bytes = std::max(peak_bytes, bytes);
+    counts.vertices += level.size();
   }
-  counts.vertices = table.size();
 
   // Traces: ways(S) = sum of ways(S - c) over its in-edges; the empty state has one.
-  std::vector<long double> ways(table.size(), 0.0L);
-  for (uint32_t id : levels[0])
-    ways[id] = 1.0L;
+  std::vector<long double> below(1, 1.0L), here;
   for (int size = 1; size <= n; ++size)
   {
-    for (uint32_t id : levels[size])
+    const StateTable& level = levels[size];
+    here.assign(level.size(), 0.0L);
+    for (uint32_t id = 0; id < level.size(); ++id)
     {
-      std::copy(table.state(id), table.state(id) + words, s.begin());
+      std::copy(level.state(id), level.state(id) + words, s.begin());
       graph.removable(s.data(), comps);
-      long double w = 0.0L;
       for (int c : comps)
       {
         t = s;
         clearBit(t.data(), c);
-        w += ways[table.find(t.data())];
+        here[id] += below[levels[size - 1].find(t.data())];
       }
-      ways[id] = w;
     }
+    below.swap(here);
+    levels[size - 1] = StateTable(n);  // frees its memory
   }
-  counts.traces = ways[levels[n][0]];
-
-  // Extended graph: a vertex is (S, where the robot stands) = (S, approach k of the component
-  // installed last), plus (empty, start). Each in-edge of S gives k vertices; each of those has
-  // outdeg(S) * k out-edges. Every installation picks one of k approach poses.
-  const uint32_t empty_id = levels[0].empty() ? StateTable::NONE : levels[0][0];
-  for (std::size_t id = 0; id < table.size(); ++id)
-  {
-    const uint64_t at_s = static_cast<uint64_t>(k) * indeg[id] + (id == empty_id ? 1 : 0);
-    counts.ext_vertices += at_s;
-    counts.ext_edges += at_s * outdeg[id] * static_cast<uint64_t>(k);
-  }
+  counts.traces = below.empty() ? 0.0L : below[0];
   counts.ext_traces = counts.traces * std::pow(static_cast<long double>(k), n);
-  counts.table_bytes = table.memoryBytes() + (indeg.capacity() + outdeg.capacity()) * 4 +
-                       ways.capacity() * sizeof(long double);
+  counts.table_bytes = peak_bytes;
   counts.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return Outcome::success();
 }

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <mutex>
 #include <shared_mutex>
 #include <unordered_map>
@@ -15,7 +14,10 @@ namespace asm_planner
 {
 namespace
 {
-int wordsFor(const AssemblyModel& model) { return (model.size() + 63) / 64; }
+int wordsFor(const AssemblyModel& model)
+{
+  return (model.size() + 63) / 64;
+}
 
 std::string fmt(double v)
 {
@@ -24,7 +26,10 @@ std::string fmt(double v)
   return buf;
 }
 
-std::string at(const Pose2D& p) { return "(" + fmt(p.x) + ", " + fmt(p.y) + ")"; }
+std::string at(const Pose2D& p)
+{
+  return "(" + fmt(p.x) + ", " + fmt(p.y) + ")";
+}
 
 std::string rectText(const Rect& r)
 {
@@ -128,6 +133,23 @@ bool pathNear(const std::vector<Pose2D>& path, geometry::Vec2 p, double d)
   return false;
 }
 
+template <typename Map, typename Pred>
+std::size_t eraseIf(Map& map, Pred pred)
+{
+  std::size_t n = 0;
+  for (auto it = map.begin(); it != map.end();)
+  {
+    if (pred(it->first, it->second))
+    {
+      it = map.erase(it);
+      ++n;
+    }
+    else
+      ++it;
+  }
+  return n;
+}
+
 }  // namespace
 
 MotionCostOptions motionCostOptions(const GoalSpec& goal)
@@ -188,8 +210,8 @@ Rect structureBounds(const AssemblyModel& model, const Word* state, int extra)
   {
     if (c.index != extra && !(state && testBit(state, c.index)))
       continue;
-    const geometry::OrientedBox box{{c.center[0], c.center[1]}, {0.5 * c.size[0], 0.5 * c.size[1]},
-                                    c.yaw};
+    const geometry::OrientedBox box{
+        {c.center[0], c.center[1]}, {0.5 * c.size[0], 0.5 * c.size[1]}, c.yaw};
     for (const geometry::Vec2& p : geometry::corners(box))
     {
       r.min = any ? std::array<double, 2>{{std::min(r.min[0], p.x), std::min(r.min[1], p.y)}}
@@ -250,6 +272,9 @@ struct MotionEdgeEvaluator::Impl
   EdgeCost compute(const EdgeQuery& q, Worker& w, bool& sampled);
   DriveResult drive(Worker& w, const Key& key, const Pose2D& from, const Pose2D& to,
                     const WorldScene& scene);
+  /// A drive from an arbitrary pose (repair, re-plan): not cached, seeded from its poses.
+  DriveResult poseDrive(Worker& w, const Pose2D& from, const Pose2D& to, const WorldScene& scene,
+                        int64_t salt);
   std::unique_ptr<Worker> acquire();
   void release(std::unique_ptr<Worker> w);
   Key edgeKey(const EdgeQuery& q) const;
@@ -331,6 +356,16 @@ DriveResult MotionEdgeEvaluator::Impl::drive(Worker& w, const Key& key, const Po
   return d;
 }
 
+DriveResult MotionEdgeEvaluator::Impl::poseDrive(Worker& w, const Pose2D& from, const Pose2D& to,
+                                                 const WorldScene& scene, int64_t salt)
+{
+  uint64_t h = options.seed;
+  for (double v : {from.x, from.y, from.yaw, to.x, to.y, to.yaw})
+    h = mix(h, std::llround(v * 1e6));
+  w.world->setScene(scene);
+  return w.planner->plan(from, to, static_cast<uint32_t>(mix(h, salt) >> 16));
+}
+
 EdgeCost MotionEdgeEvaluator::Impl::compute(const EdgeQuery& q, Worker& w, bool& sampled)
 {
   const GoalSpec& goal = model.goal();
@@ -342,13 +377,15 @@ EdgeCost MotionEdgeEvaluator::Impl::compute(const EdgeQuery& q, Worker& w, bool&
   DrivePlanner& planner = *w.planner;
   EdgeCost e;
   e.manipulation = goal.planner.manipulation_cost;
-  auto fail = [&e](const char* subtask, const std::string& why) {
+  auto fail = [&e](const char* subtask, const std::string& why)
+  {
     e.feasible = false;
     e.failed_subtask = subtask;
     e.reason = std::string(subtask) + ": " + why;
     return e;
   };
-  auto collision = [&world](const Pose2D& p) {
+  auto collision = [&world](const Pose2D& p)
+  {
     if (!inside(p, world.model().goal().environment.bounds))
       return std::string("is outside the room");
     bool by_carried = false;
@@ -379,7 +416,8 @@ EdgeCost MotionEdgeEvaluator::Impl::compute(const EdgeQuery& q, Worker& w, bool&
   const Rect& workspace = goal.crane.workspace;
   e.brace = braceStep(model, words.data(), c);
   if (e.brace.needed && !inside(e.brace.hook, workspace))
-    return fail("BraceStructure", "the hook point " + at(e.brace.hook) + " holding the free end of " +
+    return fail("BraceStructure", "the hook point " + at(e.brace.hook) +
+                                      " holding the free end of " +
                                       model.component(e.brace.component).id +
                                       " is outside the crane workspace " + rectText(workspace));
   e.reposition = repositionStep(model, words.data(), c, options.misalignment);
@@ -393,11 +431,11 @@ EdgeCost MotionEdgeEvaluator::Impl::compute(const EdgeQuery& q, Worker& w, bool&
       moved.max[k] += d;
     }
     if (!geometry::inside(moved, workspace))
-      return fail("RepositionStructure",
-                  "moving the structure by (" + fmt(e.reposition.dx) + ", " +
-                      fmt(e.reposition.dy) + ") m to close the cell at " +
-                      model.component(e.reposition.component).id + " puts its bounds " +
-                      rectText(moved) + " outside the crane workspace " + rectText(workspace));
+      return fail("RepositionStructure", "moving the structure by (" + fmt(e.reposition.dx) + ", " +
+                                             fmt(e.reposition.dy) + ") m to close the cell at " +
+                                             model.component(e.reposition.component).id +
+                                             " puts its bounds " + rectText(moved) +
+                                             " outside the crane workspace " + rectText(workspace));
   }
 
   // RetrieveComponent: drive to the pick pose (the component still in its slot), then lift.
@@ -405,12 +443,27 @@ EdgeCost MotionEdgeEvaluator::Impl::compute(const EdgeQuery& q, Worker& w, bool&
   const WorldScene carry_scene{words.data(), c, carried};
   world.setScene(retrieve_scene);
   double clearance = options.drive.clearance_cap;
-  if (q.from_position == ANY_POSITION)
+  if (q.carrying && q.from_pose)
+  {
+    // Repair after RetrieveComponent: the robot holds the component where it stopped.
+  }
+  else if (q.from_pose)
+  {
+    const Pose2D& from = *q.from_pose;
+    const DriveResult d = poseDrive(w, from, comp.pick, retrieve_scene, c);
+    if (!d.found)
+      return fail("RetrieveComponent", "no path from " + at(from) + " to the pick pose of " +
+                                           comp.id + " at " + at(comp.pick) + " (" + d.reason + ")");
+    e.retrieve_path = d.path;
+    e.drive_to_storage = d.length;
+    clearance = std::min(clearance, d.clearance);
+  }
+  else if (q.from_position == ANY_POSITION)
   {
     e.drive_to_storage = proxy.retrieveLowerBound(ANY_POSITION, c);  // GeometricProxyCost's
     if (!planner.poseFree(comp.pick))
-      return fail("RetrieveComponent", "pick pose of " + comp.id + " at " + at(comp.pick) + " " +
-                                           collision(comp.pick));
+      return fail("RetrieveComponent",
+                  "pick pose of " + comp.id + " at " + at(comp.pick) + " " + collision(comp.pick));
   }
   else
   {
@@ -426,18 +479,21 @@ EdgeCost MotionEdgeEvaluator::Impl::compute(const EdgeQuery& q, Worker& w, bool&
     e.drive_to_storage = d.length;
     clearance = std::min(clearance, d.clearance);
   }
+  const bool held = q.carrying && q.from_pose;
   world.setScene(carry_scene);
-  if (!planner.poseFree(comp.pick))
+  if (!held && !planner.poseFree(comp.pick))
     return fail("RetrieveComponent", "lifting " + comp.id + " at its pick pose " + at(comp.pick) +
                                          ": " + collision(comp.pick));
 
   // InstallComponent: the carrying drive.
+  const Pose2D carry_from = held ? *q.from_pose : comp.pick;
   const DriveResult d =
-      drive(w, Key{words, CARRY_DRIVE, c, q.approach}, comp.pick, approach, carry_scene);
+      held ? poseDrive(w, carry_from, approach, carry_scene, -1 - q.approach)
+           : drive(w, Key{words, CARRY_DRIVE, c, q.approach}, comp.pick, approach, carry_scene);
   if (!d.found)
-    return fail("InstallComponent", "no path carrying " + comp.id + " from its pick pose " +
-                                        at(comp.pick) + " to " + approach_text + " (" + d.reason +
-                                        ")");
+    return fail("InstallComponent", "no path carrying " + comp.id + " from " +
+                                        (held ? std::string("where the robot stopped ") : std::string("its pick pose ")) +
+                                        at(carry_from) + " to " + approach_text + " (" + d.reason + ")");
   sampled = sampled || d.sampled;
   e.install_path = d.path;
   e.drive_to_install = d.length;
@@ -472,6 +528,18 @@ MotionEdgeEvaluator::~MotionEdgeEvaluator() = default;
 EdgeCost MotionEdgeEvaluator::evaluate(const EdgeQuery& query)
 {
   const auto t0 = std::chrono::steady_clock::now();
+  if (query.from_pose)
+  {
+    // Repair / re-plan from where the robot stopped: a one-off, not cached.
+    std::shared_lock<std::shared_mutex> world_lock(impl_->world_mutex);
+    std::unique_ptr<Worker> w = impl_->acquire();
+    bool sampled = false;
+    EdgeCost e = impl_->compute(query, *w, sampled);
+    impl_->release(std::move(w));
+    std::lock_guard<std::mutex> lock(impl_->cache_mutex);
+    ++impl_->evaluations;
+    return e;
+  }
   Key key = impl_->edgeKey(query);
   {
     std::lock_guard<std::mutex> lock(impl_->cache_mutex);
@@ -512,6 +580,37 @@ double MotionEdgeEvaluator::installLowerBound(int component) const
   return impl_->proxy.installLowerBound(component);
 }
 
+double MotionEdgeEvaluator::retrieveLowerBoundFromPose(const Pose2D& pose, int component) const
+{
+  return impl_->proxy.retrieveLowerBoundFromPose(pose, component);
+}
+
+EdgeCost MotionEdgeEvaluator::evaluateDrive(const Word* state, const Pose2D& from, const Pose2D& to,
+                                            int carried)
+{
+  std::shared_lock<std::shared_mutex> world_lock(impl_->world_mutex);
+  std::unique_ptr<Worker> w = impl_->acquire();
+  const std::vector<Word> words(state, state + wordsFor(impl_->model));
+  WorldScene scene{words.data(), carried, {}};
+  if (carried >= 0)
+    scene.carried = CarriedComponent{carried, MotionWorld::carriedYaw(impl_->model, carried, 0)};
+  const DriveResult d = impl_->poseDrive(*w, from, to, scene, -100);
+  impl_->release(std::move(w));
+  EdgeCost e;
+  e.feasible = d.found;
+  if (!d.found)
+  {
+    e.failed_subtask = "ReturnComponent";
+    e.reason = "no path from " + at(from) + " to " + at(to) + " (" + d.reason + ")";
+    return e;
+  }
+  e.retrieve_path = d.path;
+  e.drive_to_storage = d.length;
+  e.clearance = d.clearance;
+  e.cost = d.length;
+  return e;
+}
+
 std::size_t MotionEdgeEvaluator::addObstacle(const ObstacleSpec& obstacle)
 {
   std::unique_lock<std::shared_mutex> world_lock(impl_->world_mutex);
@@ -523,35 +622,19 @@ std::size_t MotionEdgeEvaluator::addObstacle(const ObstacleSpec& obstacle)
   const double size = 0.5 * std::hypot(o.size[0], o.size[1]) + 1e-6;
   const double near = size + impl_->max_radius + impl_->options.drive.clearance_cap;
   std::lock_guard<std::mutex> lock(impl_->cache_mutex);
-  std::size_t dropped = 0;
-  for (auto it = impl_->edges.begin(); it != impl_->edges.end();)
-  {
-    const EdgeCost& e = it->second.cost;
-    const Component& comp = impl_->model.component(it->first.a);
-    const bool affected =
-        !e.feasible || it->second.sampled || pathNear(e.retrieve_path, centre, near) ||
-        pathNear(e.install_path, centre, near) ||
-        geometry::norm(centre - geometry::Vec2{comp.center[0], comp.center[1]}) <
-            size + 0.5 * std::hypot(comp.size[0], comp.size[1]);
-    if (affected)
-    {
-      it = impl_->edges.erase(it);
-      ++dropped;
-    }
-    else
-      ++it;
-  }
-  for (auto it = impl_->drives.begin(); it != impl_->drives.end();)
-  {
-    const DriveResult& d = it->second;
-    if (!d.found || d.sampled || pathNear(d.path, centre, near))
-    {
-      it = impl_->drives.erase(it);
-      ++dropped;
-    }
-    else
-      ++it;
-  }
+  std::size_t dropped =
+      eraseIf(impl_->edges,
+              [&](const Key& k, const EdgeEntry& entry)
+              {
+                const EdgeCost& e = entry.cost;
+                const Component& comp = impl_->model.component(k.a);
+                return !e.feasible || entry.sampled || pathNear(e.retrieve_path, centre, near) ||
+                       pathNear(e.install_path, centre, near) ||
+                       geometry::norm(centre - geometry::Vec2{comp.center[0], comp.center[1]}) <
+                           size + 0.5 * std::hypot(comp.size[0], comp.size[1]);
+              });
+  dropped += eraseIf(impl_->drives, [&](const Key&, const DriveResult& d)
+                     { return !d.found || d.sampled || pathNear(d.path, centre, near); });
   return dropped;
 }
 
@@ -620,6 +703,9 @@ void MotionEdgeEvaluator::clearCache()
   impl_->drives.clear();
 }
 
-const MotionCostOptions& MotionEdgeEvaluator::options() const { return impl_->options; }
+const MotionCostOptions& MotionEdgeEvaluator::options() const
+{
+  return impl_->options;
+}
 
 }  // namespace asm_planner

@@ -48,7 +48,10 @@ void place(Object& o, const WorldBox& b)
 }
 
 /// World objects carry index + 1 as user data; query objects carry none (-1).
-int indexOf(const Object* o) { return static_cast<int>(reinterpret_cast<intptr_t>(o->getUserData())) - 1; }
+int indexOf(const Object* o)
+{
+  return static_cast<int>(reinterpret_cast<intptr_t>(o->getUserData())) - 1;
+}
 
 struct CollideData
 {
@@ -92,15 +95,18 @@ bool distanceCallback(Object* a, Object* b, void* cdata, double& dist)
 }
 
 /// Lowest-index object among `active` colliding with `query`, or -1; any one when `first_only`.
-int collide(const fcl::DynamicAABBTreeCollisionManagerd& manager, Object& query,
-            const char* active, bool first_only)
+int collide(const fcl::DynamicAABBTreeCollisionManagerd& manager, Object& query, const char* active,
+            bool first_only)
 {
   CollideData data{active, first_only};
   manager.collide(&query, &data, collideCallback);
   return data.best;
 }
 
-double topOf(const Component& c) { return std::max(MIN_EXTENT, c.center[2] + 0.5 * c.size[2]); }
+double topOf(const Component& c)
+{
+  return std::max(MIN_EXTENT, c.center[2] + 0.5 * c.size[2]);
+}
 
 }  // namespace
 
@@ -112,6 +118,7 @@ struct MotionWorld::Impl
   std::shared_ptr<fcl::Boxd> probe_shape;  // the robot box grown by a clearance cap
   std::unique_ptr<Object> probe;
   std::vector<std::unique_ptr<Object>> carried;  // per component, shrunk by CARRY_MARGIN
+  std::vector<char> registered;                  // per object: in `manager`
 };
 
 MotionWorld::MotionWorld(const AssemblyModel& model) : model_(model), impl_(new Impl)
@@ -125,20 +132,27 @@ MotionWorld::MotionWorld(const AssemblyModel& model) : model_(model), impl_(new 
   const double d = r.max[1] - r.min[1];
   const double cx = 0.5 * (r.min[0] + r.max[0]);
   const double cy = 0.5 * (r.min[1] + r.max[1]);
-  addObject({WorldObjectKind::WALL, -1, "wall west", {r.min[0] - 0.5 * t, cy, 0.0, t, d + 2 * t, h}});
-  addObject({WorldObjectKind::WALL, -1, "wall east", {r.max[0] + 0.5 * t, cy, 0.0, t, d + 2 * t, h}});
-  addObject({WorldObjectKind::WALL, -1, "wall south", {cx, r.min[1] - 0.5 * t, 0.0, w + 2 * t, t, h}});
-  addObject({WorldObjectKind::WALL, -1, "wall north", {cx, r.max[1] + 0.5 * t, 0.0, w + 2 * t, t, h}});
+  addObject(
+      {WorldObjectKind::WALL, -1, "wall west", {r.min[0] - 0.5 * t, cy, 0.0, t, d + 2 * t, h}});
+  addObject(
+      {WorldObjectKind::WALL, -1, "wall east", {r.max[0] + 0.5 * t, cy, 0.0, t, d + 2 * t, h}});
+  addObject(
+      {WorldObjectKind::WALL, -1, "wall south", {cx, r.min[1] - 0.5 * t, 0.0, w + 2 * t, t, h}});
+  addObject(
+      {WorldObjectKind::WALL, -1, "wall north", {cx, r.max[1] + 0.5 * t, 0.0, w + 2 * t, t, h}});
   for (const ObstacleSpec& o : env.obstacles)
-    addObject({WorldObjectKind::OBSTACLE, -1, "obstacle " + o.id,
+    addObject({WorldObjectKind::OBSTACLE,
+               -1,
+               "obstacle " + o.id,
                {o.center[0], o.center[1], o.yaw, o.size[0], o.size[1], o.height}});
   for (const Component& c : model.components())
-    addObject({WorldObjectKind::STORED, c.index, "stored component " + c.id,
+    addObject({WorldObjectKind::STORED,
+               c.index,
+               "stored component " + c.id,
                {c.storage.x, c.storage.y, c.storage.yaw, c.size[0], c.size[1], c.size[2]}});
   for (const Component& c : model.components())
     addObject({WorldObjectKind::INSTALLED, c.index, "structure component " + c.id,
                installedBox(c.index)});
-  impl_->manager.setup();
 
   const ManipulatorSpec& m = goal.manipulator;
   const WorldBox robot{0.0, 0.0, 0.0, m.footprint[0], m.footprint[1], ROBOT_HEIGHT};
@@ -161,17 +175,19 @@ void MotionWorld::addObject(const WorldObject& object)
   auto o = std::make_unique<Object>(shapeOf(object.box), transformOf(object.box));
   o->setUserData(reinterpret_cast<void*>(static_cast<intptr_t>(objects_.size())));
   o->computeAABB();
-  impl_->manager.registerObject(o.get());
   impl_->objects.push_back(std::move(o));
+  impl_->registered.push_back(0);
   active_.push_back(1);
   carried_active_.push_back(1);
 }
 
 int MotionWorld::addObstacle(const ObstacleSpec& o)
 {
-  addObject({WorldObjectKind::OBSERVED, -1, "observed obstacle " + o.id,
+  addObject({WorldObjectKind::OBSERVED,
+             -1,
+             "observed obstacle " + o.id,
              {o.center[0], o.center[1], o.yaw, o.size[0], o.size[1], o.height}});
-  impl_->manager.update();
+  syncManager();
   return static_cast<int>(objects_.size()) - 1;
 }
 
@@ -202,6 +218,22 @@ void MotionWorld::setScene(const WorldScene& scene)
         active_[i] && !(o.kind == WorldObjectKind::INSTALLED &&
                         std::binary_search(touching.begin(), touching.end(), o.component));
   }
+  syncManager();
+}
+
+void MotionWorld::syncManager()
+{
+  // The manager holds exactly the counted objects: inactive ones would cost tree traversal.
+  if (impl_->registered == active_)
+    return;
+  std::vector<Object*> objects;
+  for (std::size_t i = 0; i < objects_.size(); ++i)
+    if (active_[i])
+      objects.push_back(impl_->objects[i].get());
+  impl_->manager.clear();
+  impl_->manager.registerObjects(objects);
+  impl_->manager.setup();
+  impl_->registered = active_;
 }
 
 WorldBox MotionWorld::robotBox(const Pose2D& pose) const
@@ -214,8 +246,12 @@ WorldBox MotionWorld::carriedBox(const Pose2D& pose, const CarriedComponent& car
 {
   const Component& c = model_.component(carried.component);
   const double s = model_.goal().manipulator.approach_standoff;
-  return {pose.x + s * std::cos(pose.yaw), pose.y + s * std::sin(pose.yaw), pose.yaw + carried.yaw,
-          c.size[0], c.size[1], topOf(c)};
+  return {pose.x + s * std::cos(pose.yaw),
+          pose.y + s * std::sin(pose.yaw),
+          pose.yaw + carried.yaw,
+          c.size[0],
+          c.size[1],
+          topOf(c)};
 }
 
 WorldBox MotionWorld::installedBox(int component) const

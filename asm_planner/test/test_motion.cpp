@@ -8,14 +8,15 @@
 #include "asm_planner/assembly_graph.h"
 #include "asm_planner/lattice.h"
 #include "asm_planner/motion_cost.h"
+#include "asm_planner/search.h"
 
 using namespace asm_planner;
 
 namespace
 {
 /// Re-lays a goal's storage in two rows along the south and north walls, every pick pose facing
-/// open floor, the room widened to fit (the lattice generator's compact rows put pick poses on
-/// top of the neighbouring rows and the walls, which the motion evaluator rightly rejects).
+/// open floor, the room widened to fit: the coordinates the tests below use do not depend on the
+/// lattice generator's storage layout.
 void spreadStorage(GoalSpec& g)
 {
   const AssemblyModel model(g);
@@ -95,7 +96,8 @@ bool pathFreeDense(MotionWorld& world, const std::vector<Pose2D>& path)
     const Pose2D& a = path[i - 1];
     const Pose2D& b = path[i];
     const double dyaw = std::remainder(b.yaw - a.yaw, 2 * M_PI);
-    const int n = 1 + static_cast<int>((std::hypot(b.x - a.x, b.y - a.y) + r * std::fabs(dyaw)) / 0.005);
+    const int n =
+        1 + static_cast<int>((std::hypot(b.x - a.x, b.y - a.y) + r * std::fabs(dyaw)) / 0.005);
     for (int k = 0; k <= n; ++k)
     {
       const double t = static_cast<double>(k) / n;
@@ -208,6 +210,7 @@ TEST(DrivePlanner, PlansAroundAnObstacle)
   ASSERT_FALSE(planner.motionFree(a, b));
   const DriveResult r = planner.plan(a, b, 7);
   ASSERT_TRUE(r.found) << r.reason;
+  EXPECT_TRUE(r.sampled);  // no fixed candidate or detour gets past the wall piece
   ASSERT_GE(r.path.size(), 3u);
   EXPECT_EQ(r.path.front().x, a.x);
   EXPECT_EQ(r.path.front().y, a.y);
@@ -219,16 +222,24 @@ TEST(DrivePlanner, PlansAroundAnObstacle)
   EXPECT_GT(r.clearance, 0.0);
   EXPECT_LE(r.clearance, planner.options().clearance_cap);
 
-  // Same query, same seed: the same path, whatever ran in between.
+  // Same query, same seed: the same path, whatever ran before, on this or a fresh planner.
   planner.plan({1.5, 8.5, 1.0}, {7.0, 10.5, -2.0}, 3);
-  const DriveResult again = planner.plan(a, b, 7);
-  ASSERT_EQ(again.path.size(), r.path.size());
-  for (std::size_t i = 0; i < r.path.size(); ++i)
+  MotionWorld other_world(m);
+  other_world.setScene({nullptr, -1, {}});
+  DrivePlanner other(other_world);
+  other.plan({7.0, 10.5, 0.5}, {1.5, 8.5, 2.0}, 11);
+  for (const DriveResult& again : {planner.plan(a, b, 7), other.plan(a, b, 7)})
   {
-    EXPECT_EQ(again.path[i].x, r.path[i].x);
-    EXPECT_EQ(again.path[i].y, r.path[i].y);
-    EXPECT_EQ(again.path[i].yaw, r.path[i].yaw);
+    ASSERT_EQ(again.path.size(), r.path.size());
+    for (std::size_t i = 0; i < r.path.size(); ++i)
+    {
+      EXPECT_EQ(again.path[i].x, r.path[i].x);
+      EXPECT_EQ(again.path[i].y, r.path[i].y);
+      EXPECT_EQ(again.path[i].yaw, r.path[i].yaw);
+    }
   }
+  // Another seed may give another path, still free.
+  EXPECT_TRUE(pathFreeDense(world, planner.plan(a, b, 8).path));
 
   // Enclosed goal: the corridor pre-check rejects it without sampling.
   g.environment.obstacles = {box("n", 6, 10.2, 3, 0.2), box("s", 6, 7.8, 3, 0.2),
@@ -267,7 +278,8 @@ TEST(MotionCost, DeterministicAndOrderIndependent)
   // Two threads on a third evaluator agree too.
   MotionEdgeEvaluator shared(m);
   std::vector<EdgeCost> threaded(queries.size());
-  auto run = [&](std::size_t parity) {
+  auto run = [&](std::size_t parity)
+  {
     for (std::size_t i = parity; i < queries.size(); i += 2)
       threaded[i] = shared.evaluate(queries[i]);
   };
@@ -371,8 +383,8 @@ TEST(MotionCost, WalledOffStorageIsImpassable)
   GoalSpec g = lattice(1, 1);
   const Rect room = g.environment.bounds;
   // A wall across the room between the south storage row and everything else.
-  g.environment.obstacles.push_back(
-      box("fence", 0.5 * (room.min[0] + room.max[0]), room.min[1] + 2.2, room.max[0] - room.min[0], 0.2));
+  g.environment.obstacles.push_back(box("fence", 0.5 * (room.min[0] + room.max[0]),
+                                        room.min[1] + 2.2, room.max[0] - room.min[0], 0.2));
   const AssemblyModel m(g);
   MotionEdgeEvaluator motion(m);
   const int c = m.indexOf("n0_0");
@@ -449,8 +461,8 @@ TEST(MotionCost, BraceAndRepositionRules)
 
   // A workspace that is exactly the structure's bounds: the repositioned structure leaves it.
   GoalSpec tight = g;
-  const std::vector<Word> full = state(m, {"n0_0", "n1_0", "n0_1", "n1_1", "bx0_0", "by0_0",
-                                           "by1_0", "bx0_1"});
+  const std::vector<Word> full =
+      state(m, {"n0_0", "n1_0", "n0_1", "n1_1", "bx0_0", "by0_0", "by1_0", "bx0_1"});
   tight.crane.workspace = structureBounds(m, full.data());
   const AssemblyModel mt(tight);
   MotionEdgeEvaluator tight_motion(mt);
@@ -487,8 +499,7 @@ TEST(MotionCost, CacheAndObservedObstacles)
   EXPECT_EQ(motion.evaluate(q).cost, e.cost);
   const Pose2D& mid = e.retrieve_path[e.retrieve_path.size() / 2];
   const Pose2D& prev = e.retrieve_path[e.retrieve_path.size() / 2 - 1];
-  const ObstacleSpec seen =
-      box("seen", 0.5 * (mid.x + prev.x), 0.5 * (mid.y + prev.y), 0.3, 0.3);
+  const ObstacleSpec seen = box("seen", 0.5 * (mid.x + prev.x), 0.5 * (mid.y + prev.y), 0.3, 0.3);
   EXPECT_GE(motion.addObstacle(seen), 1u);
   EXPECT_EQ(motion.observedObstacles().size(), 2u);
   const EdgeCost repaired = motion.evaluate(q);
@@ -513,4 +524,23 @@ TEST(MotionCost, CacheAndObservedObstacles)
   }
   EXPECT_GT(motion.clearObstacles(), 0u);
   expectSame(motion.evaluate(q), e);
+}
+
+TEST(MotionCost, PlansTheGeneratedLattice)
+{
+  LatticeOptions o;
+  GoalSpec g;
+  ASSERT_TRUE(makeLatticeGoal(o, g).ok());
+  const AssemblyModel m(g);
+  const AssemblyGraph graph(m);
+  MotionEdgeEvaluator motion(m);
+  AssemblyPlanner planner(graph, motion);
+  SearchOptions options;
+  options.time_limit = 30.0;
+  planner.setup(options);
+  const PlanResult r = planner.solve();
+  ASSERT_TRUE(r.outcome.ok()) << r.outcome.message;
+  EXPECT_EQ(static_cast<int>(r.plan.steps.size()), m.size());
+  EXPECT_GT(motion.evaluations(), 0u);
+  EXPECT_LT(motion.medianEvaluationMs(), 3.0);
 }

@@ -124,12 +124,16 @@ TEST(Search, AStarIsOptimalAgainstDijkstraWithRandomCosts)
         const PlanResult r = plan(g, costs, kind, seed);
         ASSERT_TRUE(r.outcome.ok()) << r.outcome.message;
         if (kind == GraphKind::EXTENDED)
+        {
           EXPECT_NEAR(r.plan.cost, best, 1e-9) << w << "x" << h << " seed " << seed;
+        }
         // Base plans are instantiated after the search, so only the search cost is comparable.
         EXPECT_TRUE(validatePlan(g, r.plan).ok());
         const PlanResult d = plan(g, costs, kind, seed, false);
         if (kind == GraphKind::EXTENDED)
+        {
           EXPECT_NEAR(d.plan.cost, best, 1e-9);
+        }
         EXPECT_LE(r.stats.expansions, d.stats.expansions) << "the heuristic should not hurt";
       }
     }

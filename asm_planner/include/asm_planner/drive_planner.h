@@ -17,24 +17,26 @@ namespace asm_planner
 /// Options of the drive planner.
 struct DriveOptions
 {
-  double resolution = 0.04;       ///< max displacement of any footprint point between checks (m)
-  unsigned max_iterations = 4000; ///< RRTConnect iteration budget (the deterministic limit)
-  double time_limit = 0.2;        ///< RRTConnect wall-clock guard (s); only hit when overloaded
-  double clearance_step = 0.1;    ///< spacing of the clearance samples along a path (m)
-  double clearance_cap = 1.0;     ///< clearances are reported up to this value (m)
-  double grid_resolution = 0.1;   ///< cell size of the connectivity pre-check (m; <= 0: off)
+  double resolution = 0.04;        ///< max displacement of any footprint point between checks (m)
+  unsigned max_iterations = 4000;  ///< RRTConnect iteration budget (the deterministic limit)
+  double time_limit = 0.2;         ///< RRTConnect wall-clock guard (s); only hit when overloaded
+  double clearance_step = 0.1;     ///< spacing of the clearance samples along a path (m)
+  double clearance_cap = 1.0;      ///< clearances are reported up to this value (m)
+  double grid_resolution = 0.1;    ///< cell size of the connectivity pre-check (m; <= 0: off)
 };
 
 /// A planned drive.
 struct DriveResult
 {
   bool found = false;
-  bool sampled = false;        ///< RRTConnect found it (else a fixed candidate, no sampling)
-  std::vector<Pose2D> path;    ///< start first, goal last
-  double length = 0.0;         ///< planar length of the path, at least |goal - start|
-  double clearance = 0.0;      ///< min(cap, smallest base clearance over the samples)
-  double seconds = 0.0;
-  std::string reason;          ///< why no path: "start pose collides with ...", "no path ..."
+  bool sampled = false;      ///< RRTConnect found it (else a candidate or detour: no sampling)
+  std::vector<Pose2D> path;  ///< start first, goal last
+  double length = 0.0;       ///< planar length of the path, at least |goal - start|
+  double clearance = 0.0;    ///< min(cap, smallest base clearance over the samples)
+  double seconds = 0.0;      ///< planning time (not part of the deterministic result)
+  /// Why no path (deterministic text): "start pose (x, y) collides with ...", "goal pose ...",
+  /// "no free corridor ...", "RRTConnect: none in N iterations".
+  std::string reason;
 };
 
 /// Drive planner over one MotionWorld. The robot moves between consecutive waypoints by
@@ -45,7 +47,7 @@ struct DriveResult
 /// and its MotionWorld are used by one thread at a time; use one pair per thread.
 class DrivePlanner
 {
-public:
+ public:
   /// The world must outlive the planner; its scene may change between plan() calls.
   explicit DrivePlanner(MotionWorld& world, const DriveOptions& options = DriveOptions());
   ~DrivePlanner();
@@ -73,7 +75,7 @@ public:
   /// Sum of the planar segment lengths.
   static double pathLength(const std::vector<Pose2D>& path);
 
-private:
+ private:
   struct Impl;
 
   bool connected(const Pose2D& a, const Pose2D& b) const;

@@ -72,7 +72,7 @@ Rect structureBounds(const AssemblyModel& model, const Word* state, int extra = 
 /// concurrent call; caches behind a mutex).
 class MotionEdgeEvaluator : public EdgeCostModel
 {
-public:
+ public:
   /// An evaluator with motionCostOptions(model.goal()).
   explicit MotionEdgeEvaluator(const AssemblyModel& model);
   MotionEdgeEvaluator(const AssemblyModel& model, const MotionCostOptions& options);
@@ -83,13 +83,18 @@ public:
   double lowerBound(int component) const override;
   double retrieveLowerBound(int from_position, int component) const override;
   double installLowerBound(int component) const override;
+  double retrieveLowerBoundFromPose(const Pose2D& pose, int component) const override;
   std::string name() const override { return "motion"; }
+  /// A drive between two poses (setup tasks), not cached; see EdgeCostModel::evaluateDrive.
+  EdgeCost evaluateDrive(const Word* state, const Pose2D& from, const Pose2D& to, int carried) override;
+  uint64_t computedEvaluations() const override { return evaluations(); }
+  uint64_t reusedEvaluations() const override { return cacheHits(); }
 
   /// Adds an obstacle observed during execution to every world and drops the cache entries it
   /// may change: every impassable entry, every entry with a sampled (non-straight) drive, and
   /// every entry whose paths or installed component come near the obstacle. Returns how many
   /// edge and drive entries were dropped.
-  std::size_t addObstacle(const ObstacleSpec& obstacle);
+  std::size_t addObstacle(const ObstacleSpec& obstacle) override;
   /// Forgets every observed obstacle and clears the caches. Returns the dropped entries.
   std::size_t clearObstacles();
   std::vector<ObstacleSpec> observedObstacles() const;
@@ -109,7 +114,7 @@ public:
 
   const MotionCostOptions& options() const;
 
-private:
+ private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

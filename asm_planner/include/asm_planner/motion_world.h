@@ -66,7 +66,7 @@ struct CarriedComponent
 struct WorldScene
 {
   const Word* installed = nullptr;  ///< the partial structure (nullptr: empty); must outlive use
-  int handled = -1;  ///< the component being retrieved / carried: never an obstacle
+  int handled = -1;                 ///< the component being retrieved / carried: never an obstacle
   CarriedComponent carried;
 };
 
@@ -75,7 +75,7 @@ struct WorldScene
 /// (construction is cheap: one box per wall, obstacle and component twice).
 class MotionWorld
 {
-public:
+ public:
   /// Builds the static geometry, the storage boxes and the installed-component boxes of every
   /// component (they count only when the scene says so).
   explicit MotionWorld(const AssemblyModel& model);
@@ -124,12 +124,13 @@ public:
   /// The carried-component yaw for installing `component` from approach `approach`.
   static double carriedYaw(const AssemblyModel& model, int component, int approach);
 
-private:
+ private:
   struct Impl;
 
   /// collide() for the robot base, or for the carried component, at `pose`.
   int robotHit(const Pose2D& pose, bool carried, bool first_only) const;
   void addObject(const WorldObject& object);
+  void syncManager();
 
   const AssemblyModel& model_;
   std::vector<WorldObject> objects_;

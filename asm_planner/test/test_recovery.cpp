@@ -1,0 +1,194 @@
+// Repair and re-plan: typed outcomes, end states kept, impassable edges avoided, setup tasks.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "asm_planner/goal_parser.h"
+#include "asm_planner/motion_cost.h"
+#include "asm_planner/plan_validator.h"
+#include "asm_planner/recovery.h"
+
+using namespace asm_planner;
+
+namespace
+{
+GoalSpec scenario(const std::string& name)
+{
+  GoalParseResult r = parseGoalFile(std::string(ASM_PLANNER_SCENARIOS) + "/" + name);
+  EXPECT_TRUE(r.outcome.ok());
+  return r.goal;
+}
+
+/// A planner session over one goal with the motion evaluator (proxy as optimistic model).
+struct Fixture
+{
+  explicit Fixture(const std::string& name)
+    : goal(scenario(name)), model(goal), graph(model), proxy(model), motion(model)
+  {
+    options.mode = SearchMode::LAZY;
+    AssemblyPlanner planner(graph, motion, &proxy);
+    planner.setup(options);
+    result = planner.solve();
+  }
+  GoalSpec goal;
+  AssemblyModel model;
+  AssemblyGraph graph;
+  GeometricProxyCost proxy;
+  MotionEdgeEvaluator motion;
+  SearchOptions options;
+  PlanResult result;
+};
+
+bool pathTouches(const std::vector<Pose2D>& path, const ObstacleSpec& o, double margin)
+{
+  for (std::size_t i = 0; i + 1 < path.size(); ++i)
+    for (int t = 0; t <= 50; ++t)
+    {
+      const double x = path[i].x + (path[i + 1].x - path[i].x) * t / 50.0;
+      const double y = path[i].y + (path[i + 1].y - path[i].y) * t / 50.0;
+      if (std::abs(x - o.center[0]) < o.size[0] / 2 + margin && std::abs(y - o.center[1]) < o.size[1] / 2 + margin)
+        return true;
+    }
+  return false;
+}
+}  // namespace
+
+TEST(Repair, ObstacleOnTheRetrievePathGivesAPathAroundIt)
+{
+  Fixture f("single_square.yaml");
+  ASSERT_TRUE(f.result.outcome.ok()) << f.result.outcome.message;
+  const Plan& plan = f.result.plan;
+  // A point on some step's retrieve drive far from every pose a robot must stand at (so that
+  // the box blocks only that drive): the repair must find a way around it.
+  int k = -1;
+  ObstacleSpec o;
+  o.id = "observed";
+  o.size = {{0.4, 0.4}};
+  for (std::size_t i = 0; i < plan.steps.size() && k < 0; ++i)
+  {
+    const std::vector<Pose2D>& path = plan.steps[i].retrieve_path;
+    for (std::size_t j = 0; j + 1 < path.size() && k < 0; ++j)
+      for (int t = 1; t < 10 && k < 0; ++t)
+      {
+        const double x = path[j].x + (path[j + 1].x - path[j].x) * t / 10.0;
+        const double y = path[j].y + (path[j + 1].y - path[j].y) * t / 10.0;
+        bool clear = true;
+        for (const Component& c : f.model.components())
+        {
+          clear = clear && std::hypot(c.pick.x - x, c.pick.y - y) > 1.0 &&
+                  std::hypot(c.center[0] - x, c.center[1] - y) > 1.0;
+          for (const Pose2D& a : c.approaches)
+            clear = clear && std::hypot(a.x - x, a.y - y) > 1.0;
+        }
+        clear = clear && std::hypot(path.front().x - x, path.front().y - y) > 1.0;
+        if (clear)
+        {
+          k = static_cast<int>(i);
+          o.center = {{x, y}};
+        }
+      }
+  }
+  ASSERT_GE(k, 0) << "no drive passes through open floor";
+  const PlanStep& step = plan.steps[k];
+  ASSERT_TRUE(pathTouches(step.retrieve_path, o, 0.0));
+  FailureReport failure;
+  failure.step = k;
+  failure.subtask = "RetrieveComponent";
+  failure.behaviour = "Goto";
+  failure.failure = "BLOCKED";
+  failure.has_robot_pose = true;
+  failure.robot_pose = step.robot_from;
+  failure.obstacles = {o};
+  RecoveryPlanner recovery(f.graph, f.motion, &f.proxy, f.options);
+  const RepairResult r = recovery.repair(plan, failure);
+  ASSERT_EQ(r.outcome.code, StatusCode::SUCCESS) << r.outcome.message;
+  const PlanStep& fixed = r.plan.steps[k];
+  EXPECT_EQ(fixed.component, step.component);
+  EXPECT_EQ(fixed.target, step.target) << "same end state";
+  EXPECT_FALSE(pathTouches(fixed.retrieve_path, o, 0.3)) << "the new path keeps the robot off the box";
+  EXPECT_TRUE(validatePlan(f.graph, r.plan).ok());
+  EXPECT_GT(r.stats.edges_reused + r.stats.edges_evaluated, 0u);
+}
+
+TEST(Repair, TypedRefusals)
+{
+  Fixture f("single_square.yaml");
+  ASSERT_TRUE(f.result.outcome.ok());
+  RecoveryPlanner recovery(f.graph, f.motion, &f.proxy, f.options);
+  FailureReport failure;
+  failure.step = 99;
+  EXPECT_EQ(recovery.repair(f.result.plan, failure).outcome.code, StatusCode::INVALID_REQUEST);
+  failure.step = 2;
+  failure.subtask = "Dance";
+  EXPECT_EQ(recovery.repair(f.result.plan, failure).outcome.code, StatusCode::INVALID_REQUEST);
+  failure.subtask = "InstallComponent";
+  failure.behaviour = "Manipulate";
+  failure.progress = 0.8;
+  const RepairResult late = recovery.repair(f.result.plan, failure);
+  EXPECT_EQ(late.outcome.code, StatusCode::NO_REPAIR);
+  EXPECT_NE(late.outcome.message.find("progressed too far"), std::string::npos);
+  failure.subtask = "BraceStructure";
+  failure.progress = 0.0;
+  EXPECT_EQ(recovery.repair(f.result.plan, failure).outcome.code, StatusCode::NO_REPAIR);
+  failure.subtask = "RetrieveComponent";
+  failure.progress = 1.5;
+  EXPECT_EQ(recovery.repair(f.result.plan, failure).outcome.code, StatusCode::INVALID_REQUEST);
+}
+
+TEST(Replan, AvoidsTheImpassableEdgeAndStartsWithSetupTasks)
+{
+  Fixture f("single_square.yaml");
+  ASSERT_TRUE(f.result.outcome.ok());
+  const Plan& plan = f.result.plan;
+  const int k = 3;
+  const PlanStep& failed = plan.steps[k];
+  ReplanRequest req;
+  req.installed = failed.source;
+  req.has_robot_pose = true;
+  req.robot_pose = f.model.component(failed.component).pick;
+  req.carried = failed.component;
+  req.braced = failed.brace.needed ? failed.brace.component : plan.steps[k - 1].component;
+  req.impassable.push_back(ImpassableEdge{failed.source, failed.component, -1});
+  RecoveryPlanner recovery(f.graph, f.motion, &f.proxy, f.options);
+  const ReplanResult r = recovery.replan(req);
+  ASSERT_EQ(r.outcome.code, StatusCode::SUCCESS) << r.outcome.message;
+  ASSERT_EQ(r.plan.setup.size(), 2u);
+  EXPECT_EQ(r.plan.setup[0].type, "ReturnComponent");
+  EXPECT_EQ(r.plan.setup[0].component, failed.component);
+  EXPECT_EQ(r.plan.setup[1].type, "ReleaseBrace");
+  EXPECT_EQ(r.plan.initial, failed.source);
+  ASSERT_FALSE(r.plan.steps.empty());
+  EXPECT_NE(r.plan.steps[0].component, failed.component) << "the failed edge is impassable";
+  EXPECT_TRUE(validatePlan(f.graph, r.plan).ok());
+  EXPECT_EQ(r.plan.steps.size(), plan.steps.size() - k);
+  EXPECT_GT(r.stats.edges_reused, 0u) << "the re-plan reuses the planning's evaluations";
+}
+
+TEST(Replan, RejectsBadStates)
+{
+  Fixture f("single_square.yaml");
+  RecoveryPlanner recovery(f.graph, f.motion, &f.proxy, f.options);
+  ReplanRequest req;
+  req.installed = {f.model.indexOf("n0_0"), f.model.indexOf("n1_1")};
+  EXPECT_EQ(recovery.replan(req).outcome.code, StatusCode::INVALID_REQUEST) << "disconnected";
+  req.installed = {f.model.indexOf("n0_0")};
+  req.carried = f.model.indexOf("n0_0");
+  const ReplanResult r = recovery.replan(req);
+  EXPECT_EQ(r.outcome.code, StatusCode::INVALID_REQUEST);
+  EXPECT_NE(r.outcome.message.find("already installed"), std::string::npos);
+  req.carried = 1000;
+  EXPECT_EQ(recovery.replan(req).outcome.code, StatusCode::INVALID_REQUEST);
+}
+
+TEST(Replan, SameRequestSamePlan)
+{
+  Fixture a("single_square.yaml");
+  Fixture b("single_square.yaml");
+  ReplanRequest req;
+  req.installed = a.result.plan.steps[2].source;
+  RecoveryPlanner ra(a.graph, a.motion, &a.proxy, a.options);
+  RecoveryPlanner rb(b.graph, b.motion, &b.proxy, b.options);
+  const ReplanResult x = ra.replan(req), y = rb.replan(req);
+  ASSERT_TRUE(x.outcome.ok() && y.outcome.ok());
+  EXPECT_EQ(planToYaml(x.plan, a.model), planToYaml(y.plan, b.model));
+}
