@@ -119,7 +119,10 @@ bool openSession(const std::string& goal_path, const SessionFlags& flags, bool j
   session.graph = std::make_unique<AssemblyGraph>(*session.model, internalRuleFromName(goal.planner.internal_rule));
   session.proxy = std::make_unique<GeometricProxyCost>(*session.model);
   if (flags.cost == "motion")
+  {
     session.motion = std::make_unique<MotionEdgeEvaluator>(*session.model);
+    session.motion_bound = std::make_unique<MotionBoundCost>(*session.motion);
+  }
   SearchOptions& o = session.options;
   o.graph = goal.planner.graph == "base" ? GraphKind::BASE : GraphKind::EXTENDED;
   o.mode = goal.planner.search == "eager" ? SearchMode::EAGER : SearchMode::LAZY;

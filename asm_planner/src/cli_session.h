@@ -35,12 +35,13 @@ struct Session
   std::unique_ptr<AssemblyGraph> graph;
   std::unique_ptr<GeometricProxyCost> proxy;
   std::unique_ptr<MotionEdgeEvaluator> motion;
+  std::unique_ptr<MotionBoundCost> motion_bound;
   SearchOptions options;
 
   /// The evaluator the search uses (motion, or the proxy with --cost proxy).
   EdgeCostModel& costs() { return motion ? static_cast<EdgeCostModel&>(*motion) : *proxy; }
   /// The optimistic model for lazy and base searches (nullptr when costs() is the proxy).
-  EdgeCostModel* optimistic() { return motion ? proxy.get() : nullptr; }
+  EdgeCostModel* optimistic() { return motion_bound.get(); }
 };
 
 /// Parses one of the shared flags at argv[i] (advancing i past its value). Returns 1 when it was

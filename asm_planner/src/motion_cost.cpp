@@ -269,7 +269,8 @@ struct MotionEdgeEvaluator::Impl
 {
   Impl(const AssemblyModel& m, const MotionCostOptions& o) : model(m), options(o), proxy(m) {}
 
-  EdgeCost compute(const EdgeQuery& q, Worker& w, bool& sampled);
+  /// The evaluation, or with `bound_only` its cheap lower bound (see MotionEdgeEvaluator::bound).
+  EdgeCost compute(const EdgeQuery& q, Worker& w, bool& sampled, bool bound_only = false);
   DriveResult drive(Worker& w, const Key& key, const Pose2D& from, const Pose2D& to,
                     const WorldScene& scene);
   /// A drive from an arbitrary pose (repair, re-plan): not cached, seeded from its poses.
@@ -366,7 +367,8 @@ DriveResult MotionEdgeEvaluator::Impl::poseDrive(Worker& w, const Pose2D& from, 
   return w.planner->plan(from, to, static_cast<uint32_t>(mix(h, salt) >> 16));
 }
 
-EdgeCost MotionEdgeEvaluator::Impl::compute(const EdgeQuery& q, Worker& w, bool& sampled)
+EdgeCost MotionEdgeEvaluator::Impl::compute(const EdgeQuery& q, Worker& w, bool& sampled,
+                                           bool bound_only)
 {
   const GoalSpec& goal = model.goal();
   const int c = q.component;
@@ -441,6 +443,53 @@ EdgeCost MotionEdgeEvaluator::Impl::compute(const EdgeQuery& q, Worker& w, bool&
   // RetrieveComponent: drive to the pick pose (the component still in its slot), then lift.
   const WorldScene retrieve_scene{words.data(), c, {}};
   const WorldScene carry_scene{words.data(), c, carried};
+  if (bound_only)
+  {
+    // Everything but the drives: straight lines instead of paths, and the clearance at the
+    // drives' end poses (every path's clearance is at most that: its end poses are sampled).
+    const bool held = q.carrying && q.from_pose;
+    const Pose2D from = q.from_pose ? *q.from_pose : positionPose(model, q.from_position);
+    const double cap = options.drive.clearance_cap;
+    double clearance = cap;
+    world.setScene(retrieve_scene);
+    if (!held)
+    {
+      if (!planner.poseFree(comp.pick))
+        return fail("RetrieveComponent",
+                    "pick pose of " + comp.id + " at " + at(comp.pick) + " " + collision(comp.pick));
+      clearance = std::min(clearance, world.clearance(comp.pick, cap));
+      if (q.from_position != ANY_POSITION || q.from_pose)
+        clearance = std::min(clearance, world.clearance(from, cap));
+    }
+    world.setScene(carry_scene);
+    if (!held && !planner.poseFree(comp.pick))
+      return fail("RetrieveComponent", "lifting " + comp.id + " at its pick pose " +
+                                           at(comp.pick) + ": " + collision(comp.pick));
+    clearance = std::min(clearance, world.clearance(approach, cap));
+    if (held)
+    {
+      clearance = std::min(clearance, world.clearance(from, cap));
+      e.drive_to_install = distance(from, approach);
+    }
+    else
+    {
+      e.drive_to_storage = q.from_position == ANY_POSITION && !q.from_pose
+                               ? proxy.retrieveLowerBound(ANY_POSITION, c)
+                               : distance(from, comp.pick);
+      e.drive_to_install = distance(comp.pick, approach);
+    }
+    if (q.from_position == ANY_POSITION && !q.from_pose)
+      clearance = cap;  // the start of the drive is unknown
+    e.clearance = clearance;
+    e.cost = e.drive_to_storage + e.drive_to_install + e.manipulation;
+    e.cost += options.clearance_weight * std::max(0.0, options.clearance_soft - clearance);
+    if (e.brace.needed)
+      e.cost += options.brace_cost;
+    if (e.reposition.needed)
+      e.cost += options.reposition_cost;
+    e.cost = std::max(0.0, e.cost * (1.0 - 1e-12));  // rounding must not lift it above the truth
+    return e;
+  }
   world.setScene(retrieve_scene);
   double clearance = options.drive.clearance_cap;
   if (q.carrying && q.from_pose)
@@ -563,6 +612,32 @@ EdgeCost MotionEdgeEvaluator::evaluate(const EdgeQuery& query)
   ++impl_->evaluations;
   impl_->durations_ms.push_back(ms);
   return e;
+}
+
+EdgeCost MotionEdgeEvaluator::bound(const EdgeQuery& query)
+{
+  std::shared_lock<std::shared_mutex> world_lock(impl_->world_mutex);
+  std::unique_ptr<Worker> w = impl_->acquire();
+  bool sampled = false;
+  EdgeCost e = impl_->compute(query, *w, sampled, true);
+  impl_->release(std::move(w));
+  return e;
+}
+
+double MotionEdgeEvaluator::stateLowerBound(const Word* state) const
+{
+  // Every node but the first is installed at the free end of a hanging beam (its only link to
+  // the structure), so it needs the brace.
+  int missing_nodes = 0;
+  bool empty = true;
+  for (const Component& c : impl_->model.components())
+  {
+    const bool installed = testBit(state, c.index);
+    empty = empty && !installed;
+    if (c.kind == ComponentKind::NODE && !installed)
+      ++missing_nodes;
+  }
+  return impl_->options.brace_cost * std::max(0, missing_nodes - (empty ? 1 : 0));
 }
 
 double MotionEdgeEvaluator::lowerBound(int component) const

@@ -146,6 +146,7 @@ double AssemblyPlanner::heuristic(const Word* state, int position) const
     h += position == ANY_POSITION ? costs_.lowerBound(c) : costs_.installLowerBound(c);
   }
   const int m = static_cast<int>(missing.size());
+  h += costs_.stateLowerBound(state);
   if (position == ANY_POSITION || m == 0)
     return h;
   if (m > ASSIGNMENT_LIMIT)

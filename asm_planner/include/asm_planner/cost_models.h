@@ -64,6 +64,9 @@ public:
   /// installLowerBound(component). The defaults put the whole bound in the second part.
   virtual double retrieveLowerBound(int /*from_position*/, int /*component*/) const { return 0.0; }
   virtual double installLowerBound(int component) const { return lowerBound(component); }
+  /// A lower bound on the cost still to pay from `state` on that no per-component bound covers
+  /// (e.g. crane steps); consistent: it drops by at most an edge's extra cost along the edge.
+  virtual double stateLowerBound(const Word* /*state*/) const { return 0.0; }
   /// retrieveLowerBound from an arbitrary robot pose (re-plan from where the robot stopped).
   virtual double retrieveLowerBoundFromPose(const Pose2D& /*pose*/, int /*component*/) const
   {

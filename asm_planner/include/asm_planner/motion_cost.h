@@ -79,6 +79,12 @@ class MotionEdgeEvaluator : public EdgeCostModel
   ~MotionEdgeEvaluator() override;
 
   EdgeCost evaluate(const EdgeQuery& query) override;
+  /// A cheap lower bound of evaluate(): the same checks of the poses (approach, pick, crane) and
+  /// the same crane costs, but straight lines for the drives and the clearance only at their end
+  /// poses. Never above evaluate()'s cost; impassable only when evaluate() is. Not cached.
+  EdgeCost bound(const EdgeQuery& query);
+  /// brace_cost for every node still to install but the first (each needs the brace).
+  double stateLowerBound(const Word* state) const override;
   /// GeometricProxyCost's bounds (every motion cost is at least the proxy cost).
   double lowerBound(int component) const override;
   double retrieveLowerBound(int from_position, int component) const override;
@@ -117,6 +123,19 @@ class MotionEdgeEvaluator : public EdgeCostModel
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
+};
+
+/// The optimistic model of the lazy search over motion costs: MotionEdgeEvaluator::bound().
+class MotionBoundCost : public EdgeCostModel
+{
+public:
+  explicit MotionBoundCost(MotionEdgeEvaluator& motion) : motion_(motion) {}
+  EdgeCost evaluate(const EdgeQuery& query) override { return motion_.bound(query); }
+  double lowerBound(int component) const override { return motion_.lowerBound(component); }
+  std::string name() const override { return "motion_bound"; }
+
+private:
+  MotionEdgeEvaluator& motion_;
 };
 
 }  // namespace asm_planner
