@@ -626,18 +626,31 @@ EdgeCost MotionEdgeEvaluator::bound(const EdgeQuery& query)
 
 double MotionEdgeEvaluator::stateLowerBound(const Word* state) const
 {
-  // Every node but the first is installed at the free end of a hanging beam (its only link to
-  // the structure), so it needs the brace.
-  int missing_nodes = 0;
+  // Braces still to come. A node joins the structure only through a beam hanging from its
+  // neighbour, so installing it needs the brace; and that beam, installed while the node was
+  // missing, hung too. Every missing node thus costs one brace, plus one more when no installed
+  // beam reaches it yet (its beam is still to install, hanging). From the empty structure a
+  // sequence needs 2 (nodes - 1) braces whether it starts with a node or a lone beam.
+  const AssemblyModel& model = impl_->model;
+  int missing = 0, unreached = 0, nodes = 0;
   bool empty = true;
-  for (const Component& c : impl_->model.components())
+  for (const Component& c : model.components())
   {
     const bool installed = testBit(state, c.index);
     empty = empty && !installed;
-    if (c.kind == ComponentKind::NODE && !installed)
-      ++missing_nodes;
+    if (c.kind != ComponentKind::NODE)
+      continue;
+    ++nodes;
+    if (installed)
+      continue;
+    ++missing;
+    bool reached = false;
+    for (int b : model.neighbours(c.index))
+      reached = reached || testBit(state, b);
+    unreached += reached ? 0 : 1;
   }
-  return impl_->options.brace_cost * std::max(0, missing_nodes - (empty ? 1 : 0));
+  const int braces = empty ? std::max(0, 2 * (nodes - 1)) : missing + unreached;
+  return impl_->options.brace_cost * braces;
 }
 
 double MotionEdgeEvaluator::lowerBound(int component) const

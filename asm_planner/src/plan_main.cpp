@@ -101,7 +101,9 @@ int main(int argc, char** argv)
   PlanResult result = planner.solve();
   if (result.outcome.ok())
   {
-    const Outcome valid = validatePlan(graph, result.plan);
+    Outcome valid = validatePlan(graph, result.plan);
+    if (valid.ok())
+      valid = validatePlanPaths(model, result.plan);
     if (!valid.ok())  // a planner bug, never a user error: refuse to print a bad plan
       result.outcome = Outcome::failure(StatusCode::INFEASIBLE,
                                         "internal error: the plan failed validation: " + valid.message);

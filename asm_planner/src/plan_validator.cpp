@@ -4,6 +4,8 @@
 #include <cmath>
 #include <set>
 
+#include "geometry2d.h"
+
 namespace asm_planner
 {
 namespace
@@ -64,6 +66,89 @@ Outcome validatePlan(const AssemblyGraph& graph, const Plan& plan)
                             "the plan ends with " + std::to_string(current.size()) + " of " +
                                 std::to_string(n) + " components installed, not the goal");
   return Outcome::success("plan valid");
+}
+
+Outcome validatePlanPaths(const AssemblyModel& model, const Plan& plan, double resolution)
+{
+  using geometry::OrientedBox;
+  const GoalSpec& goal = model.goal();
+  const geometry::Vec2 half{goal.manipulator.footprint[0] / 2, goal.manipulator.footprint[1] / 2};
+  std::vector<std::pair<std::string, OrientedBox>> fixed;
+  for (const ObstacleSpec& o : goal.environment.obstacles)
+    fixed.emplace_back("obstacle " + o.id, OrientedBox{{o.center[0], o.center[1]}, {o.size[0] / 2, o.size[1] / 2}, o.yaw});
+  auto box_of = [&](int c) {
+    const Component& comp = model.component(c);
+    return OrientedBox{{comp.center[0], comp.center[1]}, {comp.size[0] / 2, comp.size[1] / 2}, comp.yaw};
+  };
+  // carried >= 0: the install drive, with the component held approach_standoff ahead of the base
+  // as it will be installed from `approach` (it may touch the components it joins).
+  auto check = [&](const std::vector<Pose2D>& path, const std::vector<int>& installed,
+                   const std::string& what, int carried = -1, int approach = 0) -> Outcome {
+    for (std::size_t i = 0; i + 1 < path.size() || (i == 0 && path.size() == 1); ++i)
+    {
+      const Pose2D& a = path[i];
+      const Pose2D& b = path.size() == 1 ? path[i] : path[i + 1];
+      const double turn = std::remainder(b.yaw - a.yaw, 2.0 * M_PI);
+      const double len = std::hypot(b.x - a.x, b.y - a.y) + std::abs(turn) * std::hypot(half.x, half.y);
+      const int steps = std::max(1, static_cast<int>(std::ceil(len / resolution)));
+      for (int k = 0; k <= steps; ++k)
+      {
+        const double t = static_cast<double>(k) / steps;
+        const Pose2D p{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.yaw + t * turn};
+        const OrientedBox robot{{p.x, p.y}, half, p.yaw};
+        auto where = [&]() {
+          char buf[96];
+          std::snprintf(buf, sizeof(buf), " at (%.2f, %.2f)", p.x, p.y);
+          return what + buf;
+        };
+        if (!geometry::inside(robot, goal.environment.bounds))
+          return Outcome::failure(StatusCode::INVALID_REQUEST, where() + " leaves the room");
+        for (const auto& [name, box] : fixed)
+          if (geometry::overlap(robot, box))
+            return Outcome::failure(StatusCode::INVALID_REQUEST, where() + " hits " + name);
+        for (int c : installed)
+          if (geometry::overlap(robot, box_of(c)))
+            return Outcome::failure(StatusCode::INVALID_REQUEST,
+                                    where() + " hits installed " + model.component(c).id);
+        if (carried < 0)
+          continue;
+        const Component& cc = model.component(carried);
+        const double sd = goal.manipulator.approach_standoff;
+        const double rel = cc.yaw - cc.approaches[approach].yaw;
+        const OrientedBox held{{p.x + sd * std::cos(p.yaw), p.y + sd * std::sin(p.yaw)},
+                               {std::max(cc.size[0] / 2 - 0.01, 0.0), std::max(cc.size[1] / 2 - 0.01, 0.0)},
+                               p.yaw + rel};
+        if (!geometry::inside(held, goal.environment.bounds))
+          return Outcome::failure(StatusCode::INVALID_REQUEST, where() + ": the carried " + cc.id + " leaves the room");
+        for (const auto& [name, box] : fixed)
+          if (geometry::overlap(held, box))
+            return Outcome::failure(StatusCode::INVALID_REQUEST, where() + ": the carried " + cc.id + " hits " + name);
+        const std::vector<int>& joins = model.neighbours(carried);
+        for (int c : installed)
+          if (std::find(joins.begin(), joins.end(), c) == joins.end() && geometry::overlap(held, box_of(c)))
+            return Outcome::failure(StatusCode::INVALID_REQUEST,
+                                    where() + ": the carried " + cc.id + " hits installed " + model.component(c).id);
+      }
+    }
+    return Outcome::success();
+  };
+  for (std::size_t i = 0; i < plan.setup.size(); ++i)
+  {
+    const Outcome o = check(plan.setup[i].path, plan.initial, "setup task " + std::to_string(i + 1) + " (" + plan.setup[i].type + ")");
+    if (!o.ok())
+      return o;
+  }
+  for (std::size_t i = 0; i < plan.steps.size(); ++i)
+  {
+    const PlanStep& s = plan.steps[i];
+    const std::string step = "step " + std::to_string(i + 1) + " (" + s.component_id + ")";
+    Outcome o = check(s.retrieve_path, s.source, step + " retrieve drive");
+    if (o.ok())
+      o = check(s.install_path, s.source, step + " install drive", s.component, s.approach);
+    if (!o.ok())
+      return o;
+  }
+  return Outcome::success("every drive is collision-free");
 }
 
 }  // namespace asm_planner

@@ -83,7 +83,7 @@ class MotionEdgeEvaluator : public EdgeCostModel
   /// the same crane costs, but straight lines for the drives and the clearance only at their end
   /// poses. Never above evaluate()'s cost; impassable only when evaluate() is. Not cached.
   EdgeCost bound(const EdgeQuery& query);
-  /// brace_cost for every node still to install but the first (each needs the brace).
+  /// brace_cost times a lower bound on the braces still to come (see motion_cost.cpp).
   double stateLowerBound(const Word* state) const override;
   /// GeometricProxyCost's bounds (every motion cost is at least the proxy cost).
   double lowerBound(int component) const override;

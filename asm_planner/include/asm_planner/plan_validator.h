@@ -15,4 +15,11 @@ namespace asm_planner
 /// INVALID_REQUEST naming the first offending step.
 Outcome validatePlan(const AssemblyGraph& graph, const Plan& plan);
 
+/// Checks every Goto path of the plan (retrieve and install drives, setup tasks) with planar
+/// boxes, independently of the motion planner's FCL world: the robot footprint, at poses
+/// interpolated every `resolution` metres along each segment (yaw along the shorter arc), must
+/// stay inside the room and off every obstacle and every component installed in the step's
+/// source state. INVALID_REQUEST naming the step, the drive and the point otherwise.
+Outcome validatePlanPaths(const AssemblyModel& model, const Plan& plan, double resolution = 0.05);
+
 }  // namespace asm_planner
