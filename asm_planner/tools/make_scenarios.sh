@@ -51,3 +51,27 @@ make_one four_square_lattice 2 2 "Four-square lattice: 9 nodes and 12 beams (21 
   "{id: pallet, center: [7.6, 18.3], size: [1, 0.6], yaw: 0, height: 0.3}" \
   "{id: cabinet, center: [0.35, 11.7], size: [0.4, 1], yaw: 0, height: 1.8}"
 echo "scenarios written to $here/scenarios"
+# Unreachable: single_square with a partition just north of the storage aisles and the robot
+# start on the structure's side of it: no pick pose can be reached (plan exits 1, INFEASIBLE).
+/usr/bin/python3 - "$here/scenarios/single_square.yaml" "$here/scenarios/unreachable_storage.yaml" <<'PY'
+import sys
+text = open(sys.argv[1]).read()
+lines = text.splitlines()
+out = ["# Unreachable storage: the single square with a partition wall between the storage area and",
+       "# the rest of the room, the robot on the far side. Every RetrieveComponent is impassable:",
+       "# `plan --cost motion` exits 1 with INFEASIBLE naming the component and the sub-task.",
+       "# Made by asm_planner/tools/make_scenarios.sh."]
+for l in lines:
+    if l.startswith("#"):
+        continue
+    if l.startswith("name:"):
+        l = "name: unreachable_storage"
+    if l.strip().startswith("start:"):
+        l = "    start: {x: 3.15, y: 7.7, yaw: 0}"
+    out.append(l)
+    if l.strip() == "obstacles:":
+        out.append("    - {id: partition, center: [3.15, 7.05], size: [6.3, 0.2], yaw: 0, height: 2}")
+open(sys.argv[2], "w").write("\n".join(out) + "\n")
+PY
+open_check=$(rosrun asm_planner plan "$here/scenarios/unreachable_storage.yaml" --cost proxy >/dev/null 2>&1; echo $?)
+[ "$open_check" = 0 ] || { echo "unreachable_storage.yaml should be a valid goal" >&2; exit 1; }

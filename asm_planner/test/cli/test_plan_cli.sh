@@ -75,6 +75,14 @@ else
   fail "infeasible goal" "rc=$rc $(cat "$tmp/err")"
 fi
 
+# 5b. Storage walled off, motion-evaluated: exit 1, INFEASIBLE naming RetrieveComponent.
+out=$(rosrun asm_planner plan "$scen/unreachable_storage.yaml" --cost motion --json 2>"$tmp/err"); rc=$?
+if [ $rc -eq 1 ] && [ "$(echo "$out" | json_field status)" = INFEASIBLE ] && grep -q "RetrieveComponent: no path" "$tmp/err"; then
+  pass "walled-off storage exits 1 naming RetrieveComponent"
+else
+  fail "walled-off storage" "rc=$rc $(cat "$tmp/err")"
+fi
+
 # 6. lattice: component counts, its output plans, bad arguments exit 2 with nothing on stdout.
 for s in 1:1:8 2:1:13 2:2:21 10:10:341; do
   IFS=: read -r w h n <<<"$s"

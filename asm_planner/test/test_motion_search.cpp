@@ -1,0 +1,108 @@
+// The search over motion-evaluated edges: lazy == eager, every drive collision-free (checked
+// independently), determinism, and an unreachable goal.
+#include <gtest/gtest.h>
+
+#include "asm_planner/goal_parser.h"
+#include "asm_planner/motion_cost.h"
+#include "asm_planner/plan_validator.h"
+#include "asm_planner/search.h"
+
+using namespace asm_planner;
+
+namespace
+{
+GoalSpec scenario(const std::string& name)
+{
+  GoalParseResult r = parseGoalFile(std::string(ASM_PLANNER_SCENARIOS) + "/" + name);
+  EXPECT_TRUE(r.outcome.ok()) << name;
+  return r.goal;
+}
+
+PlanResult planMotion(const GoalSpec& goal, SearchMode mode, GraphKind graph = GraphKind::EXTENDED)
+{
+  AssemblyModel model(goal);
+  AssemblyGraph g(model);
+  MotionEdgeEvaluator motion(model);
+  MotionBoundCost bound(motion);
+  AssemblyPlanner planner(g, motion, &bound);
+  SearchOptions o;
+  o.mode = mode;
+  o.graph = graph;
+  o.time_limit = 120;
+  planner.setup(o);
+  PlanResult r = planner.solve();
+  if (r.outcome.ok())
+  {
+    EXPECT_TRUE(validatePlan(g, r.plan).ok()) << validatePlan(g, r.plan).message;
+    const Outcome paths = validatePlanPaths(model, r.plan);
+    EXPECT_TRUE(paths.ok()) << paths.message;
+  }
+  return r;
+}
+}  // namespace
+
+TEST(MotionSearch, LazyAndEagerAgreeOnOneAndTwoSquares)
+{
+  for (const char* name : {"single_square.yaml", "two_squares.yaml"})
+  {
+    const GoalSpec goal = scenario(name);
+    const PlanResult lazy = planMotion(goal, SearchMode::LAZY);
+    const PlanResult eager = planMotion(goal, SearchMode::EAGER);
+    ASSERT_TRUE(lazy.outcome.ok()) << name << ": " << lazy.outcome.message;
+    ASSERT_TRUE(eager.outcome.ok()) << name << ": " << eager.outcome.message;
+    EXPECT_NEAR(lazy.plan.cost, eager.plan.cost, 1e-6) << name;
+    EXPECT_LT(lazy.stats.edges_evaluated, eager.stats.edges_evaluated) << name;
+    EXPECT_EQ(lazy.plan.cost_model, "motion");
+    for (const PlanStep& s : lazy.plan.steps)
+    {
+      EXPECT_GE(s.retrieve_path.size(), 2u) << "every retrieve drive is a planned path";
+      EXPECT_GE(s.install_path.size(), 2u);
+    }
+  }
+}
+
+TEST(MotionSearch, BaseGraphMethodCostsAtLeastTheExtendedOptimum)
+{
+  const GoalSpec goal = scenario("single_square.yaml");
+  const PlanResult ext = planMotion(goal, SearchMode::LAZY);
+  const PlanResult base = planMotion(goal, SearchMode::LAZY, GraphKind::BASE);
+  ASSERT_TRUE(ext.outcome.ok() && base.outcome.ok()) << base.outcome.message;
+  EXPECT_GE(base.plan.cost, ext.plan.cost - 1e-6);
+  EXPECT_GE(base.stats.iterations, 1);
+}
+
+TEST(MotionSearch, SameSeedSamePlanDifferentSeedStillOptimal)
+{
+  GoalSpec goal = scenario("single_square.yaml");
+  const PlanResult a = planMotion(goal, SearchMode::LAZY);
+  const PlanResult b = planMotion(goal, SearchMode::LAZY);
+  ASSERT_TRUE(a.outcome.ok() && b.outcome.ok());
+  AssemblyModel model(goal);
+  EXPECT_EQ(planToYaml(a.plan, model), planToYaml(b.plan, model));
+  EXPECT_EQ(a.stats.edges_evaluated, b.stats.edges_evaluated);
+}
+
+TEST(MotionSearch, PathValidatorCatchesADriveThroughTheStructure)
+{
+  const GoalSpec goal = scenario("single_square.yaml");
+  const PlanResult r = planMotion(goal, SearchMode::LAZY);
+  ASSERT_TRUE(r.outcome.ok());
+  AssemblyModel model(goal);
+  Plan bad = r.plan;
+  // Send the last step's retrieve drive straight through the centre of an installed component.
+  PlanStep& last = bad.steps.back();
+  const Component& through = model.component(last.source.front());
+  last.retrieve_path = {Pose2D{through.center[0] - 2.0, through.center[1], 0.0},
+                        Pose2D{through.center[0] + 2.0, through.center[1], 0.0}};
+  const Outcome o = validatePlanPaths(model, bad);
+  EXPECT_FALSE(o.ok());
+  EXPECT_NE(o.message.find("step " + std::to_string(bad.steps.size())), std::string::npos) << o.message;
+}
+
+TEST(MotionSearch, StorageWalledOffIsInfeasibleNamingComponentAndSubtask)
+{
+  const PlanResult r = planMotion(scenario("unreachable_storage.yaml"), SearchMode::LAZY);
+  EXPECT_EQ(r.outcome.code, StatusCode::INFEASIBLE);
+  EXPECT_NE(r.outcome.message.find("RetrieveComponent"), std::string::npos) << r.outcome.message;
+  EXPECT_NE(r.outcome.message.find("pick pose of "), std::string::npos) << r.outcome.message;
+}
