@@ -2,8 +2,14 @@
 <package format="2">
   <name>asm_executive</name>
   <version>0.1.0</version>
-  <description>asm: asm_executive (placeholder until its issue lands; builds and claims nothing).</description>
+  <description>
+    Task-tree executive for robotic assembly. asm_executive_core is ROS-free: stateful task
+    nodes with TDL-style failure handlers, the structure-assembly template, the recovery levels
+    (contingency, repair, re-plan, operator), world-state bookkeeping and progress files.
+  </description>
   <maintainer email="maintainers@asm-robotics.org">asm maintainers</maintainer>
   <license>BSD</license>
   <buildtool_depend>catkin</buildtool_depend>
+  <depend>yaml-cpp</depend>
+  <test_depend>gtest</test_depend>
 </package>

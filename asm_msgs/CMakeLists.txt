@@ -1,4 +1,27 @@
 cmake_minimum_required(VERSION 3.0.2)
 project(asm_msgs)
-find_package(catkin REQUIRED)
-catkin_package()
+
+find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs)
+
+add_message_files(FILES
+  Outcome.msg
+  Component.msg
+  CraneStep.msg
+  AssemblyStep.msg
+  SetupTask.msg
+  PlanStatistics.msg
+  AssemblyPlan.msg
+  Obstacle.msg
+  FailureReport.msg
+  ImpassableEdge.msg
+  GraphCounts.msg
+)
+add_service_files(FILES
+  PlanAssembly.srv
+  RepairStep.srv
+  Replan.srv
+  GetGraphStats.srv
+)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+
+catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs)

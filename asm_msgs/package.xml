@@ -2,8 +2,16 @@
 <package format="2">
   <name>asm_msgs</name>
   <version>0.1.0</version>
-  <description>asm: asm_msgs (placeholder until its issue lands; builds and claims nothing).</description>
+  <description>
+    asm interfaces: the planner's messages (plans, steps, setup tasks, failure reports, typed
+    outcomes) and services (PlanAssembly, RepairStep, Replan, GetGraphStats). Every interface
+    between asm nodes lives here.
+  </description>
   <maintainer email="maintainers@asm-robotics.org">asm maintainers</maintainer>
   <license>BSD</license>
   <buildtool_depend>catkin</buildtool_depend>
+  <build_depend>message_generation</build_depend>
+  <depend>std_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <exec_depend>message_runtime</exec_depend>
 </package>

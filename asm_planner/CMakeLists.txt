@@ -8,7 +8,8 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED)
+# The ROS components serve planner_node only; asm_planner_core never links them.
+find_package(catkin REQUIRED COMPONENTS roscpp tf2_ros geometry_msgs visualization_msgs asm_msgs)
 find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 REQUIRED)
 find_package(ompl REQUIRED)
@@ -17,6 +18,7 @@ find_package(fcl REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES asm_planner_core
+  CATKIN_DEPENDS roscpp tf2_ros geometry_msgs visualization_msgs asm_msgs
 )
 
 include_directories(include)
@@ -62,6 +64,16 @@ add_executable(lattice src/lattice_main.cpp)
 target_link_libraries(lattice asm_planner_cli)
 add_executable(benchmark_graph tools/benchmark_graph.cpp)
 target_link_libraries(benchmark_graph asm_planner_core)
+add_executable(benchmark_planning tools/benchmark_planning.cpp)
+target_link_libraries(benchmark_planning asm_planner_core)
+target_compile_definitions(benchmark_planning PRIVATE
+  ASM_PLANNER_SCENARIOS="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
+
+# The ROS shell: services, markers, frames (ROS is linked here only).
+add_executable(planner_node src/planner_node.cpp src/planner_ros.cpp src/planner_session.cpp)
+target_include_directories(planner_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(planner_node asm_planner_core ${catkin_LIBRARIES})
+add_dependencies(planner_node ${catkin_EXPORTED_TARGETS})
 
 if(CATKIN_ENABLE_TESTING)
   set(ASM_TEST_DEFS
@@ -87,4 +99,15 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_recovery PRIVATE ${ASM_TEST_DEFS})
   catkin_add_gtest(test_svg test/test_svg.cpp)
   target_link_libraries(test_svg asm_planner_core ${GTEST_MAIN_LIBRARIES})
+endif()
+
+# rostest of planner_node (plan / repair / replan round trips, bad requests, markers, frames).
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(test_planner_node test/planner_node.test test/test_planner_node.cpp)
+  target_include_directories(test_planner_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_planner_node asm_planner_core ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+  target_compile_definitions(test_planner_node PRIVATE
+    ASM_PLANNER_SCENARIOS="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
+  add_dependencies(test_planner_node ${catkin_EXPORTED_TARGETS} planner_node)
 endif()

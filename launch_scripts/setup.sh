@@ -11,7 +11,8 @@ cd "$root"
 packages=(build-essential cmake ros-base-dev python3-rostest librostest-dev rosbash
   libtf2-ros-dev python3-tf2-ros libactionlib-dev python3-actionlib libompl-dev libfcl-dev
   libbullet-dev libeigen3-dev liblcm-dev liblcm-bin libstd-srvs-dev libgtest-dev libyaml-cpp-dev
-  libvisualization-msgs-dev python3-yaml clang-format)
+  libvisualization-msgs-dev python3-yaml clang-format
+  libgeometry-msgs-dev python3-visualization-msgs)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -25,7 +25,7 @@ const std::string USAGE = std::string(
                           "exit status: 0 plan found, 1 no plan (INFEASIBLE, TIMEOUT), 2 invalid input\n";
 
 /// Extended-graph edges for edges_total: counted when the graph has at most this many states.
-constexpr uint64_t EDGES_TOTAL_STATE_LIMIT = 2000000;
+constexpr uint64_t EDGES_TOTAL_STATE_LIMIT = 300000;
 }  // namespace
 
 int main(int argc, char** argv)
@@ -73,9 +73,9 @@ int main(int argc, char** argv)
   const AssemblyModel& model = *session.model;
   const AssemblyGraph& graph = *session.graph;
 
+  // Always counted (for edges_total), within a state limit unless --count asks for all of it.
   GraphCounts counts;
   bool counted = false;
-  if (count || session.options.graph == GraphKind::EXTENDED)
   {
     const Outcome co = countGraph(graph, counts, count ? 0 : EDGES_TOTAL_STATE_LIMIT);
     counted = co.ok();

@@ -50,6 +50,14 @@ make_one four_square_lattice 2 2 "Four-square lattice: 9 nodes and 12 beams (21 
   "{id: pillar, center: [8, 11.8], size: [0.3, 0.3], yaw: 0, height: 2}" \
   "{id: pallet, center: [7.6, 18.3], size: [1, 0.6], yaw: 0, height: 0.3}" \
   "{id: cabinet, center: [0.35, 11.7], size: [0.4, 1], yaw: 0, height: 1.8}"
+make_one tight_four_square 2 2 "Tight four-square lattice: the four-square lattice with pillars on four outer approach poses, so those beams must be installed from inside their cells before the cells close; the cheapest symbolic order fails and the base-graph method needs several iterations." \
+  "{min: [0.3, 10.8], max: [8, 18.5]}" \
+  "{id: pillar_s, center: [3.15, 11.65], size: [0.3, 0.3], yaw: 0, height: 2}" \
+  "{id: pillar_n, center: [5.15, 17.65], size: [0.3, 0.3], yaw: 0, height: 2}" \
+  "{id: pillar_w, center: [1.15, 15.65], size: [0.3, 0.3], yaw: 0, height: 2}" \
+  "{id: pillar_e, center: [7.15, 13.65], size: [0.3, 0.3], yaw: 0, height: 2}" \
+  "{id: crate, center: [0.6, 18.2], size: [0.8, 0.6], yaw: 0, height: 0.8}" \
+  "{id: cabinet, center: [0.35, 11.7], size: [0.4, 1], yaw: 0, height: 1.8}"
 echo "scenarios written to $here/scenarios"
 # Unreachable: single_square with a partition just north of the storage aisles and the robot
 # start on the structure's side of it: no pick pose can be reached (plan exits 1, INFEASIBLE).

@@ -1,0 +1,51 @@
+/// @file config.h
+/// Executive configuration (later filled from rosparam by the ROS shell).
+#pragma once
+
+#include <map>
+#include <set>
+#include <string>
+
+#include "asm_executive/behaviour.h"
+#include "asm_executive/handlers.h"
+
+namespace asm_executive
+{
+/// Recovery policy and timing of the executive.
+struct ExecutiveConfig
+{
+  /// Level 1: retries per failure type for every behaviour (see defaultRetryLimits()).
+  RetryLimits retry_limits = defaultRetryLimits();
+  /// Level 1: per-behaviour overrides; a kind listed here uses only its own limits.
+  std::map<BehaviourKind, RetryLimits> behaviour_retry_limits;
+  /// Level 1: seconds to wait before a retry.
+  double retry_delay = 0.0;
+  /// Behaviour timeouts in seconds (missing or <= 0: none).
+  std::map<BehaviourKind, double> timeouts;
+  /// Level 2: repair requests per step before the failure goes to re-planning.
+  int max_repairs_per_step = 2;
+  /// Level 3: re-plan requests per assembly before the failure goes to the operator.
+  int max_replans = 3;
+  /// Level 4: when true, every failure that escapes the behaviour retries goes straight to the
+  /// operator (no automatic repair or re-plan): the operator decides each time.
+  bool operator_mode = false;
+  /// Failure types that skip repair and re-plan and go to the operator (or fail the assembly):
+  /// the planner cannot fix an emergency stop, a foreign preemption or a missing server.
+  std::set<FailureType> operator_only = {FailureType::ESTOP, FailureType::PREEMPTED,
+                                         FailureType::UNAVAILABLE};
+  /// When true, BraceStructure / RepositionStructure run concurrently with RetrieveComponent
+  /// (serial constraints: Brace before Reposition, both and Retrieve before Install).
+  bool crane_parallel = false;
+
+  /// The retry limits of `kind`.
+  const RetryLimits& retryLimitsFor(BehaviourKind kind) const;
+  /// The timeout of `kind` (0: none).
+  double timeoutFor(BehaviourKind kind) const;
+  /// BLOCKED 2, STALLED 2, MARKERS_NOT_VISIBLE 3, MISALIGNED 2, GRASP_FAILED 2, COLLISION_STOP 1,
+  /// TIMEOUT 1, BRACE_FAILED 1, REPOSITION_FAILED 1, CONNECTION_FAILED 1; the rest 0.
+  static RetryLimits defaultRetryLimits();
+  /// Multi-line description (for logs and the README).
+  std::string describe() const;
+};
+
+}  // namespace asm_executive

@@ -1,0 +1,67 @@
+/// @file task_template.h
+/// The structure-assembly task template (the paper's Fig. 4): instantiates and parameterises the
+/// task tree of a plan and attaches the recovery handlers of each level.
+///
+///   AssembleStructure                      [Replan, Operator]  (operator_mode: [Operator])
+///     ReturnComponent / ReleaseBrace       setup tasks (behaviours)      [Escalate, Retry]
+///     AssembleComponent (one per step)     [Repair]  (operator_mode: none)
+///       RetrieveComponent:   Goto(retrieve_path) Align(retrieve_markers) Manipulate(grasp)
+///       BraceStructure:      Brace(brace)            (no children when not needed)
+///       RepositionStructure: Reposition(reposition)  (no children when not needed)
+///       InstallComponent:    Goto(install_path) Align(install_markers)
+///                            Manipulate(install_pose, connections)
+///   every behaviour task:                  [Escalate(operator_only), Retry(limits of its kind)]
+#pragma once
+
+#include <memory>
+
+#include "asm_executive/assembly_tasks.h"
+#include "asm_executive/behaviour.h"
+#include "asm_executive/clock.h"
+#include "asm_executive/config.h"
+#include "asm_executive/operator_interface.h"
+#include "asm_executive/planner_interface.h"
+#include "asm_executive/world_state.h"
+
+namespace asm_executive
+{
+/// What the template's tasks run against. The referenced objects outlive the tree.
+struct ExecutiveContext
+{
+  const ExecutiveConfig* config = nullptr;
+  BehaviourFactory* behaviours = nullptr;
+  PlannerInterface* planner = nullptr;
+  OperatorInterface* op =
+      nullptr;  ///< nullptr: no level 4 (unrecovered failures fail the assembly)
+  WorldState* world = nullptr;
+  const Clock* clock = nullptr;
+};
+
+/// Builds task trees from plans. Tasks keep a reference to it (to rebuild after repairs and
+/// re-plans), so it must outlive the trees it builds.
+class TaskTemplate
+{
+ public:
+  /// Every pointer of `context` except `op` must be set.
+  explicit TaskTemplate(const ExecutiveContext& context);
+
+  /// The whole tree of `plan`, with the structure-level handlers attached.
+  std::unique_ptr<AssembleStructure> instantiate(const PlanData& plan);
+  /// One AssembleComponent for step `index`, with its repair handler.
+  std::unique_ptr<AssembleComponent> buildStep(const StepParams& step, int index);
+  /// One sub-task of a step.
+  std::unique_ptr<Task> buildSubTask(const StepParams& step, int index, SubTaskKind kind);
+  /// One setup task.
+  std::unique_ptr<Task> buildSetupTask(const SetupTaskParams& setup);
+  /// One behaviour task with its contingency handlers.
+  std::unique_ptr<Task> buildBehaviour(const BehaviourParams& params,
+                                       BehaviourTask::Effect on_success = {});
+
+  /// The context.
+  const ExecutiveContext& context() const { return context_; }
+
+ private:
+  ExecutiveContext context_;
+};
+
+}  // namespace asm_executive

@@ -1,0 +1,238 @@
+/// @file assembly_tasks.cpp
+/// SubTask, AssembleComponent, AssembleStructure.
+#include <sstream>
+
+#include "asm_executive/assembly_tasks.h"
+#include "asm_executive/task_template.h"
+
+namespace asm_executive
+{
+const char* subTaskName(SubTaskKind kind)
+{
+  switch (kind)
+  {
+    case SubTaskKind::RETRIEVE_COMPONENT:
+      return "RetrieveComponent";
+    case SubTaskKind::BRACE_STRUCTURE:
+      return "BraceStructure";
+    case SubTaskKind::REPOSITION_STRUCTURE:
+      return "RepositionStructure";
+    case SubTaskKind::INSTALL_COMPONENT:
+      return "InstallComponent";
+  }
+  return "RetrieveComponent";
+}
+
+SubTask::SubTask(std::string name, std::string params_summary, DoneCheck already_done)
+    : SequenceTask(std::move(name)),
+      params_summary_(std::move(params_summary)),
+      already_done_(std::move(already_done))
+{
+}
+
+std::string SubTask::summary() const
+{
+  if (skipped_.empty())
+    return params_summary_;
+  return params_summary_ + (params_summary_.empty() ? "" : "; ") + "skipped: " + skipped_;
+}
+
+void SubTask::onStart()
+{
+  skipped_ = already_done_ ? already_done_() : std::string();
+}
+
+NodeStatus SubTask::onTick()
+{
+  if (!skipped_.empty())
+    return NodeStatus::SUCCEEDED;
+  return SequenceTask::onTick();
+}
+
+void SubTask::onReset()
+{
+  skipped_.clear();
+  SequenceTask::onReset();
+}
+
+void SubTask::annotateFailure(Failure& failure, std::size_t child) const
+{
+  if (failure.subtask.empty())
+    failure.subtask = name();
+  const double n = childCount() > 0 ? static_cast<double>(childCount()) : 1.0;
+  failure.subtask_progress = (static_cast<double>(child) + failure.progress) / n;
+}
+
+AssembleComponent::AssembleComponent(const StepParams& step, int index, TaskTemplate& tmpl,
+                                     WorldState& world)
+    : TaskGroup("AssembleComponent",
+                tmpl.context().config->crane_parallel ? Mode::PARALLEL : Mode::SEQUENCE),
+      step_(step),
+      index_(index),
+      template_(tmpl),
+      world_(world)
+{
+  for (int k = 0; k < SUBTASK_COUNT; ++k)
+    addChild(template_.buildSubTask(step_, index_, static_cast<SubTaskKind>(k)));
+  if (mode() == Mode::PARALLEL)
+  {
+    // The robot retrieves while the crane braces and repositions; installing waits for both.
+    addSerialConstraint(1, 2);
+    addSerialConstraint(0, 3);
+    addSerialConstraint(1, 3);
+    addSerialConstraint(2, 3);
+  }
+}
+
+void AssembleComponent::applyRepair(const StepParams& step,
+                                    const std::vector<StepParams>& following)
+{
+  step_ = step;
+  ++repairs_;
+  rebuildUnfinished();
+  if (!following.empty() && following_sink_)
+    following_sink_(index_ + 1, following);
+}
+
+void AssembleComponent::retryFromFailure()
+{
+  rebuildUnfinished();
+  reopen();
+}
+
+void AssembleComponent::rebuildUnfinished()
+{
+  const auto install = static_cast<std::size_t>(SubTaskKind::INSTALL_COMPONENT);
+  const bool carried = world_.carried == step_.component;
+  const bool installed = world_.installed.count(step_.component) > 0 ||
+                         child(install).status() == NodeStatus::SUCCEEDED;
+  for (int k = 0; k < SUBTASK_COUNT; ++k)
+  {
+    const auto i = static_cast<std::size_t>(k);
+    bool rebuild = child(i).status() != NodeStatus::SUCCEEDED;
+    // A component that is no longer held (dropped, put back) must be retrieved again.
+    if (k == static_cast<int>(SubTaskKind::RETRIEVE_COMPONENT) && !carried && !installed)
+      rebuild = true;
+    if (rebuild)
+      replaceChild(i, template_.buildSubTask(step_, index_, static_cast<SubTaskKind>(k)));
+  }
+}
+
+std::string AssembleComponent::summary() const
+{
+  std::ostringstream s;
+  s << "step " << index_ + 1 << ": " << describeStep(step_);
+  if (repairs_ > 0)
+    s << "; repaired " << repairs_ << "x";
+  return s.str();
+}
+
+void AssembleComponent::annotateFailure(Failure& failure, std::size_t child) const
+{
+  failure.step = index_;
+  failure.component_id = step_.component_id;
+  failure.carrying = world_.carried >= 0 && world_.carried == step_.component;
+  if (failure.subtask.empty())
+    failure.subtask = subTaskName(static_cast<SubTaskKind>(child));
+}
+
+AssembleStructure::AssembleStructure(const PlanData& plan, TaskTemplate& tmpl)
+    : SequenceTask("AssembleStructure"), template_(tmpl)
+{
+  appendPlan(plan.setup, plan.steps);
+}
+
+void AssembleStructure::appendPlan(const std::vector<SetupTaskParams>& setup,
+                                   const std::vector<StepParams>& steps)
+{
+  ++generation_;
+  current_.clear();
+  for (const SetupTaskParams& s : setup)
+    addChild(template_.buildSetupTask(s));
+  for (std::size_t i = 0; i < steps.size(); ++i)
+  {
+    std::unique_ptr<AssembleComponent> c = template_.buildStep(steps[i], static_cast<int>(i));
+    c->setFollowingSink([this](int from, const std::vector<StepParams>& following)
+                        { replaceFollowing(from, following); });
+    current_.push_back(c.get());
+    addChild(std::move(c));
+  }
+}
+
+std::vector<StepParams> AssembleStructure::planSteps() const
+{
+  std::vector<StepParams> steps;
+  steps.reserve(current_.size());
+  for (const AssembleComponent* c : current_)
+    steps.push_back(c->step());
+  return steps;
+}
+
+const StepParams* AssembleStructure::failedStep() const
+{
+  const int i = failedChild();
+  if (i < 0)
+    return nullptr;
+  const auto* c = dynamic_cast<const AssembleComponent*>(&child(static_cast<std::size_t>(i)));
+  return c ? &c->step() : nullptr;
+}
+
+void AssembleStructure::replaceRemaining(const ReplanAnswer& answer)
+{
+  std::size_t first = 0;
+  while (first < childCount() && child(first).status() == NodeStatus::SUCCEEDED)
+    ++first;
+  eraseChildrenFrom(first);
+  appendPlan(answer.setup, answer.steps);
+}
+
+void AssembleStructure::retryFailed()
+{
+  const int i = failedChild();
+  if (i < 0)
+    return;
+  Task& c = child(static_cast<std::size_t>(i));
+  if (auto* step = dynamic_cast<AssembleComponent*>(&c))
+    step->retryFromFailure();
+  else
+    c.reset();
+}
+
+void AssembleStructure::replaceFollowing(int from_step, const std::vector<StepParams>& following)
+{
+  for (std::size_t j = 0; j < following.size(); ++j)
+  {
+    const auto idx = static_cast<std::size_t>(from_step) + j;
+    if (idx >= current_.size() || current_[idx]->status() != NodeStatus::PENDING)
+      continue;
+    for (std::size_t pos = 0; pos < childCount(); ++pos)
+    {
+      if (&child(pos) != current_[idx])
+        continue;
+      std::unique_ptr<AssembleComponent> c =
+          template_.buildStep(following[j], static_cast<int>(idx));
+      c->setFollowingSink([this](int from, const std::vector<StepParams>& f)
+                          { replaceFollowing(from, f); });
+      current_[idx] = c.get();
+      replaceChild(pos, std::move(c));
+      break;
+    }
+  }
+}
+
+int AssembleStructure::nextStep() const
+{
+  for (std::size_t i = 0; i < current_.size(); ++i)
+    if (current_[i]->status() != NodeStatus::SUCCEEDED)
+      return static_cast<int>(i);
+  return static_cast<int>(current_.size());
+}
+
+std::string AssembleStructure::summary() const
+{
+  std::ostringstream s;
+  s << "plan " << generation_ << ": " << current_.size() << " steps, next step " << nextStep() + 1;
+  return s.str();
+}
+
+}  // namespace asm_executive

@@ -1,0 +1,57 @@
+/// @file config.cpp
+/// ExecutiveConfig defaults and lookups.
+#include <sstream>
+
+#include "asm_executive/config.h"
+
+namespace asm_executive
+{
+RetryLimits ExecutiveConfig::defaultRetryLimits()
+{
+  return {
+      {FailureType::BLOCKED, 2},
+      {FailureType::STALLED, 2},
+      {FailureType::MARKERS_NOT_VISIBLE, 3},
+      {FailureType::MISALIGNED, 2},
+      {FailureType::GRASP_FAILED, 2},
+      {FailureType::COLLISION_STOP, 1},
+      {FailureType::TIMEOUT, 1},
+      {FailureType::BRACE_FAILED, 1},
+      {FailureType::REPOSITION_FAILED, 1},
+      {FailureType::CONNECTION_FAILED, 1},
+  };
+}
+
+const RetryLimits& ExecutiveConfig::retryLimitsFor(BehaviourKind kind) const
+{
+  const auto k = behaviour_retry_limits.find(kind);
+  return k == behaviour_retry_limits.end() ? retry_limits : k->second;
+}
+
+double ExecutiveConfig::timeoutFor(BehaviourKind kind) const
+{
+  const auto t = timeouts.find(kind);
+  return t == timeouts.end() || t->second <= 0.0 ? 0.0 : t->second;
+}
+
+std::string ExecutiveConfig::describe() const
+{
+  std::ostringstream s;
+  s << "retry limits: " << describeLimits(retry_limits) << "\n";
+  for (const auto& k : behaviour_retry_limits)
+    s << "retry limits of " << behaviourKindName(k.first) << ": " << describeLimits(k.second)
+      << "\n";
+  s << "retry delay: " << retry_delay << " s\n";
+  for (const auto& t : timeouts)
+    s << "timeout of " << behaviourKindName(t.first) << ": " << t.second << " s\n";
+  s << "max repairs per step: " << max_repairs_per_step << "\n";
+  s << "max re-plans: " << max_replans << "\n";
+  s << "operator mode: " << (operator_mode ? "on" : "off") << "\n";
+  s << "operator only:";
+  for (FailureType t : operator_only)
+    s << " " << failureTypeName(t);
+  s << "\ncrane parallel: " << (crane_parallel ? "on" : "off") << "\n";
+  return s.str();
+}
+
+}  // namespace asm_executive

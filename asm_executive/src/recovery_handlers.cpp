@@ -1,0 +1,228 @@
+/// @file recovery_handlers.cpp
+/// RepairHandler (level 2), ReplanHandler (level 3), OperatorHandler (level 4).
+#include <sstream>
+
+#include "asm_executive/recovery_handlers.h"
+
+namespace asm_executive
+{
+namespace
+{
+std::string answerNote(const char* level, OutcomeCode code, const std::string& message)
+{
+  std::string s = std::string(level) + ": " + outcomeName(code);
+  if (!message.empty())
+    s += " (" + message + ")";
+  return s;
+}
+}  // namespace
+
+ReplanQuery makeReplanQuery(const WorldState& world, const StepParams* failed,
+                            const Failure* failure)
+{
+  ReplanQuery q;
+  q.installed.assign(world.installed.begin(), world.installed.end());
+  q.has_robot_pose = world.has_robot_pose;
+  q.robot_pose = world.robot_pose;
+  q.carried = world.carried;
+  q.braced = world.braced;
+  if (failed)
+    q.impassable.push_back(ImpassableEdge{failed->source, failed->component, -1});
+  if (failure && failure->obstacle)
+    q.obstacles.push_back(*failure->obstacle);
+  return q;
+}
+
+RepairHandler::RepairHandler(RepairTarget& target, PlannerInterface& planner, WorldState& world,
+                             int max_repairs)
+    : FailureHandler("Repair"),
+      target_(target),
+      planner_(planner),
+      world_(world),
+      max_repairs_(max_repairs)
+{
+}
+
+Reaction RepairHandler::handle(Task& /*owner*/, const Failure& failure)
+{
+  Failure f = failure;
+  if (failure.operator_only)
+    return Reaction::pass(std::move(f));
+  if (attempts_ >= max_repairs_)
+  {
+    if (max_repairs_ > 0)
+      f.history.push_back("repair: limit of " + std::to_string(max_repairs_) + " repairs of step " +
+                          std::to_string(target_.stepIndex() + 1) + " reached");
+    return Reaction::pass(std::move(f));
+  }
+  ++attempts_;
+  ++world_.recoveries.repair;
+  const RepairAnswer answer = planner_.repair(target_.stepIndex(), failure);
+  last_code_ = answer.code;
+  if (answer.code == OutcomeCode::SUCCESS && answer.step)
+  {
+    ++world_.recoveries.repair_succeeded;
+    target_.applyRepair(*answer.step, answer.following);
+    return Reaction::resume();
+  }
+  f.history.push_back(answerNote("repair", answer.code, answer.message));
+  return Reaction::pass(std::move(f));
+}
+
+std::string RepairHandler::summary() const
+{
+  std::ostringstream s;
+  s << "Repair{" << attempts_ << "/" << max_repairs_;
+  if (attempts_ > 0)
+    s << " last " << outcomeName(last_code_);
+  s << "}";
+  return s.str();
+}
+
+ReplanHandler::ReplanHandler(SequenceTarget& target, PlannerInterface& planner, WorldState& world,
+                             int max_replans)
+    : FailureHandler("Replan"),
+      target_(target),
+      planner_(planner),
+      world_(world),
+      max_replans_(max_replans)
+{
+}
+
+Reaction ReplanHandler::handle(Task& /*owner*/, const Failure& failure)
+{
+  Failure f = failure;
+  if (failure.operator_only)
+    return Reaction::pass(std::move(f));
+  if (attempts_ >= max_replans_)
+  {
+    if (max_replans_ > 0)
+      f.history.push_back("replan: limit of " + std::to_string(max_replans_) + " re-plans reached");
+    return Reaction::pass(std::move(f));
+  }
+  ++attempts_;
+  ++world_.recoveries.replan;
+  const ReplanQuery query = makeReplanQuery(world_, target_.failedStep(), &failure);
+  const ReplanAnswer answer = planner_.replan(query);
+  last_code_ = answer.code;
+  if (answer.code == OutcomeCode::SUCCESS)
+  {
+    ++world_.recoveries.replan_succeeded;
+    target_.replaceRemaining(answer);
+    return Reaction::resume();
+  }
+  f.history.push_back(answerNote("replan", answer.code, answer.message));
+  return Reaction::pass(std::move(f));
+}
+
+std::string ReplanHandler::summary() const
+{
+  std::ostringstream s;
+  s << "Replan{" << attempts_ << "/" << max_replans_;
+  if (attempts_ > 0)
+    s << " last " << outcomeName(last_code_);
+  s << "}";
+  return s.str();
+}
+
+OperatorHandler::OperatorHandler(SequenceTarget& target, OperatorInterface& op,
+                                 PlannerInterface& planner, WorldState& world)
+    : FailureHandler("Operator"), target_(target), op_(op), planner_(planner), world_(world)
+{
+}
+
+Reaction OperatorHandler::handle(Task& /*owner*/, const Failure& failure)
+{
+  failure_ = failure;
+  std::string reason;
+  if (failure.history.empty())
+    reason = "failure: " + failure.describe();
+  else
+    reason = "no automatic recovery: " + failure.history.back();
+  return ask(reason);
+}
+
+Reaction OperatorHandler::ask(const std::string& reason)
+{
+  DecisionContext c;
+  c.request_id = ++requests_;
+  c.reason = reason;
+  c.failure = failure_;
+  const StepParams* step = target_.failedStep();
+  c.step = step ? failure_.step : -1;
+  c.component_id = step ? step->component_id : failure_.component_id;
+  c.installed.assign(world_.installed.begin(), world_.installed.end());
+  c.carried = world_.carried;
+  c.braced = world_.braced;
+  c.has_robot_pose = world_.has_robot_pose;
+  c.robot_pose = world_.robot_pose;
+  ++world_.recoveries.operator_requests;
+  op_.request(c);
+  waiting_ = true;
+  return Reaction::wait();
+}
+
+Reaction OperatorHandler::poll(Task& /*owner*/)
+{
+  const Decision d = op_.poll();
+  if (d.kind == DecisionKind::PENDING)
+    return Reaction::wait();
+  waiting_ = false;
+  last_decision_ = decisionKindName(d.kind);
+  switch (d.kind)
+  {
+    case DecisionKind::RETRY:
+      target_.retryFailed();
+      return Reaction::resume();
+    case DecisionKind::DONE_BY_HAND:
+    {
+      world_.installed = std::set<int>(d.installed.begin(), d.installed.end());
+      world_.carried = d.carried;
+      world_.braced = d.braced;
+      const ReplanAnswer answer = planner_.replan(makeReplanQuery(world_, nullptr, nullptr));
+      ++world_.recoveries.replan;
+      if (answer.code == OutcomeCode::SUCCESS)
+      {
+        ++world_.recoveries.replan_succeeded;
+        target_.replaceRemaining(answer);
+        return Reaction::resume();
+      }
+      failure_.history.push_back(
+          answerNote("replan after DONE_BY_HAND", answer.code, answer.message));
+      return ask("re-plan from the structure done by hand failed: " + failure_.history.back());
+    }
+    case DecisionKind::ABORT:
+    default:
+    {
+      Failure f = failure_;
+      f.history.push_back("operator: ABORT" +
+                          (d.note.empty() ? std::string() : " (" + d.note + ")"));
+      f.message = "aborted by the operator after " + std::string(failureTypeName(failure_.type)) +
+                  (failure_.message.empty() ? "" : ": " + failure_.message);
+      f.type = FailureType::ABORTED;
+      f.operator_only = true;
+      return Reaction::pass(std::move(f));
+    }
+  }
+}
+
+void OperatorHandler::halt(Task& /*owner*/)
+{
+  if (waiting_)
+    op_.cancel();
+  waiting_ = false;
+}
+
+std::string OperatorHandler::summary() const
+{
+  std::ostringstream s;
+  s << "Operator{" << requests_ << " requests";
+  if (waiting_)
+    s << ", waiting";
+  else if (!last_decision_.empty())
+    s << ", last " << last_decision_;
+  s << "}";
+  return s.str();
+}
+
+}  // namespace asm_executive

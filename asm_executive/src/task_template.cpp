@@ -1,0 +1,197 @@
+/// @file task_template.cpp
+/// Instantiation of the structure-assembly template from plan steps.
+#include <sstream>
+#include <stdexcept>
+
+#include "asm_executive/task_template.h"
+
+namespace asm_executive
+{
+namespace
+{
+std::string markersText(const std::vector<int>& markers)
+{
+  std::ostringstream s;
+  for (std::size_t i = 0; i < markers.size(); ++i)
+    s << (i ? "," : "") << markers[i];
+  return s.str();
+}
+}  // namespace
+
+TaskTemplate::TaskTemplate(const ExecutiveContext& context) : context_(context)
+{
+  if (!context_.config || !context_.behaviours || !context_.planner || !context_.world ||
+      !context_.clock)
+    throw std::invalid_argument(
+        "TaskTemplate: config, behaviours, planner, world and clock are required");
+}
+
+std::unique_ptr<AssembleStructure> TaskTemplate::instantiate(const PlanData& plan)
+{
+  auto root = std::make_unique<AssembleStructure>(plan, *this);
+  const ExecutiveConfig& cfg = *context_.config;
+  if (!cfg.operator_mode)
+    root->addHandler(std::make_unique<ReplanHandler>(*root, *context_.planner, *context_.world,
+                                                     cfg.max_replans));
+  if (context_.op)
+    root->addHandler(
+        std::make_unique<OperatorHandler>(*root, *context_.op, *context_.planner, *context_.world));
+  return root;
+}
+
+std::unique_ptr<AssembleComponent> TaskTemplate::buildStep(const StepParams& step, int index)
+{
+  auto c = std::make_unique<AssembleComponent>(step, index, *this, *context_.world);
+  const ExecutiveConfig& cfg = *context_.config;
+  if (!cfg.operator_mode)
+    c->addHandler(std::make_unique<RepairHandler>(*c, *context_.planner, *context_.world,
+                                                  cfg.max_repairs_per_step));
+  return c;
+}
+
+std::unique_ptr<Task> TaskTemplate::buildSubTask(const StepParams& step, int index,
+                                                 SubTaskKind kind)
+{
+  WorldState* world = context_.world;
+  BehaviourParams base;
+  base.subtask = subTaskName(kind);
+  base.step = index;
+  base.component = step.component;
+  base.component_id = step.component_id;
+  const int c = step.component;
+  const std::string id = step.component_id;
+  std::unique_ptr<SubTask> t;
+
+  switch (kind)
+  {
+    case SubTaskKind::RETRIEVE_COMPONENT:
+    {
+      t = std::make_unique<SubTask>(
+          base.subtask, id + " from its slot",
+          [world, c, id]
+          { return world->carried == c ? "already carrying " + id : std::string(); });
+      BehaviourParams go = base;
+      go.kind = BehaviourKind::GOTO;
+      go.waypoints = step.retrieve_path;
+      t->addChild(buildBehaviour(go));
+      BehaviourParams align = base;
+      align.kind = BehaviourKind::ALIGN;
+      align.markers = step.retrieve_markers;
+      t->addChild(buildBehaviour(align));
+      BehaviourParams grasp = base;
+      grasp.kind = BehaviourKind::MANIPULATE;
+      grasp.mode = ManipulateMode::GRASP;
+      grasp.slot = step.storage;
+      t->addChild(
+          buildBehaviour(grasp, [c](WorldState& w, const BehaviourResult&) { w.carried = c; }));
+      break;
+    }
+    case SubTaskKind::BRACE_STRUCTURE:
+    {
+      const CraneParams crane = step.brace;
+      if (!crane.needed)
+        return std::make_unique<SubTask>(base.subtask, "not needed");
+      t = std::make_unique<SubTask>(base.subtask, "brace " + crane.component_id,
+                                    [world, crane]
+                                    {
+                                      return world->braced == crane.component
+                                                 ? "already braced " + crane.component_id
+                                                 : std::string();
+                                    });
+      BehaviourParams brace = base;
+      brace.kind = BehaviourKind::BRACE;
+      brace.crane = crane;
+      t->addChild(buildBehaviour(
+          brace, [crane](WorldState& w, const BehaviourResult&) { w.braced = crane.component; }));
+      break;
+    }
+    case SubTaskKind::REPOSITION_STRUCTURE:
+    {
+      const CraneParams crane = step.reposition;
+      if (!crane.needed)
+        return std::make_unique<SubTask>(base.subtask, "not needed");
+      t = std::make_unique<SubTask>(base.subtask, "move the structure with " + crane.component_id);
+      BehaviourParams move = base;
+      move.kind = BehaviourKind::REPOSITION;
+      move.crane = crane;
+      t->addChild(buildBehaviour(move));
+      break;
+    }
+    case SubTaskKind::INSTALL_COMPONENT:
+    {
+      t = std::make_unique<SubTask>(
+          base.subtask, id + " with markers [" + markersText(step.install_markers) + "]",
+          [world, c, id]
+          { return world->installed.count(c) > 0 ? id + " already installed" : std::string(); });
+      BehaviourParams go = base;
+      go.kind = BehaviourKind::GOTO;
+      go.waypoints = step.install_path;
+      go.carrying = true;
+      t->addChild(buildBehaviour(go));
+      BehaviourParams align = base;
+      align.kind = BehaviourKind::ALIGN;
+      align.markers = step.install_markers;
+      t->addChild(buildBehaviour(align));
+      BehaviourParams put = base;
+      put.kind = BehaviourKind::MANIPULATE;
+      put.mode = ManipulateMode::INSTALL;
+      put.pose = step.install_pose;
+      put.connections = step.connections;
+      t->addChild(buildBehaviour(put,
+                                 [c](WorldState& w, const BehaviourResult&)
+                                 {
+                                   w.installed.insert(c);
+                                   if (w.carried == c)
+                                     w.carried = -1;
+                                 }));
+      break;
+    }
+  }
+  return t;
+}
+
+std::unique_ptr<Task> TaskTemplate::buildSetupTask(const SetupTaskParams& setup)
+{
+  BehaviourParams p;
+  p.subtask = setupKindName(setup.kind);
+  p.component = setup.component;
+  p.component_id = setup.component_id;
+  if (setup.kind == SetupKind::RETURN_COMPONENT)
+  {
+    p.kind = BehaviourKind::RETURN_COMPONENT;
+    p.waypoints = setup.path;
+    p.slot = setup.slot;
+    p.carrying = true;
+    const int c = setup.component;
+    return buildBehaviour(p,
+                          [c](WorldState& w, const BehaviourResult&)
+                          {
+                            if (w.carried == c || c < 0)
+                              w.carried = -1;
+                          });
+  }
+  p.kind = BehaviourKind::RELEASE_BRACE;
+  p.crane.needed = true;
+  p.crane.component = setup.component;
+  p.crane.component_id = setup.component_id;
+  return buildBehaviour(p, [](WorldState& w, const BehaviourResult&) { w.braced = -1; });
+}
+
+std::unique_ptr<Task> TaskTemplate::buildBehaviour(const BehaviourParams& params,
+                                                   BehaviourTask::Effect on_success)
+{
+  const ExecutiveConfig& cfg = *context_.config;
+  auto t = std::make_unique<BehaviourTask>(params, *context_.behaviours, *context_.world,
+                                           *context_.clock, cfg.timeoutFor(params.kind),
+                                           std::move(on_success));
+  if (!cfg.operator_only.empty())
+    t->addHandler(
+        std::make_unique<EscalateHandler>(std::map<FailureType, FailureType>{}, cfg.operator_only));
+  WorldState* world = context_.world;
+  t->addHandler(std::make_unique<RetryHandler>(
+      cfg.retryLimitsFor(params.kind), cfg.retry_delay, context_.clock,
+      [world](const Failure&) { ++world->recoveries.contingency; }));
+  return t;
+}
+
+}  // namespace asm_executive

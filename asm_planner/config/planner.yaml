@@ -1,0 +1,42 @@
+# planner_node parameters (private: ~name). Loaded by launch_scripts/planner.launch and the
+# rostest; every value here is the node's built-in default. See asm_planner/README.md,
+# "Planner node".
+
+# Goal file loaded at start-up (frames and markers are published for it at once). A request may
+# bring its own goal instead (PlanAssembly goal_file / goal_yaml). Set by the launch file.
+goal_file: ""
+
+# Edge evaluator: "proxy" (straight-line drives; the default until the motion-evaluated lazy
+# search is fast enough on the four-square lattice) or "motion" (OMPL drives + FCL checks,
+# cached). A PlanAssembly request may choose another (cost_model).
+cost_model: proxy
+
+# Graph and search mode: "" takes the goal's planner.graph / planner.search.
+graph: ""            # "", base, extended
+search: ""           # "", lazy, eager
+# When a component counts as internal: "" takes the goal's planner.internal_rule.
+internal_rule: ""    # "", unreachable, closed_cell, none
+# Seed of every random choice (tie-breaking, drive sampling): -1 takes the goal's planner.seed.
+seed: -1
+
+# Time limits. Every PlanAssembly / Replan request carries its own time_limit (s), which must be
+# > 0; requests above max_time_limit are refused (INVALID_REQUEST).
+max_time_limit: 600.0
+# GetGraphStats with count: most states the counter may visit before it answers TIMEOUT.
+count_max_states: 5000000
+
+# Plans kept for RepairStep / Replan (oldest forgotten first: then UNKNOWN_PLAN).
+max_plans: 100
+
+# Cost weights (metres-equivalent).
+weights:
+  manipulation_cost: -1.0  # per installation; -1 takes the goal's planner.manipulation_cost
+  # Motion cost model only:
+  clearance_soft: 0.5      # drives with less obstacle clearance than this (m) are penalised
+  clearance_weight: 1.0    # penalty per metre of clearance below clearance_soft
+  brace_cost: 1.0          # added when a step needs BraceStructure
+  reposition_cost: 1.0     # added when a step needs RepositionStructure
+  misalignment: 0.01       # closing-joint misalignment per metre of closing beam (RepositionStructure)
+
+# Publish the latched MarkerArray on ~markers.
+publish_markers: true

@@ -1,0 +1,81 @@
+/// @file planner_session.h
+/// What planner_node keeps per goal across calls (model, graph, evaluators, observed obstacles,
+/// graph counts) and per issued plan. ROS-free, but built only into planner_node.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "asm_planner/assembly_graph.h"
+#include "asm_planner/graph_counter.h"
+#include "asm_planner/motion_cost.h"
+#include "asm_planner/search.h"
+
+namespace asm_planner
+{
+namespace node
+{
+/// Node-wide settings applied to every goal the node loads (~seed, ~weights/*).
+struct GoalOverrides
+{
+  int seed = -1;                          ///< -1: the goal's planner.seed
+  std::map<std::string, double> weights;  ///< the ~weights/* that are set (by name)
+};
+
+/// Everything built from one goal (with the overrides and one cost model), kept across calls so
+/// that repair and re-plan reuse the graph and the evaluator's cache.
+struct GoalSession
+{
+  std::string key;  ///< sessionKey(): equal keys share a session
+  std::string cost_model;
+  GoalSpec goal;
+  std::unique_ptr<AssemblyModel> model;
+  std::unique_ptr<AssemblyGraph> graph;
+  std::unique_ptr<GeometricProxyCost> proxy;
+  std::unique_ptr<MotionEdgeEvaluator> motion;
+  std::vector<ObstacleSpec> observed;  ///< proxy: obstacles reported (the proxy ignores them)
+  bool counted = false;                ///< counts / count_outcome hold the (cached) count
+  Outcome count_outcome;
+  GraphCounts counts;
+
+  /// The evaluator searches use (motion, or the proxy).
+  EdgeCostModel& costs() { return motion ? static_cast<EdgeCostModel&>(*motion) : *proxy; }
+  /// The optimistic model of lazy and base searches (nullptr when costs() is the proxy).
+  EdgeCostModel* optimistic() { return motion ? proxy.get() : nullptr; }
+  /// Evaluations computed / answered from the cache so far (the proxy counts none: no cache).
+  uint64_t computed() { return costs().computedEvaluations(); }
+  uint64_t reused() { return costs().reusedEvaluations(); }
+  /// Obstacles reported by repair / re-plan requests so far.
+  std::vector<ObstacleSpec> observedObstacles() const
+  {
+    return motion ? motion->observedObstacles() : observed;
+  }
+};
+
+/// A plan the node issued, with what made it.
+struct IssuedPlan
+{
+  Plan plan;
+  std::shared_ptr<GoalSession> session;
+  SearchOptions options;  ///< the search options repair and re-plan of this plan use
+};
+
+/// Parses a goal file (or, when `file` is empty, the inline YAML `yaml`, named "goal_yaml" in
+/// messages), then applies the overrides and `internal_rule` ("" keeps the goal's). INVALID_GOAL
+/// with the first error and the error count; every error goes into `errors`.
+Outcome readGoal(const std::string& file, const std::string& yaml, const GoalOverrides& overrides,
+                 const std::string& internal_rule, GoalSpec& goal,
+                 std::vector<std::string>& errors);
+
+/// Equal for the same goal content (graph, search mode and time limit aside) and cost model.
+std::string sessionKey(const GoalSpec& goal, const std::string& cost_model);
+
+/// Builds the model, graph and evaluators of a goal read by readGoal(). `cost_model` is "proxy"
+/// or "motion" (motion options: the goal's, then the overrides' weights).
+std::shared_ptr<GoalSession> makeSession(const GoalSpec& goal, const std::string& cost_model,
+                                         const GoalOverrides& overrides);
+
+}  // namespace node
+}  // namespace asm_planner

@@ -1,0 +1,538 @@
+// rostest of planner_node (test/planner_node.test): plan -> repair -> replan round trips on the
+// single square (proxy and motion) and the four-square lattice (proxy), every plan checked over
+// the wire with the core validator; bad requests answered with typed outcomes while the node
+// stays up; latched markers and the static frames.
+#include <gtest/gtest.h>
+
+#include <asm_msgs/GetGraphStats.h>
+#include <asm_msgs/PlanAssembly.h>
+#include <asm_msgs/RepairStep.h>
+#include <asm_msgs/Replan.h>
+#include <ros/ros.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+#include <string>
+
+#include "asm_planner/goal_parser.h"
+#include "asm_planner/plan_validator.h"
+
+using namespace asm_planner;
+using OutcomeMsg = asm_msgs::Outcome;
+
+namespace
+{
+const std::string SCENARIOS = ASM_PLANNER_SCENARIOS;
+const std::string SINGLE = SCENARIOS + "/single_square.yaml";
+const std::string FOUR = SCENARIOS + "/four_square_lattice.yaml";
+
+GoalSpec goalOf(const std::string& file)
+{
+  GoalParseResult r = parseGoalFile(file);
+  EXPECT_TRUE(r.outcome.ok()) << r.outcome.message;
+  return r.goal;
+}
+
+/// Rebuilds the plan from the message alone (ids -> indices) and runs the core validator.
+::asm_planner::Outcome validateOverWire(const asm_msgs::AssemblyPlan& msg, const std::string& file)
+{
+  const GoalSpec goal = goalOf(file);
+  const AssemblyModel model(goal);
+  const AssemblyGraph graph(model);  // the scenarios use the default rule (unreachable)
+  auto indices = [&](const std::vector<std::string>& ids)
+  {
+    std::vector<int> out;
+    for (const std::string& id : ids)
+      out.push_back(model.indexOf(id));
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  Plan plan;
+  plan.initial = indices(msg.initial);
+  for (const asm_msgs::AssemblyStep& s : msg.steps)
+  {
+    PlanStep step;
+    step.component = model.indexOf(s.component_id);
+    step.component_id = s.component_id;
+    step.source = indices(s.source);
+    step.target = indices(s.target);
+    plan.steps.push_back(step);
+  }
+  return validatePlan(graph, plan);
+}
+
+/// Distance from `at` to the nearest place the robot must stand at or handle something (pick and
+/// approach poses, storage slots, the installed structure's boxes).
+double standingClearance(const geometry_msgs::Point& at,
+                         const std::vector<asm_msgs::Component>& components)
+{
+  double d = std::numeric_limits<double>::infinity();
+  auto to = [&](const geometry_msgs::Pose& p)
+  { return std::hypot(p.position.x - at.x, p.position.y - at.y); };
+  for (const asm_msgs::Component& c : components)
+  {
+    d = std::min({d, to(c.pick), to(c.storage), to(c.pose) - std::max(c.size.x, c.size.y) / 2});
+    for (const geometry_msgs::Pose& a : c.approaches)
+      d = std::min(d, to(a));
+  }
+  return d;
+}
+
+class PlannerNodeTest : public ::testing::Test
+{
+ protected:
+  void SetUp() override
+  {
+    for (const char* s : {"plan", "repair", "replan", "graph_stats"})
+      ASSERT_TRUE(
+          ros::service::waitForService(std::string("/planner_node/") + s, ros::Duration(30)))
+          << "planner_node/" << s << " is not advertised";
+    plan_ = nh_.serviceClient<asm_msgs::PlanAssembly>("/planner_node/plan");
+    repair_ = nh_.serviceClient<asm_msgs::RepairStep>("/planner_node/repair");
+    replan_ = nh_.serviceClient<asm_msgs::Replan>("/planner_node/replan");
+    stats_ = nh_.serviceClient<asm_msgs::GetGraphStats>("/planner_node/graph_stats");
+  }
+
+  asm_msgs::PlanAssembly::Response plan(const std::string& file, const std::string& cost = "",
+                                        double time_limit = 30.0)
+  {
+    asm_msgs::PlanAssembly srv;
+    srv.request.goal_file = file;
+    srv.request.cost_model = cost;
+    srv.request.time_limit = time_limit;
+    EXPECT_TRUE(plan_.call(srv)) << "plan: the call itself failed";
+    return srv.response;
+  }
+
+  asm_msgs::GetGraphStats::Response stats(const std::string& plan_id)
+  {
+    asm_msgs::GetGraphStats srv;
+    srv.request.plan_id = plan_id;
+    EXPECT_TRUE(stats_.call(srv));
+    return srv.response;
+  }
+
+  /// The node answers a good request after a bad one.
+  void expectAlive(const std::string& after)
+  {
+    asm_msgs::GetGraphStats srv;
+    ASSERT_TRUE(stats_.call(srv)) << "node gone after " << after;
+    EXPECT_EQ(srv.response.outcome.code, OutcomeMsg::SUCCESS)
+        << after << ": " << srv.response.outcome.message;
+  }
+
+  /// plan -> repair -> replan on one goal.
+  void roundTrip(const std::string& file, const std::string& cost);
+
+  ros::NodeHandle nh_;
+  ros::ServiceClient plan_, repair_, replan_, stats_;
+};
+
+void PlannerNodeTest::roundTrip(const std::string& file, const std::string& cost)
+{
+  const GoalSpec goal = goalOf(file);
+  const AssemblyModel model(goal);
+  const std::size_t n = static_cast<std::size_t>(model.size());
+
+  // Plan.
+  const asm_msgs::PlanAssembly::Response planned = plan(file, cost);
+  ASSERT_EQ(planned.outcome.code, OutcomeMsg::SUCCESS) << planned.outcome.message;
+  EXPECT_EQ(planned.outcome.name, "SUCCESS");
+  const asm_msgs::AssemblyPlan& p = planned.plan;
+  EXPECT_EQ(p.plan_id.rfind("plan_", 0), 0u) << p.plan_id;
+  EXPECT_TRUE(p.parent_id.empty());
+  EXPECT_EQ(p.header.frame_id, "world");
+  EXPECT_EQ(p.cost_model, cost);
+  ASSERT_EQ(p.steps.size(), n);
+  EXPECT_GT(p.statistics.expansions, 0u);
+  EXPECT_GT(p.cost, 0.0);
+  const ::asm_planner::Outcome valid = validateOverWire(p, file);
+  EXPECT_TRUE(valid.ok()) << valid.message;
+  if (cost == "motion")
+  {
+    // The node keeps the evaluator: planning the same goal again reuses its evaluations.
+    const asm_msgs::PlanAssembly::Response again = plan(file, cost);
+    ASSERT_EQ(again.outcome.code, OutcomeMsg::SUCCESS) << again.outcome.message;
+    EXPECT_NE(again.plan.plan_id, p.plan_id);
+    EXPECT_GT(again.plan.statistics.edges_reused, 0u);
+    EXPECT_LT(again.plan.statistics.edges_evaluated, p.statistics.edges_evaluated);
+    EXPECT_NEAR(again.plan.cost, p.cost, 1e-9) << "same goal, same seed, same plan";
+  }
+
+  // Repair the first step with a long retrieve drive. For the motion model an obstacle is
+  // observed on that drive, at a point well away from every pose the robot must stand at (pick
+  // and approach poses) and from the structure, so that another path exists.
+  const asm_msgs::GetGraphStats::Response components = stats(p.plan_id);
+  ASSERT_EQ(components.components.size(), n);
+  int k = -1;
+  geometry_msgs::Point spot;
+  double best = -1.0;
+  for (std::size_t i = 1; i < p.steps.size(); ++i)
+  {
+    const asm_msgs::AssemblyStep& s = p.steps[i];
+    if (s.drive_to_storage <= 3.0)
+      continue;
+    if (cost != "motion")
+    {
+      k = static_cast<int>(i);
+      break;
+    }
+    for (std::size_t w = 0; w + 1 < s.retrieve_path.size(); ++w)
+      for (int t = 1; t < 20; ++t)
+      {
+        const auto& a = s.retrieve_path[w].position;
+        const auto& b = s.retrieve_path[w + 1].position;
+        geometry_msgs::Point at;
+        at.x = a.x + (b.x - a.x) * t / 20.0;
+        at.y = a.y + (b.y - a.y) * t / 20.0;
+        const double c = standingClearance(at, components.components);
+        if (c > best)
+        {
+          best = c;
+          spot = at;
+          k = static_cast<int>(i);
+        }
+      }
+  }
+  ASSERT_GE(k, 0) << "no step with a long retrieve drive";
+  const asm_msgs::AssemblyStep& failed = p.steps[k];
+  asm_msgs::RepairStep repair;
+  repair.request.plan_id = p.plan_id;
+  repair.request.step = k;
+  asm_msgs::FailureReport& f = repair.request.failure;
+  f.subtask = asm_msgs::FailureReport::RETRIEVE_COMPONENT;
+  f.behaviour = asm_msgs::FailureReport::GOTO;
+  f.failure = "BLOCKED";
+  f.robot_pose_known = true;
+  f.robot_pose = failed.robot_from;
+  if (cost == "motion")
+  {
+    asm_msgs::Obstacle o;
+    o.id = "observed";
+    o.pose.position = spot;
+    o.pose.orientation.w = 1.0;
+    o.size.x = o.size.y = 0.4;
+    o.size.z = 1.0;
+    f.obstacles.push_back(o);
+  }
+  ASSERT_TRUE(repair_.call(repair));
+  const asm_msgs::RepairStep::Response& rr = repair.response;
+  ASSERT_EQ(rr.outcome.code, OutcomeMsg::SUCCESS) << rr.outcome.message;
+  EXPECT_NE(rr.plan.plan_id, p.plan_id) << "a repaired plan gets a new id";
+  EXPECT_EQ(rr.plan.parent_id, p.plan_id);
+  ASSERT_EQ(rr.plan.steps.size(), n);
+  EXPECT_EQ(rr.plan.steps[k].component_id, failed.component_id);
+  EXPECT_EQ(rr.plan.steps[k].target, failed.target) << "same end state";
+  if (cost != "motion")
+  {
+    EXPECT_NE(rr.plan.steps[k].approach, failed.approach) << "another parameterisation";
+  }
+  else
+  {
+    EXPECT_GT(rr.plan.statistics.edges_reused, 0u)
+        << "the repair reuses the planning's evaluations";
+    const std::vector<geometry_msgs::Pose>& path = rr.plan.steps[k].retrieve_path;
+    for (std::size_t w = 0; w + 1 < path.size(); ++w)
+      for (int t = 0; t <= 50; ++t)
+      {
+        const double x =
+            path[w].position.x + (path[w + 1].position.x - path[w].position.x) * t / 50.0;
+        const double y =
+            path[w].position.y + (path[w + 1].position.y - path[w].position.y) * t / 50.0;
+        EXPECT_FALSE(std::abs(x - spot.x) < 0.2 + 0.3 && std::abs(y - spot.y) < 0.2 + 0.3)
+            << "the repaired drive keeps the robot centre off the observed box";
+      }
+  }
+  const ::asm_planner::Outcome repaired_valid = validateOverWire(rr.plan, file);
+  EXPECT_TRUE(repaired_valid.ok()) << repaired_valid.message;
+
+  // Re-plan from before step k + 1 of the repaired plan, carrying its component, its edge
+  // impassable.
+  const int j = std::min<int>(k + 1, static_cast<int>(n) - 1);
+  const asm_msgs::AssemblyStep& stop = rr.plan.steps[j];
+  asm_msgs::Replan replan;
+  replan.request.plan_id = rr.plan.plan_id;
+  replan.request.installed = stop.source;
+  replan.request.robot_pose_known = true;
+  replan.request.robot_pose = components.components[stop.component].pick;
+  replan.request.carried = stop.component_id;
+  replan.request.braced = stop.brace.needed ? stop.brace.component_id : "";
+  asm_msgs::ImpassableEdge edge;
+  edge.state = stop.source;
+  edge.component = stop.component_id;
+  edge.approach = -1;
+  replan.request.impassable.push_back(edge);
+  replan.request.time_limit = 30.0;
+  ASSERT_TRUE(replan_.call(replan));
+  const asm_msgs::Replan::Response& rp = replan.response;
+  ASSERT_EQ(rp.outcome.code, OutcomeMsg::SUCCESS) << rp.outcome.message;
+  EXPECT_EQ(rp.plan.parent_id, rr.plan.plan_id);
+  ASSERT_FALSE(rp.plan.setup.empty());
+  EXPECT_EQ(rp.plan.setup[0].type, asm_msgs::SetupTask::RETURN_COMPONENT);
+  EXPECT_EQ(rp.plan.setup[0].component_id, stop.component_id);
+  EXPECT_EQ(std::set<std::string>(rp.plan.initial.begin(), rp.plan.initial.end()),
+            std::set<std::string>(stop.source.begin(), stop.source.end()));
+  ASSERT_EQ(rp.plan.steps.size(), n - j);
+  EXPECT_NE(rp.plan.steps[0].component_id, stop.component_id) << "the failed edge is impassable";
+  const ::asm_planner::Outcome replanned_valid = validateOverWire(rp.plan, file);
+  EXPECT_TRUE(replanned_valid.ok()) << replanned_valid.message;
+  if (cost == "motion")
+  {
+    EXPECT_GT(rp.plan.statistics.edges_reused, 0u)
+        << "the re-plan reuses the planning's evaluations";
+  }
+
+  // The node kept every plan of this goal.
+  const asm_msgs::GetGraphStats::Response after = stats(rp.plan.plan_id);
+  const std::set<std::string> ids(after.plan_ids.begin(), after.plan_ids.end());
+  for (const std::string& id : {p.plan_id, rr.plan.plan_id, rp.plan.plan_id})
+    EXPECT_TRUE(ids.count(id)) << id << " forgotten";
+}
+}  // namespace
+
+TEST_F(PlannerNodeTest, RoundTripSingleSquareProxy)
+{
+  roundTrip(SINGLE, "proxy");
+}
+TEST_F(PlannerNodeTest, RoundTripSingleSquareMotion)
+{
+  roundTrip(SINGLE, "motion");
+}
+TEST_F(PlannerNodeTest, RoundTripFourSquareLatticeProxy)
+{
+  roundTrip(FOUR, "proxy");
+}
+
+TEST_F(PlannerNodeTest, GraphStatsCountsTheGraphOfAPlan)
+{
+  const asm_msgs::PlanAssembly::Response r = plan(SINGLE, "proxy");
+  ASSERT_EQ(r.outcome.code, OutcomeMsg::SUCCESS) << r.outcome.message;
+  asm_msgs::GetGraphStats srv;
+  srv.request.plan_id = r.plan.plan_id;
+  srv.request.count = true;
+  ASSERT_TRUE(stats_.call(srv));
+  const asm_msgs::GetGraphStats::Response& st = srv.response;
+  ASSERT_EQ(st.outcome.code, OutcomeMsg::SUCCESS) << st.outcome.message;
+  EXPECT_EQ(st.goal_name, "single_square");
+  EXPECT_EQ(st.cost_model, "proxy");
+  ASSERT_EQ(st.components.size(), 8u);
+  EXPECT_EQ(st.components[0].id, "n0_0");
+  EXPECT_EQ(st.components[0].kind, asm_msgs::Component::NODE);
+  EXPECT_EQ(st.components[4].kind, asm_msgs::Component::BEAM);
+  EXPECT_EQ(st.components[4].ends.size(), 2u);
+  EXPECT_EQ(st.components[0].approaches.size(), 2u);
+  // The README's figures of the single square (K = 2).
+  EXPECT_EQ(st.counts.vertices, 58u);
+  EXPECT_EQ(st.counts.edges, 112u);
+  EXPECT_DOUBLE_EQ(st.counts.traces, 512.0);
+  EXPECT_EQ(st.counts.ext_vertices, 225u);
+  EXPECT_EQ(st.counts.ext_edges, 784u);
+  EXPECT_NE(std::find(st.plan_ids.begin(), st.plan_ids.end(), r.plan.plan_id), st.plan_ids.end());
+}
+
+TEST_F(PlannerNodeTest, BadRequestsGetTypedOutcomesAndTheNodeStaysUp)
+{
+  // Goals: missing file, malformed YAML, both given, a zero / negative / non-finite time limit.
+  asm_msgs::PlanAssembly::Response r = plan("/nonexistent/goal.yaml");
+  EXPECT_EQ(r.outcome.code, OutcomeMsg::INVALID_GOAL) << r.outcome.message;
+  EXPECT_NE(r.outcome.message.find("/nonexistent/goal.yaml"), std::string::npos)
+      << r.outcome.message;
+  EXPECT_FALSE(r.goal_errors.empty());
+  expectAlive("missing goal file");
+
+  asm_msgs::PlanAssembly yaml;
+  yaml.request.goal_yaml = "name: [oops";
+  yaml.request.time_limit = 10.0;
+  ASSERT_TRUE(plan_.call(yaml));
+  EXPECT_EQ(yaml.response.outcome.code, OutcomeMsg::INVALID_GOAL) << yaml.response.outcome.message;
+  EXPECT_NE(yaml.response.outcome.message.find("YAML"), std::string::npos)
+      << yaml.response.outcome.message;
+  yaml.request.goal_file = SINGLE;
+  ASSERT_TRUE(plan_.call(yaml));
+  EXPECT_EQ(yaml.response.outcome.code, OutcomeMsg::INVALID_REQUEST) << "goal_file and goal_yaml";
+  expectAlive("malformed YAML");
+
+  for (double limit : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN(), 1e9})
+  {
+    r = plan(SINGLE, "", limit);
+    EXPECT_EQ(r.outcome.code, OutcomeMsg::INVALID_REQUEST)
+        << "time_limit " << limit << ": " << r.outcome.message;
+    EXPECT_TRUE(r.plan.plan_id.empty());
+  }
+  r = plan(SINGLE, "teleport");
+  EXPECT_EQ(r.outcome.code, OutcomeMsg::INVALID_REQUEST) << r.outcome.message;
+  expectAlive("zero time limit");
+
+  // A good plan of the four-square lattice (the node's ~goal_file) to refer to.
+  asm_msgs::PlanAssembly good;
+  good.request.time_limit = 30.0;
+  ASSERT_TRUE(plan_.call(good));
+  ASSERT_EQ(good.response.outcome.code, OutcomeMsg::SUCCESS) << good.response.outcome.message;
+  const asm_msgs::AssemblyPlan& p = good.response.plan;
+  EXPECT_EQ(p.goal_name, "four_square_lattice");
+
+  // Unknown plan ids.
+  asm_msgs::RepairStep repair;
+  repair.request.plan_id = "plan_999999";
+  ASSERT_TRUE(repair_.call(repair));
+  EXPECT_EQ(repair.response.outcome.code, OutcomeMsg::UNKNOWN_PLAN)
+      << repair.response.outcome.message;
+  asm_msgs::Replan replan;
+  replan.request.plan_id = "no_such_plan";
+  replan.request.time_limit = 10.0;
+  ASSERT_TRUE(replan_.call(replan));
+  EXPECT_EQ(replan.response.outcome.code, OutcomeMsg::UNKNOWN_PLAN)
+      << replan.response.outcome.message;
+  EXPECT_EQ(stats("no_such_plan").outcome.code, OutcomeMsg::UNKNOWN_PLAN);
+  expectAlive("unknown plan id");
+
+  // Step index out of range, bad failure reports.
+  repair.request.plan_id = p.plan_id;
+  for (int step : {static_cast<int>(p.steps.size()), -1, 1000000})
+  {
+    repair.request.step = step;
+    ASSERT_TRUE(repair_.call(repair));
+    EXPECT_EQ(repair.response.outcome.code, OutcomeMsg::INVALID_REQUEST) << "step " << step;
+    EXPECT_NE(repair.response.outcome.message.find("out of range"), std::string::npos);
+  }
+  repair.request.step = 1;
+  repair.request.failure.subtask = "Dance";
+  ASSERT_TRUE(repair_.call(repair));
+  EXPECT_EQ(repair.response.outcome.code, OutcomeMsg::INVALID_REQUEST)
+      << repair.response.outcome.message;
+  repair.request.failure.subtask = asm_msgs::FailureReport::RETRIEVE_COMPONENT;
+  repair.request.failure.robot_pose_known = true;
+  repair.request.failure.robot_pose.position.x = std::numeric_limits<double>::infinity();
+  ASSERT_TRUE(repair_.call(repair));
+  EXPECT_EQ(repair.response.outcome.code, OutcomeMsg::INVALID_REQUEST)
+      << repair.response.outcome.message;
+  repair.request.failure.robot_pose_known = false;
+  repair.request.failure.subtask = asm_msgs::FailureReport::BRACE_STRUCTURE;
+  ASSERT_TRUE(repair_.call(repair));
+  EXPECT_EQ(repair.response.outcome.code, OutcomeMsg::NO_REPAIR) << repair.response.outcome.message;
+  expectAlive("step out of range");
+
+  // Re-plans from states that are not valid.
+  replan.request.plan_id = p.plan_id;
+  replan.request.installed = {"n0_0", "n2_2"};
+  ASSERT_TRUE(replan_.call(replan));
+  EXPECT_EQ(replan.response.outcome.code, OutcomeMsg::INVALID_REQUEST) << "disconnected state";
+  EXPECT_NE(replan.response.outcome.message.find("not a valid partial structure"),
+            std::string::npos)
+      << replan.response.outcome.message;
+  replan.request.installed = {"n0_0", "nowhere"};
+  ASSERT_TRUE(replan_.call(replan));
+  EXPECT_EQ(replan.response.outcome.code, OutcomeMsg::INVALID_REQUEST) << "unknown component";
+  EXPECT_NE(replan.response.outcome.message.find("nowhere"), std::string::npos);
+  expectAlive("invalid structure state");
+
+  replan.request.installed = {"n0_0"};
+  replan.request.carried = "n0_0";
+  ASSERT_TRUE(replan_.call(replan));
+  EXPECT_EQ(replan.response.outcome.code, OutcomeMsg::INVALID_REQUEST)
+      << replan.response.outcome.message;
+  EXPECT_NE(replan.response.outcome.message.find("already installed"), std::string::npos)
+      << replan.response.outcome.message;
+  expectAlive("carried component already installed");
+
+  replan.request.carried = "";
+  replan.request.time_limit = 0.0;
+  ASSERT_TRUE(replan_.call(replan));
+  EXPECT_EQ(replan.response.outcome.code, OutcomeMsg::INVALID_REQUEST)
+      << "replan with time limit 0";
+  replan.request.time_limit = 10.0;
+  asm_msgs::Obstacle bad;
+  bad.size.x = -1.0;
+  replan.request.obstacles.push_back(bad);
+  ASSERT_TRUE(replan_.call(replan));
+  EXPECT_EQ(replan.response.outcome.code, OutcomeMsg::INVALID_REQUEST) << "negative obstacle size";
+  replan.request.obstacles.clear();
+  ASSERT_TRUE(replan_.call(replan));
+  EXPECT_EQ(replan.response.outcome.code, OutcomeMsg::SUCCESS) << replan.response.outcome.message;
+  expectAlive("every bad request");
+}
+
+TEST_F(PlannerNodeTest, MarkersAndFramesArePublished)
+{
+  tf2_ros::Buffer buffer;
+  tf2_ros::TransformListener listener(buffer);
+  const asm_msgs::PlanAssembly::Response r = plan(FOUR);
+  ASSERT_EQ(r.outcome.code, OutcomeMsg::SUCCESS) << r.outcome.message;
+  const GoalSpec goal = goalOf(FOUR);
+
+  // The latched marker array of this plan.
+  visualization_msgs::MarkerArray latest;
+  bool got = false;
+  ros::Subscriber sub = nh_.subscribe<visualization_msgs::MarkerArray>(
+      "/planner_node/markers", 1,
+      [&](const visualization_msgs::MarkerArray::ConstPtr& m)
+      {
+        latest = *m;
+        got = true;
+      });
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(15);
+  while (ros::ok() && ros::WallTime::now() < deadline)
+  {
+    ros::spinOnce();
+    if (got)
+    {
+      std::size_t steps = 0;
+      for (const auto& m : latest.markers)
+        steps += m.ns == "step_numbers";
+      if (steps == r.plan.steps.size())
+        break;
+    }
+    ros::WallDuration(0.05).sleep();
+  }
+  ASSERT_TRUE(got) << "no MarkerArray on /planner_node/markers";
+  std::map<std::string, std::size_t> per_ns;
+  for (const auto& m : latest.markers)
+  {
+    ++per_ns[m.ns];
+    if (m.action == visualization_msgs::Marker::ADD)
+    {
+      EXPECT_EQ(m.header.frame_id, "world") << m.ns;
+    }
+  }
+  EXPECT_EQ(latest.markers.front().action, visualization_msgs::Marker::DELETEALL);
+  EXPECT_EQ(per_ns["room"], 5u) << "floor and four walls";
+  EXPECT_EQ(per_ns["obstacles"], goal.environment.obstacles.size());
+  EXPECT_EQ(per_ns["storage"], 1 + r.plan.steps.size()) << "area and one box per component";
+  EXPECT_EQ(per_ns["structure"], r.plan.steps.size());
+  EXPECT_EQ(per_ns["plan_paths"], 2 * r.plan.steps.size())
+      << "retrieve and carrying drive per step";
+  EXPECT_EQ(per_ns["step_numbers"], r.plan.steps.size());
+
+  // Static frames of the planned goal.
+  geometry_msgs::TransformStamped structure, storage;
+  try
+  {
+    structure = buffer.lookupTransform("world", "structure", ros::Time(0), ros::Duration(10));
+    storage = buffer.lookupTransform("world", "storage", ros::Time(0), ros::Duration(10));
+  }
+  catch (const tf2::TransformException& e)
+  {
+    FAIL() << e.what();
+  }
+  EXPECT_NEAR(structure.transform.translation.x, goal.placement.x, 1e-9);
+  EXPECT_NEAR(structure.transform.translation.y, goal.placement.y, 1e-9);
+  const auto& q = structure.transform.rotation;
+  EXPECT_NEAR(std::atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z)),
+              goal.placement.yaw, 1e-9);
+  EXPECT_NEAR(storage.transform.translation.x, goal.environment.storage.area.min[0], 1e-9);
+  EXPECT_NEAR(storage.transform.translation.y, goal.environment.storage.area.min[1], 1e-9);
+}
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_planner_node");
+  ros::NodeHandle nh;  // keeps the node up for every test
+  return RUN_ALL_TESTS();
+}

@@ -1,0 +1,110 @@
+// Planning benchmark: motion-evaluated search, lazy against eager (the paper's way), side by
+// side on the scenarios; evaluations, times, ratios, the share of the graph's edges evaluated and
+// the median edge evaluation. usage: benchmark_planning [--time-limit S] [--skip-four]
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "asm_planner/goal_parser.h"
+#include "asm_planner/graph_counter.h"
+#include "asm_planner/motion_cost.h"
+#include "asm_planner/search.h"
+
+using namespace asm_planner;
+
+namespace
+{
+struct Run
+{
+  PlanResult result;
+  double median_ms = 0.0;
+};
+
+Run plan(const GoalSpec& goal, SearchMode mode, GraphKind graph, double time_limit)
+{
+  AssemblyModel model(goal);
+  AssemblyGraph g(model);
+  MotionEdgeEvaluator motion(model);
+  MotionBoundCost bound(motion);
+  AssemblyPlanner planner(g, motion, &bound);
+  SearchOptions o;
+  o.mode = mode;
+  o.graph = graph;
+  o.time_limit = time_limit;
+  planner.setup(o);
+  Run r;
+  r.result = planner.solve();
+  r.median_ms = motion.medianEvaluationMs();
+  return r;
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  double time_limit = 600.0;
+  bool four = true;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    if (a == "--time-limit" && i + 1 < argc)
+      time_limit = std::atof(argv[++i]);
+    else if (a == "--skip-four")
+      four = false;
+    else
+    {
+      std::fprintf(stderr, "usage: benchmark_planning [--time-limit S] [--skip-four]\n");
+      return 2;
+    }
+  }
+  std::printf("| scenario | search | status | cost | expansions | edges evaluated | of extended edges | "
+              "time s | median eval ms | eager/lazy evaluations | eager/lazy time |\n"
+              "|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::fflush(stdout);
+  struct Case
+  {
+    const char* name;
+    bool eager;
+  };
+  for (const Case& c : {Case{"single_square", true}, Case{"two_squares", true},
+                        Case{"four_square_lattice", false}, Case{"tight_four_square", false}})
+  {
+    if (!four && !c.eager)
+      continue;
+    const GoalParseResult parsed =
+        parseGoalFile(std::string(ASM_PLANNER_SCENARIOS) + "/" + c.name + ".yaml");
+    if (!parsed.outcome.ok())
+    {
+      std::printf("| %s | cannot read the goal |\n", c.name);
+      continue;
+    }
+    AssemblyModel model(parsed.goal);
+    GraphCounts counts;
+    countGraph(AssemblyGraph(model), counts);
+    const Run lazy = plan(parsed.goal, SearchMode::LAZY, GraphKind::EXTENDED, time_limit);
+    auto row = [&](const char* mode, const Run& r, const std::string& ratios) {
+      const SearchStats& s = r.result.stats;
+      std::printf("| %s | %s | %s | %.2f | %llu | %llu | %.2f%% | %.2f | %.3f | %s |\n", c.name, mode,
+                  statusName(r.result.outcome.code), r.result.outcome.ok() ? r.result.plan.cost : 0.0,
+                  static_cast<unsigned long long>(s.expansions),
+                  static_cast<unsigned long long>(s.edges_evaluated),
+                  100.0 * s.edges_evaluated / static_cast<double>(counts.ext_edges), s.seconds,
+                  r.median_ms, ratios.c_str());
+      std::fflush(stdout);
+    };
+    if (!c.eager)
+    {
+      row("lazy", lazy, "- | -");
+      const Run base = plan(parsed.goal, SearchMode::LAZY, GraphKind::BASE, time_limit);
+      row("base (iterations)", base, std::to_string(base.result.stats.iterations) + " iterations | -");
+      continue;
+    }
+    const Run eager = plan(parsed.goal, SearchMode::EAGER, GraphKind::EXTENDED, time_limit);
+    char ratios[64];
+    std::snprintf(ratios, sizeof(ratios), "%.2f | %.2f",
+                  eager.result.stats.edges_evaluated / std::max(1.0, double(lazy.result.stats.edges_evaluated)),
+                  eager.result.stats.seconds / std::max(1e-9, lazy.result.stats.seconds));
+    row("lazy", lazy, ratios);
+    row("eager", eager, "1 | 1");
+  }
+  return 0;
+}
