@@ -5,7 +5,7 @@
 namespace asm_planner
 {
 AssemblyGraph::AssemblyGraph(const AssemblyModel& model, InternalRule rule)
-  : model_(model), rule_(rule), words_(model.size() > 0 ? (model.size() + 63) / 64 : 1)
+    : model_(model), rule_(rule), words_(model.size() > 0 ? (model.size() + 63) / 64 : 1)
 {
   const int outside = static_cast<int>(model.cells().size());
   const int n = model.size();

@@ -18,9 +18,10 @@ AssemblyModel::AssemblyModel(const GoalSpec& goal) : goal_(goal)
   const StructureSpec& st = goal.structure;
   const double c = std::cos(goal.placement.yaw);
   const double s = std::sin(goal.placement.yaw);
-  auto to_world = [&](const std::array<double, 3>& p) {
-    return std::array<double, 3>{{goal.placement.x + c * p[0] - s * p[1],
-                                  goal.placement.y + s * p[0] + c * p[1], p[2]}};
+  auto to_world = [&](const std::array<double, 3>& p)
+  {
+    return std::array<double, 3>{
+        {goal.placement.x + c * p[0] - s * p[1], goal.placement.y + s * p[0] + c * p[1], p[2]}};
   };
 
   std::unordered_map<std::string, int> node_index;
@@ -49,10 +50,11 @@ AssemblyModel::AssemblyModel(const GoalSpec& goal) : goal_(goal)
     for (int k = 0; k < 3; ++k)
       comp.center[k] = 0.5 * (pa[k] + pb[k]);
     comp.yaw = std::atan2(pb[1] - pa[1], pb[0] - pa[0]);
-    const double length = std::sqrt((pb[0] - pa[0]) * (pb[0] - pa[0]) +
-                                    (pb[1] - pa[1]) * (pb[1] - pa[1]) +
-                                    (pb[2] - pa[2]) * (pb[2] - pa[2]));
-    comp.size = {{std::max(length - st.node_size[0], 1e-3), st.beam_section[0], st.beam_section[1]}};
+    const double length =
+        std::sqrt((pb[0] - pa[0]) * (pb[0] - pa[0]) + (pb[1] - pa[1]) * (pb[1] - pa[1]) +
+                  (pb[2] - pa[2]) * (pb[2] - pa[2]));
+    comp.size = {
+        {std::max(length - st.node_size[0], 1e-3), st.beam_section[0], st.beam_section[1]}};
     components_.push_back(comp);
   }
 
@@ -124,13 +126,15 @@ void AssemblyModel::findCells()
     node_adj[a].push_back(b);
     node_adj[b].push_back(a);
   }
-  auto beam = [&](int a, int b) {
+  auto beam = [&](int a, int b)
+  {
     auto it = beam_between.find({std::min(a, b), std::max(a, b)});
     return it == beam_between.end() ? -1 : it->second;
   };
 
   std::set<std::vector<int>> seen;
-  auto add_cell = [&](std::vector<int> beams) {
+  auto add_cell = [&](std::vector<int> beams)
+  {
     std::sort(beams.begin(), beams.end());
     if (seen.insert(beams).second)
       cells_.push_back(Cell{beams});

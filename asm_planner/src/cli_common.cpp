@@ -20,11 +20,21 @@ std::string jsonQuote(const std::string& s)
     const unsigned char c = static_cast<unsigned char>(ch);
     switch (ch)
     {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
       default:
         if (c < 0x20)
         {
@@ -94,7 +104,8 @@ int invalidRequest(bool json, const std::string& message)
 {
   std::cerr << message << "\n";
   if (json)
-    std::cout << JsonLine().add("status", "INVALID_REQUEST").add("message", message).str() << std::endl;
+    std::cout << JsonLine().add("status", "INVALID_REQUEST").add("message", message).str()
+              << std::endl;
   return EXIT_INVALID;
 }
 

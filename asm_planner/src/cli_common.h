@@ -19,19 +19,22 @@ constexpr int EXIT_INVALID = 2;
 /// A one-line JSON object built key by key, in insertion order.
 class JsonLine
 {
-public:
+ public:
   JsonLine& add(const std::string& key, const std::string& value);
   JsonLine& add(const std::string& key, const char* value) { return add(key, std::string(value)); }
   JsonLine& add(const std::string& key, double value);
   JsonLine& add(const std::string& key, int64_t value);
   JsonLine& add(const std::string& key, int value) { return add(key, static_cast<int64_t>(value)); }
-  JsonLine& add(const std::string& key, std::size_t value) { return add(key, static_cast<int64_t>(value)); }
+  JsonLine& add(const std::string& key, std::size_t value)
+  {
+    return add(key, static_cast<int64_t>(value));
+  }
   JsonLine& add(const std::string& key, bool value);
   /// Adds a value that is already JSON text (a number too large for int64, an array...).
   JsonLine& addRaw(const std::string& key, const std::string& json);
   std::string str() const;
 
-private:
+ private:
   std::vector<std::pair<std::string, std::string>> fields_;
 };
 

@@ -30,14 +30,16 @@ InternalRule internalRuleFromName(const std::string& name)
 int parseSessionFlag(int argc, char** argv, int& i, SessionFlags& flags, std::string& error)
 {
   const std::string arg = argv[i];
-  auto value = [&](std::string& v) {
+  auto value = [&](std::string& v)
+  {
     if (i + 1 >= argc)
       return false;
     v = argv[++i];
     return true;
   };
   std::string v;
-  auto one_of = [&](std::string& out, std::initializer_list<const char*> allowed) {
+  auto one_of = [&](std::string& out, std::initializer_list<const char*> allowed)
+  {
     if (!value(v))
     {
       error = arg + " needs a value";
@@ -83,14 +85,16 @@ int parseSessionFlag(int argc, char** argv, int& i, SessionFlags& flags, std::st
   return 0;
 }
 
-bool openSession(const std::string& goal_path, const SessionFlags& flags, bool json, Session& session)
+bool openSession(const std::string& goal_path, const SessionFlags& flags, bool json,
+                 Session& session)
 {
   GoalParseResult parsed = parseGoalFile(goal_path);
   if (!parsed.outcome.ok())
   {
     for (const GoalError& e : parsed.errors)
       std::cerr << e.str() << "\n";
-    const std::string first = parsed.errors.empty() ? parsed.outcome.message : parsed.errors[0].str();
+    const std::string first =
+        parsed.errors.empty() ? parsed.outcome.message : parsed.errors[0].str();
     if (parsed.errors.empty())
       std::cerr << first << "\n";
     if (json)
@@ -116,7 +120,8 @@ bool openSession(const std::string& goal_path, const SessionFlags& flags, bool j
     goal.planner.internal_rule = flags.internal_rule;
 
   session.model = std::make_unique<AssemblyModel>(goal);
-  session.graph = std::make_unique<AssemblyGraph>(*session.model, internalRuleFromName(goal.planner.internal_rule));
+  session.graph = std::make_unique<AssemblyGraph>(*session.model,
+                                                  internalRuleFromName(goal.planner.internal_rule));
   session.proxy = std::make_unique<GeometricProxyCost>(*session.model);
   if (flags.cost == "motion")
   {

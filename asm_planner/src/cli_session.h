@@ -17,8 +17,8 @@ namespace cli
 /// Options shared by plan, repair and replan.
 struct SessionFlags
 {
-  std::string graph;          ///< "" (goal's), base, extended
-  std::string search;         ///< "" (goal's), lazy, eager
+  std::string graph;   ///< "" (goal's), base, extended
+  std::string search;  ///< "" (goal's), lazy, eager
   /// proxy or motion. The proxy stays the default until the motion-evaluated lazy search meets
   /// its speed targets on the four-square lattice (issue 3).
   std::string cost = "proxy";
@@ -53,7 +53,8 @@ extern const char* SESSION_FLAGS_HELP;
 
 /// Loads a goal file. On failure prints every error to stderr, prints the JSON line when
 /// `json`, and returns false (the caller exits with EXIT_INVALID).
-bool openSession(const std::string& goal_path, const SessionFlags& flags, bool json, Session& session);
+bool openSession(const std::string& goal_path, const SessionFlags& flags, bool json,
+                 Session& session);
 
 /// Internal rule from its goal-file name.
 InternalRule internalRuleFromName(const std::string& name);

@@ -55,8 +55,9 @@ GeometricProxyCost::GeometricProxyCost(const AssemblyModel& model) : model_(mode
     }
     for (const ObstacleSpec& o : goal.environment.obstacles)
     {
-      if (geometry::overlap(robot, geometry::OrientedBox{{o.center[0], o.center[1]},
-                                                         {o.size[0] / 2, o.size[1] / 2}, o.yaw}))
+      if (geometry::overlap(robot,
+                            geometry::OrientedBox{
+                                {o.center[0], o.center[1]}, {o.size[0] / 2, o.size[1] / 2}, o.yaw}))
       {
         why = where + " overlaps obstacle " + o.id;
         break;
@@ -120,7 +121,8 @@ EdgeCost RandomCost::evaluate(const EdgeQuery& q)
   uint64_t h = hashState(q.source, words_) ^ (uint64_t(seed_) * 0x9e3779b97f4a7c15ull);
   for (int v : {q.component, q.approach, q.from_position})
   {
-    h ^= static_cast<uint64_t>(static_cast<int64_t>(v)) + 0x632be59bd9b4e019ull + (h << 6) + (h >> 2);
+    h ^= static_cast<uint64_t>(static_cast<int64_t>(v)) + 0x632be59bd9b4e019ull + (h << 6) +
+         (h >> 2);
     h = (h ^ (h >> 31)) * 0xd6e8feb86659fd93ull;
   }
   EdgeCost e;

@@ -84,8 +84,9 @@ Outcome countGraph(const AssemblyGraph& graph, GraphCounts& counts, uint64_t max
         {
           next_outdeg.push_back(0);
           if (max_states && ++states > max_states)
-            return Outcome::failure(StatusCode::TIMEOUT, "graph larger than the limit of " +
-                                                             std::to_string(max_states) + " states");
+            return Outcome::failure(
+                StatusCode::TIMEOUT,
+                "graph larger than the limit of " + std::to_string(max_states) + " states");
         }
         ++next_outdeg[pid];
       }

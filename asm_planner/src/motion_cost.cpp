@@ -368,7 +368,7 @@ DriveResult MotionEdgeEvaluator::Impl::poseDrive(Worker& w, const Pose2D& from, 
 }
 
 EdgeCost MotionEdgeEvaluator::Impl::compute(const EdgeQuery& q, Worker& w, bool& sampled,
-                                           bool bound_only)
+                                            bool bound_only)
 {
   const GoalSpec& goal = model.goal();
   const int c = q.component;
@@ -455,16 +455,16 @@ EdgeCost MotionEdgeEvaluator::Impl::compute(const EdgeQuery& q, Worker& w, bool&
     if (!held)
     {
       if (!planner.poseFree(comp.pick))
-        return fail("RetrieveComponent",
-                    "pick pose of " + comp.id + " at " + at(comp.pick) + " " + collision(comp.pick));
+        return fail("RetrieveComponent", "pick pose of " + comp.id + " at " + at(comp.pick) + " " +
+                                             collision(comp.pick));
       clearance = std::min(clearance, world.clearance(comp.pick, cap));
       if (q.from_position != ANY_POSITION || q.from_pose)
         clearance = std::min(clearance, world.clearance(from, cap));
     }
     world.setScene(carry_scene);
     if (!held && !planner.poseFree(comp.pick))
-      return fail("RetrieveComponent", "lifting " + comp.id + " at its pick pose " +
-                                           at(comp.pick) + ": " + collision(comp.pick));
+      return fail("RetrieveComponent", "lifting " + comp.id + " at its pick pose " + at(comp.pick) +
+                                           ": " + collision(comp.pick));
     clearance = std::min(clearance, world.clearance(approach, cap));
     if (held)
     {
@@ -502,7 +502,8 @@ EdgeCost MotionEdgeEvaluator::Impl::compute(const EdgeQuery& q, Worker& w, bool&
     const DriveResult d = poseDrive(w, from, comp.pick, retrieve_scene, c);
     if (!d.found)
       return fail("RetrieveComponent", "no path from " + at(from) + " to the pick pose of " +
-                                           comp.id + " at " + at(comp.pick) + " (" + d.reason + ")");
+                                           comp.id + " at " + at(comp.pick) + " (" + d.reason +
+                                           ")");
     e.retrieve_path = d.path;
     e.drive_to_storage = d.length;
     clearance = std::min(clearance, d.clearance);
@@ -540,9 +541,11 @@ EdgeCost MotionEdgeEvaluator::Impl::compute(const EdgeQuery& q, Worker& w, bool&
       held ? poseDrive(w, carry_from, approach, carry_scene, -1 - q.approach)
            : drive(w, Key{words, CARRY_DRIVE, c, q.approach}, comp.pick, approach, carry_scene);
   if (!d.found)
-    return fail("InstallComponent", "no path carrying " + comp.id + " from " +
-                                        (held ? std::string("where the robot stopped ") : std::string("its pick pose ")) +
-                                        at(carry_from) + " to " + approach_text + " (" + d.reason + ")");
+    return fail(
+        "InstallComponent",
+        "no path carrying " + comp.id + " from " +
+            (held ? std::string("where the robot stopped ") : std::string("its pick pose ")) +
+            at(carry_from) + " to " + approach_text + " (" + d.reason + ")");
   sampled = sampled || d.sampled;
   e.install_path = d.path;
   e.drive_to_install = d.length;

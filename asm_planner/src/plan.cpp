@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <sstream>
 
-
 namespace asm_planner
 {
 namespace
@@ -24,7 +23,8 @@ std::string planToText(const Plan& plan, const AssemblyModel& model)
 {
   std::ostringstream out;
   char buf[256];
-  std::snprintf(buf, sizeof(buf), "plan for '%s': %zu steps, cost %.3f (%s graph, %s, %s costs, seed %u)\n",
+  std::snprintf(buf, sizeof(buf),
+                "plan for '%s': %zu steps, cost %.3f (%s graph, %s, %s costs, seed %u)\n",
                 plan.goal_name.c_str(), plan.steps.size(), plan.cost, plan.graph.c_str(),
                 plan.search.c_str(), plan.cost_model.c_str(), plan.seed);
   out << buf;

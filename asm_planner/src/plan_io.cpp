@@ -211,7 +211,8 @@ std::string planToYaml(const Plan& plan, const AssemblyModel& model)
 
 Outcome readPlanYaml(const std::string& file, const AssemblyModel& model, Plan& plan)
 {
-  auto fail = [&](const std::string& field, const std::string& problem, const YAML::Mark& mark) {
+  auto fail = [&](const std::string& field, const std::string& problem, const YAML::Mark& mark)
+  {
     std::string where = file;
     if (mark.line >= 0)
       where += ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
@@ -229,7 +230,8 @@ Outcome readPlanYaml(const std::string& file, const AssemblyModel& model, Plan& 
     const YAML::Node root = YAML::Load(text.str());
     if (!root.IsMap())
       return fail("", "a plan file must be a mapping", root.Mark());
-    auto scalar = [&](const char* key) {
+    auto scalar = [&](const char* key)
+    {
       const YAML::Node n = need(root, key, "");
       if (!n.IsScalar())
         throw PlanError{key, "must be a scalar", n.Mark()};
@@ -255,9 +257,12 @@ Outcome readPlanYaml(const std::string& file, const AssemblyModel& model, Plan& 
       s.target = ids(need(st, "target", f), f + ".target", model);
       s.cost = number(need(st, "cost", f), f + ".cost");
       const YAML::Node sub = need(st, "sub_costs", f);
-      s.drive_to_storage = number(need(sub, "drive_to_storage", f + ".sub_costs"), f + ".sub_costs.drive_to_storage");
-      s.drive_to_install = number(need(sub, "drive_to_install", f + ".sub_costs"), f + ".sub_costs.drive_to_install");
-      s.manipulation = number(need(sub, "manipulation", f + ".sub_costs"), f + ".sub_costs.manipulation");
+      s.drive_to_storage = number(need(sub, "drive_to_storage", f + ".sub_costs"),
+                                  f + ".sub_costs.drive_to_storage");
+      s.drive_to_install = number(need(sub, "drive_to_install", f + ".sub_costs"),
+                                  f + ".sub_costs.drive_to_install");
+      s.manipulation =
+          number(need(sub, "manipulation", f + ".sub_costs"), f + ".sub_costs.manipulation");
       s.clearance = number(need(sub, "clearance", f + ".sub_costs"), f + ".sub_costs.clearance");
       s.robot_from = pose(need(st, "robot_from", f), f + ".robot_from");
       s.from_position = integer(need(st, "from_position", f), f + ".from_position");

@@ -13,16 +13,17 @@ using namespace asm_planner;
 
 namespace
 {
-const std::string USAGE = std::string(
-                              "usage: plan GOAL.yaml [options]\n"
-                              "  Plans the assembly of GOAL.yaml and prints the plan; every edge the plan uses\n"
-                              "  was evaluated by the motion planner before the plan is printed.\n"
-                              "  --count      also walk the whole graph: vertices, edges, traces\n"
-                              "  --json       end stdout with one JSON line of the results\n"
-                              "  --out FILE   write the plan as YAML (whole or not at all)\n"
-                              "  --svg FILE   write a top view of the plan as SVG\n") +
-                          cli::SESSION_FLAGS_HELP +
-                          "exit status: 0 plan found, 1 no plan (INFEASIBLE, TIMEOUT), 2 invalid input\n";
+const std::string USAGE =
+    std::string(
+        "usage: plan GOAL.yaml [options]\n"
+        "  Plans the assembly of GOAL.yaml and prints the plan; every edge the plan uses\n"
+        "  was evaluated by the motion planner before the plan is printed.\n"
+        "  --count      also walk the whole graph: vertices, edges, traces\n"
+        "  --json       end stdout with one JSON line of the results\n"
+        "  --out FILE   write the plan as YAML (whole or not at all)\n"
+        "  --svg FILE   write a top view of the plan as SVG\n") +
+    cli::SESSION_FLAGS_HELP +
+    "exit status: 0 plan found, 1 no plan (INFEASIBLE, TIMEOUT), 2 invalid input\n";
 
 /// Extended-graph edges for edges_total: counted when the graph has at most this many states.
 constexpr uint64_t EDGES_TOTAL_STATE_LIMIT = 300000;
@@ -92,7 +93,8 @@ int main(int argc, char** argv)
                 static_cast<unsigned long long>(counts.edges), formatCount(counts.traces).c_str());
     std::printf("  extended: %llu vertices, %llu edges, %s traces\n",
                 static_cast<unsigned long long>(counts.ext_vertices),
-                static_cast<unsigned long long>(counts.ext_edges), formatCount(counts.ext_traces).c_str());
+                static_cast<unsigned long long>(counts.ext_edges),
+                formatCount(counts.ext_traces).c_str());
     std::printf("  counted in %.3f s\n", counts.seconds);
   }
 
@@ -105,8 +107,8 @@ int main(int argc, char** argv)
     if (valid.ok())
       valid = validatePlanPaths(model, result.plan);
     if (!valid.ok())  // a planner bug, never a user error: refuse to print a bad plan
-      result.outcome = Outcome::failure(StatusCode::INFEASIBLE,
-                                        "internal error: the plan failed validation: " + valid.message);
+      result.outcome = Outcome::failure(
+          StatusCode::INFEASIBLE, "internal error: the plan failed validation: " + valid.message);
   }
   int exit_code = cli::EXIT_OK;
   if (result.outcome.ok())
@@ -128,11 +130,12 @@ int main(int argc, char** argv)
     exit_code = cli::EXIT_NO_PLAN;
   }
   const SearchStats& st = result.stats;
-  std::printf("search: %s graph, %s, %s costs: %llu expansions, %llu edges evaluated, %.3f s\n",
-              graphName(session.options.graph),
-              session.options.graph == GraphKind::BASE ? "iterative" : modeName(session.options.mode),
-              session.costs().name().c_str(), static_cast<unsigned long long>(st.expansions),
-              static_cast<unsigned long long>(st.edges_evaluated), st.seconds);
+  std::printf(
+      "search: %s graph, %s, %s costs: %llu expansions, %llu edges evaluated, %.3f s\n",
+      graphName(session.options.graph),
+      session.options.graph == GraphKind::BASE ? "iterative" : modeName(session.options.mode),
+      session.costs().name().c_str(), static_cast<unsigned long long>(st.expansions),
+      static_cast<unsigned long long>(st.edges_evaluated), st.seconds);
 
   if (json)
   {
@@ -141,7 +144,8 @@ int main(int argc, char** argv)
         .add("message", result.outcome.message)
         .add("goal", session.goal.name)
         .add("graph", graphName(session.options.graph))
-        .add("search", session.options.graph == GraphKind::BASE ? "iterative" : modeName(session.options.mode))
+        .add("search", session.options.graph == GraphKind::BASE ? "iterative"
+                                                                : modeName(session.options.mode))
         .add("cost_model", session.costs().name())
         .add("internal_rule", session.goal.planner.internal_rule)
         .add("seed", static_cast<int64_t>(session.options.seed))
@@ -158,7 +162,9 @@ int main(int argc, char** argv)
           .add("edges_reused", static_cast<int64_t>(session.motion->cacheHits()))
           .add("edge_eval_median_ms", session.motion->medianEvaluationMs());
     if (counted)
-      line.add("edges_total", static_cast<int64_t>(session.options.graph == GraphKind::BASE ? counts.edges : counts.ext_edges));
+      line.add("edges_total",
+               static_cast<int64_t>(session.options.graph == GraphKind::BASE ? counts.edges
+                                                                             : counts.ext_edges));
     else
       line.addRaw("edges_total", "null");
     if (count)

@@ -25,13 +25,15 @@ Outcome validatePlan(const AssemblyGraph& graph, const Plan& plan)
   for (int c : plan.initial)
   {
     if (c < 0 || c >= n || !current.insert(c).second)
-      return Outcome::failure(StatusCode::INVALID_REQUEST, "initial state names a bad or repeated component");
+      return Outcome::failure(StatusCode::INVALID_REQUEST,
+                              "initial state names a bad or repeated component");
   }
   std::vector<Word> s(graph.words(), 0);
   for (int c : current)
     setBit(s.data(), c);
   if (!graph.isValid(s.data()))
-    return Outcome::failure(StatusCode::INVALID_REQUEST, "initial state is not a valid partial structure");
+    return Outcome::failure(StatusCode::INVALID_REQUEST,
+                            "initial state is not a valid partial structure");
 
   for (std::size_t i = 0; i < plan.steps.size(); ++i)
   {
@@ -47,14 +49,16 @@ Outcome validatePlan(const AssemblyGraph& graph, const Plan& plan)
       return bad(i, "component " + st.component_id + " is already installed");
     std::set<int> next = current;
     next.insert(st.component);
-    if (std::set<int>(st.target.begin(), st.target.end()) != next || st.target.size() != next.size())
+    if (std::set<int>(st.target.begin(), st.target.end()) != next ||
+        st.target.size() != next.size())
       return bad(i, "target state is not the source plus " + st.component_id);
     if (!graph.canAdd(s.data(), st.component))
       return bad(i, "installing " + st.component_id +
                         " is not an allowed step (disconnected, or enclosed by a closed cell)");
     setBit(s.data(), st.component);
     if (!graph.isValid(s.data()))
-      return bad(i, "state after installing " + st.component_id + " is not a valid partial structure");
+      return bad(i,
+                 "state after installing " + st.component_id + " is not a valid partial structure");
     if (st.approach < 0 || st.approach >= model.approachCount())
       return bad(i, "approach index out of range");
     if (!std::isfinite(st.cost) || st.cost < 0)
@@ -75,28 +79,35 @@ Outcome validatePlanPaths(const AssemblyModel& model, const Plan& plan, double r
   const geometry::Vec2 half{goal.manipulator.footprint[0] / 2, goal.manipulator.footprint[1] / 2};
   std::vector<std::pair<std::string, OrientedBox>> fixed;
   for (const ObstacleSpec& o : goal.environment.obstacles)
-    fixed.emplace_back("obstacle " + o.id, OrientedBox{{o.center[0], o.center[1]}, {o.size[0] / 2, o.size[1] / 2}, o.yaw});
-  auto box_of = [&](int c) {
+    fixed.emplace_back(
+        "obstacle " + o.id,
+        OrientedBox{{o.center[0], o.center[1]}, {o.size[0] / 2, o.size[1] / 2}, o.yaw});
+  auto box_of = [&](int c)
+  {
     const Component& comp = model.component(c);
-    return OrientedBox{{comp.center[0], comp.center[1]}, {comp.size[0] / 2, comp.size[1] / 2}, comp.yaw};
+    return OrientedBox{
+        {comp.center[0], comp.center[1]}, {comp.size[0] / 2, comp.size[1] / 2}, comp.yaw};
   };
   // carried >= 0: the install drive, with the component held approach_standoff ahead of the base
   // as it will be installed from `approach` (it may touch the components it joins).
   auto check = [&](const std::vector<Pose2D>& path, const std::vector<int>& installed,
-                   const std::string& what, int carried = -1, int approach = 0) -> Outcome {
+                   const std::string& what, int carried = -1, int approach = 0) -> Outcome
+  {
     for (std::size_t i = 0; i + 1 < path.size() || (i == 0 && path.size() == 1); ++i)
     {
       const Pose2D& a = path[i];
       const Pose2D& b = path.size() == 1 ? path[i] : path[i + 1];
       const double turn = std::remainder(b.yaw - a.yaw, 2.0 * M_PI);
-      const double len = std::hypot(b.x - a.x, b.y - a.y) + std::abs(turn) * std::hypot(half.x, half.y);
+      const double len =
+          std::hypot(b.x - a.x, b.y - a.y) + std::abs(turn) * std::hypot(half.x, half.y);
       const int steps = std::max(1, static_cast<int>(std::ceil(len / resolution)));
       for (int k = 0; k <= steps; ++k)
       {
         const double t = static_cast<double>(k) / steps;
         const Pose2D p{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.yaw + t * turn};
         const OrientedBox robot{{p.x, p.y}, half, p.yaw};
-        auto where = [&]() {
+        auto where = [&]()
+        {
           char buf[96];
           std::snprintf(buf, sizeof(buf), " at (%.2f, %.2f)", p.x, p.y);
           return what + buf;
@@ -115,26 +126,33 @@ Outcome validatePlanPaths(const AssemblyModel& model, const Plan& plan, double r
         const Component& cc = model.component(carried);
         const double sd = goal.manipulator.approach_standoff;
         const double rel = cc.yaw - cc.approaches[approach].yaw;
-        const OrientedBox held{{p.x + sd * std::cos(p.yaw), p.y + sd * std::sin(p.yaw)},
-                               {std::max(cc.size[0] / 2 - 0.01, 0.0), std::max(cc.size[1] / 2 - 0.01, 0.0)},
-                               p.yaw + rel};
+        const OrientedBox held{
+            {p.x + sd * std::cos(p.yaw), p.y + sd * std::sin(p.yaw)},
+            {std::max(cc.size[0] / 2 - 0.01, 0.0), std::max(cc.size[1] / 2 - 0.01, 0.0)},
+            p.yaw + rel};
         if (!geometry::inside(held, goal.environment.bounds))
-          return Outcome::failure(StatusCode::INVALID_REQUEST, where() + ": the carried " + cc.id + " leaves the room");
+          return Outcome::failure(StatusCode::INVALID_REQUEST,
+                                  where() + ": the carried " + cc.id + " leaves the room");
         for (const auto& [name, box] : fixed)
           if (geometry::overlap(held, box))
-            return Outcome::failure(StatusCode::INVALID_REQUEST, where() + ": the carried " + cc.id + " hits " + name);
+            return Outcome::failure(StatusCode::INVALID_REQUEST,
+                                    where() + ": the carried " + cc.id + " hits " + name);
         const std::vector<int>& joins = model.neighbours(carried);
         for (int c : installed)
-          if (std::find(joins.begin(), joins.end(), c) == joins.end() && geometry::overlap(held, box_of(c)))
-            return Outcome::failure(StatusCode::INVALID_REQUEST,
-                                    where() + ": the carried " + cc.id + " hits installed " + model.component(c).id);
+          if (std::find(joins.begin(), joins.end(), c) == joins.end() &&
+              geometry::overlap(held, box_of(c)))
+            return Outcome::failure(
+                StatusCode::INVALID_REQUEST,
+                where() + ": the carried " + cc.id + " hits installed " + model.component(c).id);
       }
     }
     return Outcome::success();
   };
   for (std::size_t i = 0; i < plan.setup.size(); ++i)
   {
-    const Outcome o = check(plan.setup[i].path, plan.initial, "setup task " + std::to_string(i + 1) + " (" + plan.setup[i].type + ")");
+    const Outcome o =
+        check(plan.setup[i].path, plan.initial,
+              "setup task " + std::to_string(i + 1) + " (" + plan.setup[i].type + ")");
     if (!o.ok())
       return o;
   }

@@ -38,10 +38,12 @@ std::vector<Word> stateOf(const std::vector<int>& comps, int words)
 /// Counts the evaluator's work between construction and finish().
 class WorkMeter
 {
-public:
+ public:
   explicit WorkMeter(const EdgeCostModel& costs)
-    : costs_(costs), t0_(Clock::now()), computed_(costs.computedEvaluations()),
-      reused_(costs.reusedEvaluations())
+      : costs_(costs),
+        t0_(Clock::now()),
+        computed_(costs.computedEvaluations()),
+        reused_(costs.reusedEvaluations())
   {
   }
   RecoveryStats finish() const
@@ -53,7 +55,7 @@ public:
     return s;
   }
 
-private:
+ private:
   const EdgeCostModel& costs_;
   Clock::time_point t0_;
   uint64_t computed_, reused_;
@@ -62,7 +64,7 @@ private:
 
 RecoveryPlanner::RecoveryPlanner(const AssemblyGraph& graph, EdgeCostModel& costs,
                                  EdgeCostModel* optimistic, const SearchOptions& options)
-  : graph_(graph), costs_(costs), optimistic_(optimistic), options_(options)
+    : graph_(graph), costs_(costs), optimistic_(optimistic), options_(options)
 {
 }
 
@@ -71,9 +73,11 @@ Outcome RecoveryPlanner::checkObstacles(const std::vector<ObstacleSpec>& obstacl
   for (const ObstacleSpec& o : obstacles)
   {
     if (!std::isfinite(o.center[0]) || !std::isfinite(o.center[1]) || !std::isfinite(o.yaw) ||
-        !(o.size[0] > 0) || !(o.size[1] > 0) || !std::isfinite(o.size[0]) || !std::isfinite(o.size[1]))
-      return Outcome::failure(StatusCode::INVALID_REQUEST,
-                              "observed obstacle '" + o.id + "' needs a finite centre and positive size");
+        !(o.size[0] > 0) || !(o.size[1] > 0) || !std::isfinite(o.size[0]) ||
+        !std::isfinite(o.size[1]))
+      return Outcome::failure(
+          StatusCode::INVALID_REQUEST,
+          "observed obstacle '" + o.id + "' needs a finite centre and positive size");
   }
   return Outcome::success();
 }
@@ -84,19 +88,23 @@ RepairResult RecoveryPlanner::repair(const Plan& plan, const FailureReport& fail
   RepairResult result;
   const AssemblyModel& model = graph_.model();
   const int k = model.approachCount();
-  auto done = [&](Outcome o) {
+  auto done = [&](Outcome o)
+  {
     result.outcome = std::move(o);
     result.stats = meter.finish();
     return result;
   };
   if (failure.step < 0 || failure.step >= static_cast<int>(plan.steps.size()))
-    return done(Outcome::failure(StatusCode::INVALID_REQUEST,
-                                 "step " + std::to_string(failure.step + 1) + " is not a step of the plan (it has " +
-                                     std::to_string(plan.steps.size()) + ")"));
+    return done(
+        Outcome::failure(StatusCode::INVALID_REQUEST, "step " + std::to_string(failure.step + 1) +
+                                                          " is not a step of the plan (it has " +
+                                                          std::to_string(plan.steps.size()) + ")"));
   static const char* SUBTASKS[] = {"RetrieveComponent", "BraceStructure", "RepositionStructure",
                                    "InstallComponent"};
-  if (!failure.subtask.empty() && std::find(std::begin(SUBTASKS), std::end(SUBTASKS), failure.subtask) == std::end(SUBTASKS))
-    return done(Outcome::failure(StatusCode::INVALID_REQUEST, "unknown sub-task '" + failure.subtask + "'"));
+  if (!failure.subtask.empty() &&
+      std::find(std::begin(SUBTASKS), std::end(SUBTASKS), failure.subtask) == std::end(SUBTASKS))
+    return done(Outcome::failure(StatusCode::INVALID_REQUEST,
+                                 "unknown sub-task '" + failure.subtask + "'"));
   if (failure.has_robot_pose && !finitePose(failure.robot_pose))
     return done(Outcome::failure(StatusCode::INVALID_REQUEST, "robot pose must be finite"));
   if (!(failure.progress >= 0.0 && failure.progress <= 1.0))
@@ -106,12 +114,15 @@ RepairResult RecoveryPlanner::repair(const Plan& plan, const FailureReport& fail
     return done(obstacles_ok);
   const Outcome plan_ok = validatePlan(graph_, plan);
   if (!plan_ok.ok())
-    return done(Outcome::failure(StatusCode::INVALID_REQUEST, "the plan to repair is not valid: " + plan_ok.message));
+    return done(Outcome::failure(StatusCode::INVALID_REQUEST,
+                                 "the plan to repair is not valid: " + plan_ok.message));
 
   const PlanStep& failed = plan.steps[failure.step];
-  if (failure.subtask == "InstallComponent" && failure.behaviour == "Manipulate" && failure.progress >= 0.5)
+  if (failure.subtask == "InstallComponent" && failure.behaviour == "Manipulate" &&
+      failure.progress >= 0.5)
     return done(Outcome::failure(StatusCode::NO_REPAIR,
-                                 "InstallComponent of " + failed.component_id + " progressed too far (" +
+                                 "InstallComponent of " + failed.component_id +
+                                     " progressed too far (" +
                                      std::to_string(static_cast<int>(failure.progress * 100)) +
                                      "% of Manipulate): the connections are partly made"));
   if (failure.subtask == "BraceStructure" || failure.subtask == "RepositionStructure")
@@ -139,7 +150,8 @@ RepairResult RecoveryPlanner::repair(const Plan& plan, const FailureReport& fail
     const EdgeCost e = costs_.evaluate(q);
     if (!e.feasible)
     {
-      reasons += (reasons.empty() ? "" : "; ") + std::string("approach ") + std::to_string(a) + ": " + e.reason;
+      reasons += (reasons.empty() ? "" : "; ") + std::string("approach ") + std::to_string(a) +
+                 ": " + e.reason;
       continue;
     }
     // The same approach and the same path would fail the same way: not a repair.
@@ -166,7 +178,8 @@ RepairResult RecoveryPlanner::repair(const Plan& plan, const FailureReport& fail
     {
       PlanStep& next = candidate.steps[j];
       const std::vector<Word> s = stateOf(next.source, graph_.words());
-      const EdgeCost ne = costs_.evaluate(EdgeQuery{s.data(), next.component, next.approach, position});
+      const EdgeCost ne =
+          costs_.evaluate(EdgeQuery{s.data(), next.component, next.approach, position});
       if (!ne.feasible)
       {
         later_ok = false;
@@ -187,15 +200,17 @@ RepairResult RecoveryPlanner::repair(const Plan& plan, const FailureReport& fail
     }
   }
   if (!std::isfinite(best_cost))
-    return done(Outcome::failure(StatusCode::NO_REPAIR,
-                                 "no other parameterisation of step " + std::to_string(failure.step + 1) +
-                                     " (" + failed.component_id + "): " + reasons));
+    return done(Outcome::failure(StatusCode::NO_REPAIR, "no other parameterisation of step " +
+                                                            std::to_string(failure.step + 1) +
+                                                            " (" + failed.component_id +
+                                                            "): " + reasons));
   best.cost = 0.0;
   for (const PlanStep& s : best.steps)
     best.cost += s.cost;
   result.plan = best;
-  return done(Outcome::success("step " + std::to_string(failure.step + 1) + " (" + failed.component_id +
-                               ") repaired with approach " + std::to_string(best.steps[failure.step].approach)));
+  return done(Outcome::success("step " + std::to_string(failure.step + 1) + " (" +
+                               failed.component_id + ") repaired with approach " +
+                               std::to_string(best.steps[failure.step].approach)));
 }
 
 ReplanResult RecoveryPlanner::replan(const ReplanRequest& request)
@@ -204,7 +219,8 @@ ReplanResult RecoveryPlanner::replan(const ReplanRequest& request)
   ReplanResult result;
   const AssemblyModel& model = graph_.model();
   const int n = model.size();
-  auto done = [&](Outcome o) {
+  auto done = [&](Outcome o)
+  {
     result.outcome = std::move(o);
     result.stats = meter.finish();
     return result;
@@ -213,18 +229,22 @@ ReplanResult RecoveryPlanner::replan(const ReplanRequest& request)
   std::sort(installed.begin(), installed.end());
   for (std::size_t i = 0; i < installed.size(); ++i)
     if (installed[i] < 0 || installed[i] >= n || (i && installed[i] == installed[i - 1]))
-      return done(Outcome::failure(StatusCode::INVALID_REQUEST, "installed components name a bad or repeated index"));
+      return done(Outcome::failure(StatusCode::INVALID_REQUEST,
+                                   "installed components name a bad or repeated index"));
   std::vector<Word> s = stateOf(installed, graph_.words());
   if (!graph_.isValid(s.data()))
     return done(Outcome::failure(StatusCode::INVALID_REQUEST,
                                  "the current structure state is not a valid partial structure"));
   if (request.carried >= n || request.carried < -1)
-    return done(Outcome::failure(StatusCode::INVALID_REQUEST, "the carried component does not exist"));
+    return done(
+        Outcome::failure(StatusCode::INVALID_REQUEST, "the carried component does not exist"));
   if (request.carried >= 0 && testBit(s.data(), request.carried))
-    return done(Outcome::failure(StatusCode::INVALID_REQUEST,
-                                 "the carried component " + model.component(request.carried).id + " is already installed"));
+    return done(Outcome::failure(
+        StatusCode::INVALID_REQUEST,
+        "the carried component " + model.component(request.carried).id + " is already installed"));
   if (request.braced >= n || request.braced < -1)
-    return done(Outcome::failure(StatusCode::INVALID_REQUEST, "the braced component does not exist"));
+    return done(
+        Outcome::failure(StatusCode::INVALID_REQUEST, "the braced component does not exist"));
   if (request.has_robot_pose && !finitePose(request.robot_pose))
     return done(Outcome::failure(StatusCode::INVALID_REQUEST, "robot pose must be finite"));
   const Outcome obstacles_ok = checkObstacles(request.obstacles);
@@ -240,17 +260,19 @@ ReplanResult RecoveryPlanner::replan(const ReplanRequest& request)
     const Component& c = model.component(request.carried);
     const EdgeCost drive = costs_.evaluateDrive(s.data(), robot, c.pick, request.carried);
     if (!drive.feasible)
-      return done(Outcome::failure(StatusCode::INFEASIBLE,
-                                   "setup: ReturnComponent of " + c.id + " to its slot: " + drive.reason));
+      return done(Outcome::failure(StatusCode::INFEASIBLE, "setup: ReturnComponent of " + c.id +
+                                                               " to its slot: " + drive.reason));
     setup_plan.setup.push_back(
         SetupTask{"ReturnComponent", c.index, c.id, drive.retrieve_path, c.storage, drive.cost});
     robot = c.pick;
   }
   if (request.braced >= 0)
-    setup_plan.setup.push_back(SetupTask{"ReleaseBrace", request.braced, model.component(request.braced).id, {}, {}, 0.0});
+    setup_plan.setup.push_back(
+        SetupTask{"ReleaseBrace", request.braced, model.component(request.braced).id, {}, {}, 0.0});
 
   SearchOptions options = options_;
-  options.impassable.insert(options.impassable.end(), request.impassable.begin(), request.impassable.end());
+  options.impassable.insert(options.impassable.end(), request.impassable.begin(),
+                            request.impassable.end());
   options.use_start_pose = true;
   options.start_pose = robot;
   AssemblyPlanner planner(graph_, costs_, optimistic_);
@@ -265,9 +287,11 @@ ReplanResult RecoveryPlanner::replan(const ReplanRequest& request)
     result.plan.cost += t.cost;
   const Outcome valid = validatePlan(graph_, result.plan);
   if (!valid.ok())
-    return done(Outcome::failure(StatusCode::INFEASIBLE, "internal error: the re-plan failed validation: " + valid.message));
-  return done(Outcome::success("re-planned " + std::to_string(result.plan.steps.size()) + " steps from " +
-                               std::to_string(installed.size()) + " installed components with " +
+    return done(Outcome::failure(
+        StatusCode::INFEASIBLE, "internal error: the re-plan failed validation: " + valid.message));
+  return done(Outcome::success("re-planned " + std::to_string(result.plan.steps.size()) +
+                               " steps from " + std::to_string(installed.size()) +
+                               " installed components with " +
                                std::to_string(result.plan.setup.size()) + " setup tasks"));
 }
 

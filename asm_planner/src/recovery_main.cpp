@@ -1,4 +1,5 @@
-// rosrun asm_planner repair GOAL.yaml PLAN.yaml --step K [--obstacle "x y sx sy"] [--robot "x y yaw"]
+// rosrun asm_planner repair GOAL.yaml PLAN.yaml --step K [--obstacle "x y sx sy"] [--robot "x y
+// yaw"]
 //          [--subtask S] [--behaviour B] [--progress P] [--carrying] [--json] [--out FILE]
 // rosrun asm_planner replan GOAL.yaml PLAN.yaml --step K [--carrying] [--braced]
 //          [--robot "x y yaw"] [--obstacle "x y sx sy"] [--json] [--out FILE]
@@ -20,19 +21,22 @@ const bool REPAIR = std::string(ASM_RECOVERY_TOOL) == "repair";
 
 std::string usage()
 {
-  std::string u = REPAIR ? "usage: repair GOAL.yaml PLAN.yaml --step K [options]\n"
-                           "  Finds another parameterisation of step K (1-based) of PLAN.yaml: another\n"
-                           "  approach pose or path with the same end state, or NO_REPAIR.\n"
-                         : "usage: replan GOAL.yaml PLAN.yaml --step K [options]\n"
-                           "  Plans from the state before step K (1-based) to the goal with step K's edge\n"
-                           "  impassable, prefixed by the setup tasks that return the robots to a clean state.\n";
+  std::string u =
+      REPAIR
+          ? "usage: repair GOAL.yaml PLAN.yaml --step K [options]\n"
+            "  Finds another parameterisation of step K (1-based) of PLAN.yaml: another\n"
+            "  approach pose or path with the same end state, or NO_REPAIR.\n"
+          : "usage: replan GOAL.yaml PLAN.yaml --step K [options]\n"
+            "  Plans from the state before step K (1-based) to the goal with step K's edge\n"
+            "  impassable, prefixed by the setup tasks that return the robots to a clean state.\n";
   u += "  --obstacle \"x y sx sy\"  an obstacle observed at (x, y) of size sx x sy (repeatable)\n"
        "  --robot \"x y yaw\"      where the robot stopped (default: where the step started;\n"
        "                         with --carrying, the middle of the step's carrying drive)\n"
        "  --carrying             the robot holds the step's component\n";
   if (REPAIR)
     u += "  --subtask S            RetrieveComponent, BraceStructure, RepositionStructure or\n"
-         "                         InstallComponent (default RetrieveComponent, or InstallComponent\n"
+         "                         InstallComponent (default RetrieveComponent, or "
+         "InstallComponent\n"
          "                         with --carrying)\n"
          "  --behaviour B          Goto, Align or Manipulate (default Goto)\n"
          "  --progress P           fraction of the sub-task done, 0..1 (default 0)\n";
@@ -80,7 +84,8 @@ int main(int argc, char** argv)
       return cli::invalidRequest(json, error);
     if (shared > 0)
       continue;
-    auto value = [&](std::string& v) {
+    auto value = [&](std::string& v)
+    {
       if (i + 1 >= argc)
         return false;
       v = argv[++i];
@@ -128,7 +133,8 @@ int main(int argc, char** argv)
     }
     else if (REPAIR && arg == "--behaviour")
     {
-      if (!value(behaviour) || (behaviour != "Goto" && behaviour != "Align" && behaviour != "Manipulate"))
+      if (!value(behaviour) ||
+          (behaviour != "Goto" && behaviour != "Align" && behaviour != "Manipulate"))
         return cli::invalidRequest(json, "--behaviour takes Goto, Align or Manipulate");
     }
     else if (REPAIR && arg == "--progress")
@@ -151,7 +157,8 @@ int main(int argc, char** argv)
       return cli::invalidRequest(json, "too many arguments\n" + usage());
   }
   if (goal_path.empty() || plan_path.empty() || step < 1)
-    return cli::invalidRequest(json, "a goal file, a plan file and --step K are required\n" + usage());
+    return cli::invalidRequest(json,
+                               "a goal file, a plan file and --step K are required\n" + usage());
 
   cli::Session session;
   if (!cli::openSession(goal_path, flags, json, session))

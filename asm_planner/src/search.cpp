@@ -89,7 +89,7 @@ void applyEvaluation(PlanStep& step, const EdgeCost& e)
 
 AssemblyPlanner::AssemblyPlanner(const AssemblyGraph& graph, EdgeCostModel& costs,
                                  EdgeCostModel* optimistic)
-  : graph_(graph), costs_(costs), optimistic_(optimistic), states_(graph.components())
+    : graph_(graph), costs_(costs), optimistic_(optimistic), states_(graph.components())
 {
   prepareHeuristic();
 }
@@ -187,7 +187,8 @@ double AssemblyPlanner::heuristic(const Word* state, int position) const
   return h + minCostAssignment(cost, size);
 }
 
-EdgeQuery AssemblyPlanner::query(const Word* source, int component, int approach, int position) const
+EdgeQuery AssemblyPlanner::query(const Word* source, int component, int approach,
+                                 int position) const
 {
   EdgeQuery q{source, component, approach, position};
   if (position == START_POSITION && options_.use_start_pose)
@@ -244,13 +245,15 @@ PlanResult AssemblyPlanner::solve(const Word* initial, int start_position)
     std::copy(initial, initial + words, s.begin());
   if (!graph_.isValid(s.data()))
   {
-    result.outcome = Outcome::failure(StatusCode::INVALID_REQUEST,
-                                      "the initial structure state is not a valid partial structure");
+    result.outcome =
+        Outcome::failure(StatusCode::INVALID_REQUEST,
+                         "the initial structure state is not a valid partial structure");
     return result;
   }
   if (start_position < START_POSITION || start_position >= n * k)
   {
-    result.outcome = Outcome::failure(StatusCode::INVALID_REQUEST, "robot start position out of range");
+    result.outcome =
+        Outcome::failure(StatusCode::INVALID_REQUEST, "robot start position out of range");
     return result;
   }
   if (options_.graph == GraphKind::BASE)
@@ -271,7 +274,8 @@ PlanResult AssemblyPlanner::solveBase(const Word* initial, int start_position)
   {
     ++total.iterations;
     const double left = options_.time_limit - since(t0);
-    PlanResult candidate = left > 0 ? search(initial, ANY_POSITION, left, impassable) : PlanResult();
+    PlanResult candidate =
+        left > 0 ? search(initial, ANY_POSITION, left, impassable) : PlanResult();
     if (left <= 0)
       candidate.outcome = Outcome::failure(StatusCode::TIMEOUT, "time limit reached");
     total.expansions += candidate.stats.expansions;
@@ -339,18 +343,19 @@ PlanResult AssemblyPlanner::solveBase(const Word* initial, int start_position)
       plan.cost_model = costs_.name();
       candidate.stats = total;
       candidate.stats.seconds = since(t0);
-      candidate.outcome = Outcome::success("plan of " + std::to_string(plan.steps.size()) +
-                                           " steps after " + std::to_string(total.iterations) +
-                                           " candidate sequences");
+      candidate.outcome =
+          Outcome::success("plan of " + std::to_string(plan.steps.size()) + " steps after " +
+                           std::to_string(total.iterations) + " candidate sequences");
       return candidate;
     }
   }
   PlanResult result;
   result.stats = total;
   result.stats.seconds = since(t0);
-  result.outcome = Outcome::failure(
-      StatusCode::INFEASIBLE, "no candidate sequence instantiated in " +
-                                  std::to_string(total.iterations) + " iterations (last: " + last_failure + ")");
+  result.outcome =
+      Outcome::failure(StatusCode::INFEASIBLE, "no candidate sequence instantiated in " +
+                                                   std::to_string(total.iterations) +
+                                                   " iterations (last: " + last_failure + ")");
   return result;
 }
 
@@ -375,13 +380,13 @@ PlanResult AssemblyPlanner::search(const Word* initial, int start_position, doub
   std::vector<Word> s(initial, initial + words), t(words, 0);
   SearchStats& stats = result.stats;
   const uint64_t positions = static_cast<uint64_t>(n) * k + 2;
-  auto key = [&](uint32_t state, int position) {
-    return static_cast<uint64_t>(state) * positions + static_cast<uint64_t>(position + 2);
-  };
+  auto key = [&](uint32_t state, int position)
+  { return static_cast<uint64_t>(state) * positions + static_cast<uint64_t>(position + 2); };
   // best[key]: the node holding the cheapest *evaluated* path to a vertex found so far.
   std::unordered_map<uint64_t, uint32_t> best;
   std::priority_queue<QueueItem, std::vector<QueueItem>, WorseFirst> open;
-  auto tie_of = [&](uint32_t state, int position) {
+  auto tie_of = [&](uint32_t state, int position)
+  {
     return mix(options_.seed * 0x9e3779b97f4a7c15ull ^ mix(state + 1) ^
                static_cast<uint64_t>(position + 2));
   };
@@ -413,7 +418,8 @@ PlanResult AssemblyPlanner::search(const Word* initial, int start_position, doub
       // Lazy: the search wants this edge now; evaluate it and re-queue with its true cost.
       const Node& parent = nodes_[node.parent];
       std::copy(states_.state(parent.state), states_.state(parent.state) + words, s.begin());
-      const EdgeCost e = costs_.evaluate(query(s.data(), node.component, node.approach, parent.position));
+      const EdgeCost e =
+          costs_.evaluate(query(s.data(), node.component, node.approach, parent.position));
       ++stats.edges_evaluated;
       if (!e.feasible)
       {
@@ -544,7 +550,8 @@ PlanResult AssemblyPlanner::extract(uint32_t goal_node, const SearchStats& stats
     if (extended)
     {
       // The evaluator caches, so this returns the evaluation the search used.
-      applyEvaluation(step, costs_.evaluate(query(s.data(), node.component, node.approach, position)));
+      applyEvaluation(step,
+                      costs_.evaluate(query(s.data(), node.component, node.approach, position)));
       plan.cost += step.cost;
       position = node.component * k + node.approach;
     }

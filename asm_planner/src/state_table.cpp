@@ -30,7 +30,8 @@ uint64_t hashState(const Word* s, int words)
   return h;
 }
 
-StateTable::StateTable(int components) : words_(components > 0 ? (components + 63) / 64 : 1), slots_(1024, NONE), mask_(1023)
+StateTable::StateTable(int components)
+    : words_(components > 0 ? (components + 63) / 64 : 1), slots_(1024, NONE), mask_(1023)
 {
 }
 

@@ -98,7 +98,8 @@ std::map<std::string, std::map<std::string, std::string>> readmeTable()
   std::string line;
   std::vector<std::string> header;
   std::map<std::string, std::map<std::string, std::string>> rows;
-  auto cells = [](const std::string& l) {
+  auto cells = [](const std::string& l)
+  {
     std::vector<std::string> out;
     std::stringstream ss(l);
     std::string c;
@@ -294,35 +295,35 @@ TEST(Graph, RemovableAgreesWithBruteForce)
   AssemblyModel m(lattice(2, 1));
   for (InternalRule rule : {InternalRule::UNREACHABLE, InternalRule::SHARED_BEAM_CLOSED_CELL})
   {
-  AssemblyGraph g(m, rule);
-  const int n = g.components();
-  std::vector<int> fast;
-  int checked = 0;
-  for (uint32_t bits = 0; bits < (1u << n); ++bits)
-  {
-    std::vector<Word> s(g.words(), 0);
-    s[0] = bits;
-    if (!g.isValid(s.data()))
-      continue;
-    ++checked;
-    g.removable(s.data(), fast);
-    std::vector<int> slow;
-    for (int c = 0; c < n; ++c)
-      if (g.canRemove(s.data(), c))
-        slow.push_back(c);
-    ASSERT_EQ(fast, slow) << "state bits " << bits;
-    // canAdd is the reverse of canRemove.
-    for (int c = 0; c < n; ++c)
+    AssemblyGraph g(m, rule);
+    const int n = g.components();
+    std::vector<int> fast;
+    int checked = 0;
+    for (uint32_t bits = 0; bits < (1u << n); ++bits)
     {
-      if (testBit(s.data(), c))
+      std::vector<Word> s(g.words(), 0);
+      s[0] = bits;
+      if (!g.isValid(s.data()))
         continue;
-      std::vector<Word> t = s;
-      setBit(t.data(), c);
-      const bool reverse = g.isValid(t.data()) && g.canRemove(t.data(), c);
-      ASSERT_EQ(g.canAdd(s.data(), c), reverse) << "bits " << bits << " + " << c;
+      ++checked;
+      g.removable(s.data(), fast);
+      std::vector<int> slow;
+      for (int c = 0; c < n; ++c)
+        if (g.canRemove(s.data(), c))
+          slow.push_back(c);
+      ASSERT_EQ(fast, slow) << "state bits " << bits;
+      // canAdd is the reverse of canRemove.
+      for (int c = 0; c < n; ++c)
+      {
+        if (testBit(s.data(), c))
+          continue;
+        std::vector<Word> t = s;
+        setBit(t.data(), c);
+        const bool reverse = g.isValid(t.data()) && g.canRemove(t.data(), c);
+        ASSERT_EQ(g.canAdd(s.data(), c), reverse) << "bits " << bits << " + " << c;
+      }
     }
-  }
-  EXPECT_EQ(checked, 463);  // every connected state, also those not reachable from the goal
+    EXPECT_EQ(checked, 463);  // every connected state, also those not reachable from the goal
   }
 }
 

@@ -96,7 +96,8 @@ TEST(MotionSearch, PathValidatorCatchesADriveThroughTheStructure)
                         Pose2D{through.center[0] + 2.0, through.center[1], 0.0}};
   const Outcome o = validatePlanPaths(model, bad);
   EXPECT_FALSE(o.ok());
-  EXPECT_NE(o.message.find("step " + std::to_string(bad.steps.size())), std::string::npos) << o.message;
+  EXPECT_NE(o.message.find("step " + std::to_string(bad.steps.size())), std::string::npos)
+      << o.message;
 }
 
 TEST(MotionSearch, StorageWalledOffIsInfeasibleNamingComponentAndSubtask)

@@ -23,7 +23,7 @@ GoalSpec scenario(const std::string& name)
 struct Fixture
 {
   explicit Fixture(const std::string& name)
-    : goal(scenario(name)), model(goal), graph(model), proxy(model), motion(model)
+      : goal(scenario(name)), model(goal), graph(model), proxy(model), motion(model)
   {
     options.mode = SearchMode::LAZY;
     AssemblyPlanner planner(graph, motion, &proxy);
@@ -46,7 +46,8 @@ bool pathTouches(const std::vector<Pose2D>& path, const ObstacleSpec& o, double 
     {
       const double x = path[i].x + (path[i + 1].x - path[i].x) * t / 50.0;
       const double y = path[i].y + (path[i + 1].y - path[i].y) * t / 50.0;
-      if (std::abs(x - o.center[0]) < o.size[0] / 2 + margin && std::abs(y - o.center[1]) < o.size[1] / 2 + margin)
+      if (std::abs(x - o.center[0]) < o.size[0] / 2 + margin &&
+          std::abs(y - o.center[1]) < o.size[1] / 2 + margin)
         return true;
     }
   return false;
@@ -105,7 +106,8 @@ TEST(Repair, ObstacleOnTheRetrievePathGivesAPathAroundIt)
   const PlanStep& fixed = r.plan.steps[k];
   EXPECT_EQ(fixed.component, step.component);
   EXPECT_EQ(fixed.target, step.target) << "same end state";
-  EXPECT_FALSE(pathTouches(fixed.retrieve_path, o, 0.3)) << "the new path keeps the robot off the box";
+  EXPECT_FALSE(pathTouches(fixed.retrieve_path, o, 0.3))
+      << "the new path keeps the robot off the box";
   EXPECT_TRUE(validatePlan(f.graph, r.plan).ok());
   EXPECT_GT(r.stats.edges_reused + r.stats.edges_evaluated, 0u);
 }

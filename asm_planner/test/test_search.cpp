@@ -142,7 +142,8 @@ TEST(Search, AStarIsOptimalAgainstDijkstraWithRandomCosts)
 
 TEST(Search, ProxyPlansAreValidOnEveryScenario)
 {
-  for (const std::string name : {"single_square.yaml", "two_squares.yaml", "four_square_lattice.yaml"})
+  for (const std::string name :
+       {"single_square.yaml", "two_squares.yaml", "four_square_lattice.yaml"})
   {
     AssemblyModel m(scenario(name));
     AssemblyGraph g(m);
@@ -241,7 +242,7 @@ TEST(Search, InfeasibleWhenEveryApproachIsBlocked)
 
 class ValidatorTest : public ::testing::Test
 {
-protected:
+ protected:
   ValidatorTest() : model_(lattice(2, 1)), graph_(model_), costs_(model_)
   {
     good_ = plan(graph_, costs_, GraphKind::EXTENDED).plan;

@@ -44,8 +44,8 @@ int runOne(int w, int h, unsigned long long max_states, int fd)
                   (unsigned long long)c.ext_edges, formatCount(c.ext_traces).c_str(), c.seconds,
                   plan.stats.seconds, statusName(plan.outcome.code));
   else
-    std::snprintf(buf, sizeof(buf), "%dx%d|%d|>%llu states (not counted)|-|-|-|-|-|-|%.3f|%s", w,
-                  h, model.size(), max_states, plan.stats.seconds, statusName(plan.outcome.code));
+    std::snprintf(buf, sizeof(buf), "%dx%d|%d|>%llu states (not counted)|-|-|-|-|-|-|%.3f|%s", w, h,
+                  model.size(), max_states, plan.stats.seconds, statusName(plan.outcome.code));
   const std::string s = buf;
   return write(fd, s.data(), s.size()) == static_cast<ssize_t>(s.size()) ? 0 : 4;
 }
@@ -71,8 +71,10 @@ int main(int argc, char** argv)
   }
   if (sizes.empty())
     sizes = {{1, 1}, {2, 1}, {2, 2}, {3, 2}, {3, 3}};
-  std::printf("| lattice | components | base V | base E | base traces | ext V | ext E | ext traces | "
-              "count s | A* (proxy) s | A* | peak MB |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| lattice | components | base V | base E | base traces | ext V | ext E | ext traces | "
+      "count s | A* (proxy) s | A* | peak MB "
+      "|\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::fflush(stdout);
   for (const auto& [w, h] : sizes)
   {

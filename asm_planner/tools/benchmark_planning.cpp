@@ -56,9 +56,10 @@ int main(int argc, char** argv)
       return 2;
     }
   }
-  std::printf("| scenario | search | status | cost | expansions | edges evaluated | of extended edges | "
-              "time s | median eval ms | eager/lazy evaluations | eager/lazy time |\n"
-              "|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| scenario | search | status | cost | expansions | edges evaluated | of extended edges | "
+      "time s | median eval ms | eager/lazy evaluations | eager/lazy time |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::fflush(stdout);
   struct Case
   {
@@ -81,10 +82,12 @@ int main(int argc, char** argv)
     GraphCounts counts;
     countGraph(AssemblyGraph(model), counts);
     const Run lazy = plan(parsed.goal, SearchMode::LAZY, GraphKind::EXTENDED, time_limit);
-    auto row = [&](const char* mode, const Run& r, const std::string& ratios) {
+    auto row = [&](const char* mode, const Run& r, const std::string& ratios)
+    {
       const SearchStats& s = r.result.stats;
-      std::printf("| %s | %s | %s | %.2f | %llu | %llu | %.2f%% | %.2f | %.3f | %s |\n", c.name, mode,
-                  statusName(r.result.outcome.code), r.result.outcome.ok() ? r.result.plan.cost : 0.0,
+      std::printf("| %s | %s | %s | %.2f | %llu | %llu | %.2f%% | %.2f | %.3f | %s |\n", c.name,
+                  mode, statusName(r.result.outcome.code),
+                  r.result.outcome.ok() ? r.result.plan.cost : 0.0,
                   static_cast<unsigned long long>(s.expansions),
                   static_cast<unsigned long long>(s.edges_evaluated),
                   100.0 * s.edges_evaluated / static_cast<double>(counts.ext_edges), s.seconds,
@@ -95,13 +98,15 @@ int main(int argc, char** argv)
     {
       row("lazy", lazy, "- | -");
       const Run base = plan(parsed.goal, SearchMode::LAZY, GraphKind::BASE, time_limit);
-      row("base (iterations)", base, std::to_string(base.result.stats.iterations) + " iterations | -");
+      row("base (iterations)", base,
+          std::to_string(base.result.stats.iterations) + " iterations | -");
       continue;
     }
     const Run eager = plan(parsed.goal, SearchMode::EAGER, GraphKind::EXTENDED, time_limit);
     char ratios[64];
     std::snprintf(ratios, sizeof(ratios), "%.2f | %.2f",
-                  eager.result.stats.edges_evaluated / std::max(1.0, double(lazy.result.stats.edges_evaluated)),
+                  eager.result.stats.edges_evaluated /
+                      std::max(1.0, double(lazy.result.stats.edges_evaluated)),
                   eager.result.stats.seconds / std::max(1e-9, lazy.result.stats.seconds));
     row("lazy", lazy, ratios);
     row("eager", eager, "1 | 1");

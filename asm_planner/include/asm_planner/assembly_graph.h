@@ -35,7 +35,7 @@ enum class InternalRule
 /// connected, where a beam touches its end nodes: a beam may hang from one installed node.
 class AssemblyGraph
 {
-public:
+ public:
   explicit AssemblyGraph(const AssemblyModel& model, InternalRule rule = InternalRule::UNREACHABLE);
 
   const AssemblyModel& model() const { return model_; }
@@ -65,7 +65,7 @@ public:
   /// Regions (0 .. cells-1, and cells() for the outside) joined to the outside in state s.
   void reachableRegions(const Word* s, std::vector<char>& reachable) const;
 
-private:
+ private:
   bool cellClosed(const Word* s, int cell) const;
   bool internalGiven(const std::vector<char>& reachable, int c) const;
 

@@ -24,14 +24,14 @@ struct Component
   int index = 0;
   std::string id;
   ComponentKind kind = ComponentKind::NODE;
-  std::array<int, 2> ends{{-1, -1}};  ///< beams: component indices of the two end nodes
+  std::array<int, 2> ends{{-1, -1}};        ///< beams: component indices of the two end nodes
   std::array<double, 3> center{{0, 0, 0}};  ///< world frame
   double yaw = 0.0;                         ///< world frame; beams: along the axis a -> b
   std::array<double, 3> size{{0, 0, 0}};    ///< box edge lengths (length along yaw, width, height)
   Pose2D storage;                           ///< its storage slot (world)
   Pose2D pick;  ///< where the robot base stands to grasp it: `approach_standoff` from the slot
                 ///< along the slot's +y axis (yaw + pi/2), facing the slot
-  std::vector<Pose2D> approaches;           ///< where the robot base stands to install it (world)
+  std::vector<Pose2D> approaches;  ///< where the robot base stands to install it (world)
 };
 
 /// A cell: a chordless cycle of 3 or 4 beams (the squares of a lattice).
@@ -48,7 +48,7 @@ struct Cell
 /// the beam) and pi/4 for nodes (the diagonals between a lattice node's beams).
 class AssemblyModel
 {
-public:
+ public:
   /// Builds the model of a goal that parseGoal* accepted.
   explicit AssemblyModel(const GoalSpec& goal);
 
@@ -66,7 +66,7 @@ public:
   /// Component index of an id, or -1.
   int indexOf(const std::string& id) const;
 
-private:
+ private:
   void findCells();
 
   GoalSpec goal_;

@@ -42,8 +42,9 @@ struct EdgeCost
   double drive_to_install = 0.0;  ///< carrying drive to the approach pose (m)
   double manipulation = 0.0;      ///< grasp + install
   double clearance = 0.0;         ///< smallest obstacle clearance along the drives (m; 0: unknown)
-  std::string failed_subtask;     ///< RetrieveComponent, BraceStructure, RepositionStructure, InstallComponent
-  std::string reason;             ///< why it is impassable (sub-task, where)
+  std::string
+      failed_subtask;  ///< RetrieveComponent, BraceStructure, RepositionStructure, InstallComponent
+  std::string reason;  ///< why it is impassable (sub-task, where)
   std::vector<Pose2D> retrieve_path;  ///< Goto waypoints: robot position -> pick pose at the slot
   std::vector<Pose2D> install_path;   ///< Goto waypoints: pick pose -> approach pose (carrying)
   CraneStep brace;                    ///< BraceStructure
@@ -53,7 +54,7 @@ struct EdgeCost
 /// Evaluates edges. Implementations must be deterministic functions of the query.
 class EdgeCostModel
 {
-public:
+ public:
   virtual ~EdgeCostModel() = default;
   /// Evaluates one edge.
   virtual EdgeCost evaluate(const EdgeQuery& query) = 0;
@@ -82,7 +83,8 @@ public:
   /// with the partial structure `state` as obstacle, for setup tasks. The path goes into
   /// `retrieve_path`, its length into `drive_to_storage`; infeasible with a reason when there
   /// is none. The default drives straight.
-  virtual EdgeCost evaluateDrive(const Word* state, const Pose2D& from, const Pose2D& to, int carried);
+  virtual EdgeCost evaluateDrive(const Word* state, const Pose2D& from, const Pose2D& to,
+                                 int carried);
   /// Evaluator work so far: evaluations computed and answered from a cache.
   virtual uint64_t computedEvaluations() const { return 0; }
   virtual uint64_t reusedEvaluations() const { return 0; }
@@ -92,12 +94,13 @@ public:
 Pose2D positionPose(const AssemblyModel& model, int position);
 
 /// Documented geometric proxy: straight-line drive from the robot's position to the pick pose
-/// at the storage slot, then to the approach pose, plus `manipulation_cost`. With ANY_POSITION the first drive
-/// is its lower bound (the nearest position the robot could come from). An approach pose where
-/// the robot's footprint leaves the room or overlaps an obstacle makes the edge impassable.
+/// at the storage slot, then to the approach pose, plus `manipulation_cost`. With ANY_POSITION the
+/// first drive is its lower bound (the nearest position the robot could come from). An approach
+/// pose where the robot's footprint leaves the room or overlaps an obstacle makes the edge
+/// impassable.
 class GeometricProxyCost : public EdgeCostModel
 {
-public:
+ public:
   explicit GeometricProxyCost(const AssemblyModel& model);
   EdgeCost evaluate(const EdgeQuery& query) override;
   double lowerBound(int component) const override { return lower_bound_[component]; }
@@ -106,7 +109,7 @@ public:
   double retrieveLowerBoundFromPose(const Pose2D& pose, int component) const override;
   std::string name() const override { return "proxy"; }
 
-private:
+ private:
   const AssemblyModel& model_;
   std::vector<double> nearest_to_storage_;  ///< per component: min drive from any position
   std::vector<double> lower_bound_;
@@ -118,13 +121,13 @@ private:
 /// approach, position): for testing the search against Dijkstra.
 class RandomCost : public EdgeCostModel
 {
-public:
+ public:
   RandomCost(int words, unsigned seed) : words_(words), seed_(seed) {}
   EdgeCost evaluate(const EdgeQuery& query) override;
   double lowerBound(int) const override { return 1.0; }
   std::string name() const override { return "random"; }
 
-private:
+ private:
   int words_;
   unsigned seed_;
 };

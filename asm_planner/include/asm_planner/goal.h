@@ -29,7 +29,7 @@ struct NodeSpec
 {
   std::string id;
   std::array<double, 3> position{{0.0, 0.0, 0.0}};  ///< structure frame
-  int line = 0;                                      ///< 1-based line in the goal file (0: unknown)
+  int line = 0;                                     ///< 1-based line in the goal file (0: unknown)
 };
 
 /// A beam between two nodes, with the cross-section `StructureSpec::beam_section`.
@@ -97,15 +97,15 @@ struct ManipulatorSpec
 /// The overhead crane that braces and repositions the partial structure.
 struct CraneSpec
 {
-  Rect workspace;                  ///< where the hook can reach (world)
-  double max_reposition = 0.5;     ///< largest translation of the structure while braced (m)
+  Rect workspace;               ///< where the hook can reach (world)
+  double max_reposition = 0.5;  ///< largest translation of the structure while braced (m)
 };
 
 /// Planner options a goal file may set (each also a CLI flag).
 struct PlannerOptionsSpec
 {
-  std::string graph = "extended";  ///< "base" or "extended"
-  std::string search = "lazy";     ///< "lazy" or "eager" (motion-evaluated search)
+  std::string graph = "extended";             ///< "base" or "extended"
+  std::string search = "lazy";                ///< "lazy" or "eager" (motion-evaluated search)
   std::string internal_rule = "unreachable";  ///< "unreachable", "closed_cell" or "none"
   unsigned seed = 0;
   double manipulation_cost = 2.0;  ///< constant cost per installation (metres-equivalent)

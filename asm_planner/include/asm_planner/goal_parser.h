@@ -15,8 +15,8 @@ namespace asm_planner
 struct GoalError
 {
   std::string file;
-  int line = 0;    ///< 1-based; 0 when unknown
-  int column = 0;  ///< 1-based; 0 when unknown
+  int line = 0;       ///< 1-based; 0 when unknown
+  int column = 0;     ///< 1-based; 0 when unknown
   std::string field;  ///< dotted path, e.g. "structure.beams[2].nodes[1]" ("" for the document)
   std::string problem;
 

@@ -17,13 +17,13 @@ struct GraphCounts
 {
   int components = 0;
   int approach_positions = 0;
-  uint64_t vertices = 0;     ///< base graph: states reachable from the goal by disassembly
-  uint64_t edges = 0;        ///< base graph: installation steps between those states
-  long double traces = 0;    ///< base graph: start-to-goal sequences
+  uint64_t vertices = 0;      ///< base graph: states reachable from the goal by disassembly
+  uint64_t edges = 0;         ///< base graph: installation steps between those states
+  long double traces = 0;     ///< base graph: start-to-goal sequences
   uint64_t ext_vertices = 0;  ///< extended: (state, robot position) pairs
   uint64_t ext_edges = 0;
   long double ext_traces = 0;
-  double seconds = 0.0;        ///< wall time of the walk
+  double seconds = 0.0;         ///< wall time of the walk
   std::size_t table_bytes = 0;  ///< memory held by the state table and per-state counters
 };
 

@@ -13,15 +13,15 @@ namespace asm_planner
 /// Options of `rosrun asm_planner lattice W H [options]`.
 struct LatticeOptions
 {
-  int width = 1;              ///< cells along x (>= 1)
-  int height = 1;             ///< cells along y (>= 1)
-  double spacing = 2.0;       ///< node centre to node centre (m)
-  double node_height = 0.5;   ///< z of the node centres in the structure frame (m)
-  double margin = 3.0;        ///< free floor between the structure and the walls (m)
-  double storage_depth = 2.0; ///< depth of the storage strip along the room's south wall (m)
-  int obstacles = 0;          ///< number of seeded random box obstacles placed in free floor
-  unsigned seed = 0;          ///< seed of the obstacle placement
-  std::string name;           ///< goal name (default "lattice_WxH")
+  int width = 1;               ///< cells along x (>= 1)
+  int height = 1;              ///< cells along y (>= 1)
+  double spacing = 2.0;        ///< node centre to node centre (m)
+  double node_height = 0.5;    ///< z of the node centres in the structure frame (m)
+  double margin = 3.0;         ///< free floor between the structure and the walls (m)
+  double storage_depth = 2.0;  ///< depth of the storage strip along the room's south wall (m)
+  int obstacles = 0;           ///< number of seeded random box obstacles placed in free floor
+  unsigned seed = 0;           ///< seed of the obstacle placement
+  std::string name;            ///< goal name (default "lattice_WxH")
 };
 
 /// Builds a lattice goal. INVALID_REQUEST when an option is out of range (message names it).

@@ -92,7 +92,8 @@ class MotionEdgeEvaluator : public EdgeCostModel
   double retrieveLowerBoundFromPose(const Pose2D& pose, int component) const override;
   std::string name() const override { return "motion"; }
   /// A drive between two poses (setup tasks), not cached; see EdgeCostModel::evaluateDrive.
-  EdgeCost evaluateDrive(const Word* state, const Pose2D& from, const Pose2D& to, int carried) override;
+  EdgeCost evaluateDrive(const Word* state, const Pose2D& from, const Pose2D& to,
+                         int carried) override;
   uint64_t computedEvaluations() const override { return evaluations(); }
   uint64_t reusedEvaluations() const override { return cacheHits(); }
 
@@ -128,13 +129,13 @@ class MotionEdgeEvaluator : public EdgeCostModel
 /// The optimistic model of the lazy search over motion costs: MotionEdgeEvaluator::bound().
 class MotionBoundCost : public EdgeCostModel
 {
-public:
+ public:
   explicit MotionBoundCost(MotionEdgeEvaluator& motion) : motion_(motion) {}
   EdgeCost evaluate(const EdgeQuery& query) override { return motion_.bound(query); }
   double lowerBound(int component) const override { return motion_.lowerBound(component); }
   std::string name() const override { return "motion_bound"; }
 
-private:
+ private:
   MotionEdgeEvaluator& motion_;
 };
 

@@ -27,23 +27,23 @@ struct PlanStep
 {
   int component = -1;
   std::string component_id;
-  int approach = 0;          ///< index of the approach pose used to install
-  int from_position = -1;    ///< START_POSITION or component * K + approach before the step
-  Pose2D robot_from;         ///< where the robot stands when the step starts (world)
-  Pose2D storage;            ///< the component's storage slot (world)
-  Pose2D approach_pose;      ///< where the robot stands to install (world)
-  std::vector<int> source;   ///< installed components before the step (ascending indices)
-  std::vector<int> target;   ///< after the step
+  int approach = 0;         ///< index of the approach pose used to install
+  int from_position = -1;   ///< START_POSITION or component * K + approach before the step
+  Pose2D robot_from;        ///< where the robot stands when the step starts (world)
+  Pose2D storage;           ///< the component's storage slot (world)
+  Pose2D approach_pose;     ///< where the robot stands to install (world)
+  std::vector<int> source;  ///< installed components before the step (ascending indices)
+  std::vector<int> target;  ///< after the step
   double cost = 0.0;
   double drive_to_storage = 0.0;
   double drive_to_install = 0.0;
   double manipulation = 0.0;
-  double clearance = 0.0;              ///< smallest clearance along the drives (0: unknown)
-  std::vector<Pose2D> retrieve_path;   ///< Goto waypoints to the pick pose (world)
-  std::vector<Pose2D> install_path;    ///< Goto waypoints, carrying, to the approach pose
+  double clearance = 0.0;             ///< smallest clearance along the drives (0: unknown)
+  std::vector<Pose2D> retrieve_path;  ///< Goto waypoints to the pick pose (world)
+  std::vector<Pose2D> install_path;   ///< Goto waypoints, carrying, to the approach pose
   CraneStep brace;
   CraneStep reposition;
-  std::vector<int> align_markers;      ///< marker ids Align must see (see README, "Markers")
+  std::vector<int> align_markers;        ///< marker ids Align must see (see README, "Markers")
   std::vector<std::string> connections;  ///< installed components the new one connects to
   std::array<double, 4> install_pose{{0, 0, 0, 0}};  ///< x, y, z, yaw in the `structure` frame
 };
@@ -51,11 +51,11 @@ struct PlanStep
 /// A setup task that returns the robots to a clean state before a re-planned sequence.
 struct SetupTask
 {
-  std::string type;            ///< "ReturnComponent" (drive it back to its slot) or "ReleaseBrace"
-  int component = -1;          ///< the carried / braced component
+  std::string type;    ///< "ReturnComponent" (drive it back to its slot) or "ReleaseBrace"
+  int component = -1;  ///< the carried / braced component
   std::string component_id;
-  std::vector<Pose2D> path;    ///< ReturnComponent: Goto waypoints to the pick pose
-  Pose2D slot;                 ///< ReturnComponent: where it is put down
+  std::vector<Pose2D> path;  ///< ReturnComponent: Goto waypoints to the pick pose
+  Pose2D slot;               ///< ReturnComponent: where it is put down
   double cost = 0.0;
 };
 
@@ -67,7 +67,7 @@ struct Plan
   std::string search;  ///< search mode that produced it
   std::string cost_model;
   unsigned seed = 0;
-  std::vector<int> initial;  ///< installed components before the first step
+  std::vector<int> initial;      ///< installed components before the first step
   std::vector<SetupTask> setup;  ///< re-plans: run these before the first step
   std::vector<PlanStep> steps;
   double cost = 0.0;

@@ -14,14 +14,15 @@ namespace asm_planner
 /// What the executive learned from a failed step.
 struct FailureReport
 {
-  int step = -1;              ///< 0-based index into the plan's steps
-  std::string subtask;        ///< RetrieveComponent, BraceStructure, RepositionStructure, InstallComponent
-  std::string behaviour;      ///< Goto, Align or Manipulate ("" when unknown)
-  std::string failure;        ///< the behaviour's failure type (BLOCKED, STALLED, ...)
+  int step = -1;  ///< 0-based index into the plan's steps
+  std::string
+      subtask;  ///< RetrieveComponent, BraceStructure, RepositionStructure, InstallComponent
+  std::string behaviour;  ///< Goto, Align or Manipulate ("" when unknown)
+  std::string failure;    ///< the behaviour's failure type (BLOCKED, STALLED, ...)
   bool has_robot_pose = false;
-  Pose2D robot_pose;          ///< where the robot stopped (world)
-  bool carrying = false;      ///< the robot holds the step's component
-  double progress = 0.0;      ///< fraction of the sub-task done when it failed, 0 .. 1
+  Pose2D robot_pose;                    ///< where the robot stopped (world)
+  bool carrying = false;                ///< the robot holds the step's component
+  double progress = 0.0;                ///< fraction of the sub-task done when it failed, 0 .. 1
   std::vector<ObstacleSpec> obstacles;  ///< observed obstacles (new knowledge)
 };
 
@@ -47,9 +48,9 @@ struct ReplanRequest
 {
   std::vector<int> installed;  ///< component indices of the current structure
   bool has_robot_pose = false;
-  Pose2D robot_pose;           ///< default: the goal's start pose
-  int carried = -1;            ///< component the robot holds, or -1
-  int braced = -1;             ///< component the crane braces, or -1
+  Pose2D robot_pose;  ///< default: the goal's start pose
+  int carried = -1;   ///< component the robot holds, or -1
+  int braced = -1;    ///< component the crane braces, or -1
   std::vector<ImpassableEdge> impassable;
   std::vector<ObstacleSpec> obstacles;
 };
@@ -67,7 +68,7 @@ struct ReplanResult
 /// plan, so cached evaluations are reused).
 class RecoveryPlanner
 {
-public:
+ public:
   RecoveryPlanner(const AssemblyGraph& graph, EdgeCostModel& costs, EdgeCostModel* optimistic,
                   const SearchOptions& options);
 
@@ -77,7 +78,7 @@ public:
   /// A new sequence from the request's state to the goal, prefixed by the setup tasks.
   ReplanResult replan(const ReplanRequest& request);
 
-private:
+ private:
   Outcome checkObstacles(const std::vector<ObstacleSpec>& obstacles) const;
 
   const AssemblyGraph& graph_;

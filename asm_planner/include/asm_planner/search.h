@@ -81,7 +81,7 @@ struct PlanResult
 /// for unevaluated edges by LAZY and BASE; without it both behave like EAGER on `costs`.
 class AssemblyPlanner
 {
-public:
+ public:
   AssemblyPlanner(const AssemblyGraph& graph, EdgeCostModel& costs,
                   EdgeCostModel* optimistic = nullptr);
 
@@ -98,7 +98,7 @@ public:
   /// graph: the sum of the missing components' lower bounds.
   double heuristic(const Word* state, int position) const;
 
-private:
+ private:
   struct Node
   {
     uint32_t state;

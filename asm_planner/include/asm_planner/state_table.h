@@ -12,9 +12,18 @@ namespace asm_planner
 using Word = uint64_t;
 
 /// Bit helpers over a state of `n` words.
-inline bool testBit(const Word* s, int i) { return (s[i >> 6] >> (i & 63)) & 1u; }
-inline void setBit(Word* s, int i) { s[i >> 6] |= Word(1) << (i & 63); }
-inline void clearBit(Word* s, int i) { s[i >> 6] &= ~(Word(1) << (i & 63)); }
+inline bool testBit(const Word* s, int i)
+{
+  return (s[i >> 6] >> (i & 63)) & 1u;
+}
+inline void setBit(Word* s, int i)
+{
+  s[i >> 6] |= Word(1) << (i & 63);
+}
+inline void clearBit(Word* s, int i)
+{
+  s[i >> 6] &= ~(Word(1) << (i & 63));
+}
 int popcount(const Word* s, int words);
 bool equalStates(const Word* a, const Word* b, int words);
 uint64_t hashState(const Word* s, int words);
@@ -22,7 +31,7 @@ uint64_t hashState(const Word* s, int words);
 /// Interning table: every distinct state gets a dense id 0, 1, 2, ... in insertion order.
 class StateTable
 {
-public:
+ public:
   static constexpr uint32_t NONE = 0xffffffffu;
 
   /// A table for states of `components` bits.
@@ -40,7 +49,7 @@ public:
   std::size_t memoryBytes() const;
   void clear();
 
-private:
+ private:
   void grow();
 
   int words_;
