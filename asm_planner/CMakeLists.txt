@@ -45,6 +45,7 @@ add_library(asm_planner_core
   src/svg.cpp
   src/motion_world.cpp
   src/drive_planner.cpp
+  src/crane_rules.cpp
   src/motion_cost.cpp
 )
 target_include_directories(asm_planner_core SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})

@@ -107,3 +107,38 @@ TEST(MotionSearch, StorageWalledOffIsInfeasibleNamingComponentAndSubtask)
   EXPECT_NE(r.outcome.message.find("RetrieveComponent"), std::string::npos) << r.outcome.message;
   EXPECT_NE(r.outcome.message.find("pick pose of "), std::string::npos) << r.outcome.message;
 }
+
+TEST(MotionSearch, BraceBoundIsConsistentOnEveryEdge)
+{
+  // The heuristic's brace term must drop by at most one per step, and only on steps that brace,
+  // and be zero at the goal: then it never overestimates the braces left.
+  for (const char* name : {"single_square.yaml", "two_squares.yaml"})
+  {
+    AssemblyModel model(scenario(name));
+    AssemblyGraph g(model);
+    const int n = model.size();
+    int edges = 0;
+    for (uint32_t bits = 0; bits < (1u << n); ++bits)
+    {
+      std::vector<Word> s(g.words(), 0);
+      s[0] = bits;
+      if (!g.isValid(s.data()))
+        continue;
+      for (int c = 0; c < n; ++c)
+      {
+        if (!g.canAdd(s.data(), c))
+          continue;
+        std::vector<Word> t = s;
+        setBit(t.data(), c);
+        const int drop = bracesStillNeeded(model, s.data()) - bracesStillNeeded(model, t.data());
+        const int paid = braceStep(model, s.data(), c).needed ? 1 : 0;
+        ASSERT_LE(drop, paid) << name << " state " << bits << " + " << model.component(c).id;
+        ++edges;
+      }
+    }
+    std::vector<Word> goal(g.words(), 0);
+    g.goalState(goal.data());
+    EXPECT_EQ(bracesStillNeeded(model, goal.data()), 0);
+    EXPECT_GT(edges, 100);
+  }
+}

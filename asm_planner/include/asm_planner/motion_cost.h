@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "asm_planner/cost_models.h"
+#include "asm_planner/crane_rules.h"
 #include "asm_planner/drive_planner.h"
 
 namespace asm_planner
@@ -28,27 +29,6 @@ struct MotionCostOptions
 
 /// Default options for a goal (its planner seed).
 MotionCostOptions motionCostOptions(const GoalSpec& goal);
-
-/// BraceStructure rule for installing `component` into `source` (nullptr: empty), target
-/// T = source + component. A beam *hangs* in a state when exactly one of its end nodes is
-/// installed. The brace is needed when the component is a beam hanging in T, when it is a node
-/// installed at the free end of a beam hanging in `source`, or when T holds any other hanging
-/// beam; the crane holds that beam (first match in this order, lowest index) at its free end:
-/// `hook` is the beam's end point on the side of its missing (or just installed) node.
-CraneStep braceStep(const AssemblyModel& model, const Word* source, int component);
-
-/// RepositionStructure rule: needed when the step closes a cell (model.cells(): every beam of
-/// the cell and every end node of those beams installed) that `source` did not close. The
-/// closing beam is the component itself, or for a node the lowest-index beam of the closed cell
-/// it touches. The braced structure is translated by the joint's nominal misalignment,
-/// min(misalignment * closing beam length, crane.max_reposition), along the closing beam's axis
-/// (dx, dy); `hook` is the centre of the footprint bounds of T.
-CraneStep repositionStep(const AssemblyModel& model, const Word* source, int component,
-                         double misalignment);
-
-/// Planar bounding box of the installed components' boxes of `state` (nullptr or empty: an
-/// empty rectangle at the origin), plus `extra` (a component index or -1).
-Rect structureBounds(const AssemblyModel& model, const Word* state, int extra = -1);
 
 /// Edge evaluator over motion plans.
 ///
