@@ -146,9 +146,9 @@ double AssemblyPlanner::heuristic(const Word* state, int position) const
     h += position == ANY_POSITION ? costs_.lowerBound(c) : costs_.installLowerBound(c);
   }
   const int m = static_cast<int>(missing.size());
-  h += costs_.stateLowerBound(state);
   if (position == ANY_POSITION || m == 0)
-    return h;
+    return h;  // base graph: its edges cost their lower bounds, so this is exact
+  h += costs_.stateLowerBound(state);
   if (m > ASSIGNMENT_LIMIT)
   {
     // Each missing component comes from the nearest place the robot can still stand.
@@ -368,7 +368,8 @@ PlanResult AssemblyPlanner::search(const Word* initial, int start_position, doub
   const int n = graph_.components();
   const int k = graph_.model().approachCount();
   const bool extended = options_.graph == GraphKind::EXTENDED;
-  // BASE searches rank candidates by optimistic costs only; LAZY defers the real evaluation.
+  // BASE searches rank candidates by the components' lower bounds only; LAZY defers the real
+  // evaluation to when an edge's target is popped.
   EdgeCostModel* generate_model = optimistic_ ? optimistic_ : &costs_;
   const bool lazy = extended && options_.mode == SearchMode::LAZY && optimistic_;
   if (extended && !lazy)
@@ -455,9 +456,18 @@ PlanResult AssemblyPlanner::search(const Word* initial, int start_position, doub
     graph_.addable(s.data(), addable);
     for (int c : addable)
     {
-      // Base graph: one edge per component with its cheapest approach; extended: one per pose.
+      // Base graph: one edge per component, costed symbolically (its lower bound: the base graph
+      // knows nothing of robot positions or motions); extended: one edge per approach pose.
       std::vector<std::pair<int, double>> edges;
-      for (int a = 0; a < k; ++a)
+      if (!extended)
+      {
+        bool open_edge = false;
+        for (int a = 0; a < k && !open_edge; ++a)
+          open_edge = !isImpassable(s.data(), c, a, impassable);
+        if (open_edge)
+          edges.emplace_back(0, costs_.lowerBound(c));
+      }
+      for (int a = 0; a < k && extended; ++a)
       {
         if (isImpassable(s.data(), c, a, impassable))
           continue;
