@@ -21,4 +21,4 @@ while [ $# -gt 0 ]; do
 done
 mkdir -p "$root/results"
 echo "demo: planning $(basename "$goal")"
-rosrun asm_planner plan "$goal" --count --out "$root/results/plan.yaml" "${extra[@]}"
+rosrun asm_planner plan "$goal" --count --out "$root/results/plan.yaml" --svg "$root/results/plan.svg" "${extra[@]}"

@@ -130,12 +130,14 @@ int main(int argc, char** argv)
     exit_code = cli::EXIT_NO_PLAN;
   }
   const SearchStats& st = result.stats;
-  std::printf(
-      "search: %s graph, %s, %s costs: %llu expansions, %llu edges evaluated, %.3f s\n",
-      graphName(session.options.graph),
-      session.options.graph == GraphKind::BASE ? "iterative" : modeName(session.options.mode),
-      session.costs().name().c_str(), static_cast<unsigned long long>(st.expansions),
-      static_cast<unsigned long long>(st.edges_evaluated), st.seconds);
+  // Without an optimistic model (proxy costs) every edge is evaluated when generated: eager.
+  const char* search_name = session.options.graph == GraphKind::BASE ? "iterative"
+                            : session.optimistic() ? modeName(session.options.mode)
+                                                   : "eager";
+  std::printf("search: %s graph, %s, %s costs: %llu expansions, %llu edges evaluated, %.3f s\n",
+              graphName(session.options.graph), search_name, session.costs().name().c_str(),
+              static_cast<unsigned long long>(st.expansions),
+              static_cast<unsigned long long>(st.edges_evaluated), st.seconds);
 
   if (json)
   {
@@ -144,8 +146,7 @@ int main(int argc, char** argv)
         .add("message", result.outcome.message)
         .add("goal", session.goal.name)
         .add("graph", graphName(session.options.graph))
-        .add("search", session.options.graph == GraphKind::BASE ? "iterative"
-                                                                : modeName(session.options.mode))
+        .add("search", search_name)
         .add("cost_model", session.costs().name())
         .add("internal_rule", session.goal.planner.internal_rule)
         .add("seed", static_cast<int64_t>(session.options.seed))

@@ -1,6 +1,7 @@
-// Graph benchmark: for lattices 1x1 .. 3x3 prints graph sizes, counting time and peak memory.
-// Each lattice runs in a child process so that its peak resident memory is its own.
-// usage: benchmark_graph [--max-states N] [WxH ...]
+// Graph benchmark: for lattices 1x1 .. 3x3 prints graph sizes, counting time and peak memory,
+// under the default internal rule and the closed-cell rule. Each lattice runs in a child process
+// so that its peak resident memory is its own.
+// usage: benchmark_graph [--max-states N] [--rule unreachable|closed_cell|none] [WxH ...]
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -18,7 +19,7 @@ using namespace asm_planner;
 
 namespace
 {
-int runOne(int w, int h, unsigned long long max_states, int fd)
+int runOne(int w, int h, InternalRule rule, unsigned long long max_states, int fd)
 {
   LatticeOptions lo;
   lo.width = w;
@@ -27,7 +28,7 @@ int runOne(int w, int h, unsigned long long max_states, int fd)
   if (!makeLatticeGoal(lo, goal).ok())
     return 3;
   AssemblyModel model(goal);
-  AssemblyGraph graph(model);
+  AssemblyGraph graph(model, rule);
   GraphCounts c;
   const Outcome o = countGraph(graph, c, max_states);
   GeometricProxyCost costs(model);
@@ -53,7 +54,8 @@ int runOne(int w, int h, unsigned long long max_states, int fd)
 
 int main(int argc, char** argv)
 {
-  unsigned long long max_states = 400000000ull;
+  unsigned long long max_states = 40000000ull;
+  std::vector<std::pair<std::string, InternalRule>> rules;
   std::vector<std::pair<int, int>> sizes;
   for (int i = 1; i < argc; ++i)
   {
@@ -61,52 +63,70 @@ int main(int argc, char** argv)
     int w = 0, h = 0;
     if (a == "--max-states" && i + 1 < argc)
       max_states = std::strtoull(argv[++i], nullptr, 10);
+    else if (a == "--rule" && i + 1 < argc)
+    {
+      const std::string r = argv[++i];
+      if (r != "unreachable" && r != "closed_cell" && r != "none")
+      {
+        std::fprintf(stderr, "--rule takes unreachable, closed_cell or none\n");
+        return 2;
+      }
+      rules.emplace_back(r, r == "closed_cell" ? InternalRule::SHARED_BEAM_CLOSED_CELL
+                            : r == "none"      ? InternalRule::NONE
+                                               : InternalRule::UNREACHABLE);
+    }
     else if (std::sscanf(a.c_str(), "%dx%d", &w, &h) == 2 && w > 0 && h > 0)
       sizes.emplace_back(w, h);
     else
     {
-      std::fprintf(stderr, "usage: benchmark_graph [--max-states N] [WxH ...]\n");
+      std::fprintf(stderr,
+                   "usage: benchmark_graph [--max-states N] [--rule unreachable|closed_cell|none] "
+                   "[WxH ...]\n");
       return 2;
     }
   }
   if (sizes.empty())
     sizes = {{1, 1}, {2, 1}, {2, 2}, {3, 2}, {3, 3}};
+  if (rules.empty())
+    rules = {{"unreachable", InternalRule::UNREACHABLE},
+             {"closed_cell", InternalRule::SHARED_BEAM_CLOSED_CELL}};
   std::printf(
-      "| lattice | components | base V | base E | base traces | ext V | ext E | ext traces | "
+      "| rule | lattice | components | base V | base E | base traces | ext V | ext E | ext traces | "
       "count s | A* (proxy) s | A* | peak MB "
-      "|\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+      "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::fflush(stdout);
-  for (const auto& [w, h] : sizes)
-  {
-    int fds[2];
-    if (pipe(fds) != 0)
-      return 1;
-    const pid_t pid = fork();
-    if (pid == 0)
+  for (const auto& [rule_name, rule] : rules)
+    for (const auto& [w, h] : sizes)
     {
+      int fds[2];
+      if (pipe(fds) != 0)
+        return 1;
+      const pid_t pid = fork();
+      if (pid == 0)
+      {
+        close(fds[0]);
+        _exit(runOne(w, h, rule, max_states, fds[1]));
+      }
+      close(fds[1]);
+      std::string out;
+      char buf[512];
+      ssize_t r;
+      while ((r = read(fds[0], buf, sizeof(buf))) > 0)
+        out.append(buf, static_cast<std::size_t>(r));
       close(fds[0]);
-      _exit(runOne(w, h, max_states, fds[1]));
+      int status = 0;
+      struct rusage ru;
+      wait4(pid, &status, 0, &ru);
+      if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+      {
+        std::printf("| %s | %dx%d | failed (status %d) |\n", rule_name.c_str(), w, h, status);
+        continue;
+      }
+      std::string row = "| " + rule_name + " | ";
+      for (char ch : out)
+        row += ch == '|' ? std::string(" | ") : std::string(1, ch);
+      std::printf("%s | %.1f |\n", row.c_str(), ru.ru_maxrss / 1024.0);
+      std::fflush(stdout);
     }
-    close(fds[1]);
-    std::string out;
-    char buf[512];
-    ssize_t r;
-    while ((r = read(fds[0], buf, sizeof(buf))) > 0)
-      out.append(buf, static_cast<std::size_t>(r));
-    close(fds[0]);
-    int status = 0;
-    struct rusage ru;
-    wait4(pid, &status, 0, &ru);
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    {
-      std::printf("| %dx%d | failed (status %d) |\n", w, h, status);
-      continue;
-    }
-    std::string row = "| ";
-    for (char ch : out)
-      row += ch == '|' ? std::string(" | ") : std::string(1, ch);
-    std::printf("%s | %.1f |\n", row.c_str(), ru.ru_maxrss / 1024.0);
-    std::fflush(stdout);
-  }
   return 0;
 }
