@@ -4,6 +4,15 @@
 
 namespace asm_planner
 {
+InternalRule internalRuleFromName(const std::string& name)
+{
+  if (name == "closed_cell")
+    return InternalRule::SHARED_BEAM_CLOSED_CELL;
+  if (name == "none")
+    return InternalRule::NONE;
+  return InternalRule::UNREACHABLE;
+}
+
 AssemblyGraph::AssemblyGraph(const AssemblyModel& model, InternalRule rule)
     : model_(model), rule_(rule), words_(model.size() > 0 ? (model.size() + 63) / 64 : 1)
 {

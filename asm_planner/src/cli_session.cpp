@@ -18,15 +18,6 @@ const char* SESSION_FLAGS_HELP =
     "  --seed N                 seed of every random choice (default: planner.seed)\n"
     "  --time-limit S           search time limit in seconds (default: planner.time_limit)\n";
 
-InternalRule internalRuleFromName(const std::string& name)
-{
-  if (name == "closed_cell")
-    return InternalRule::SHARED_BEAM_CLOSED_CELL;
-  if (name == "none")
-    return InternalRule::NONE;
-  return InternalRule::UNREACHABLE;
-}
-
 int parseSessionFlag(int argc, char** argv, int& i, SessionFlags& flags, std::string& error)
 {
   const std::string arg = argv[i];

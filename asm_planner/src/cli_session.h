@@ -56,8 +56,5 @@ extern const char* SESSION_FLAGS_HELP;
 bool openSession(const std::string& goal_path, const SessionFlags& flags, bool json,
                  Session& session);
 
-/// Internal rule from its goal-file name.
-InternalRule internalRuleFromName(const std::string& name);
-
 }  // namespace cli
 }  // namespace asm_planner

@@ -49,11 +49,8 @@ std::shared_ptr<GoalSession> makeSession(const GoalSpec& goal, const std::string
   s->cost_model = cost_model;
   s->goal = goal;
   s->model = std::make_unique<AssemblyModel>(s->goal);
-  const std::string& rule = s->goal.planner.internal_rule;
-  const InternalRule internal = rule == "closed_cell" ? InternalRule::SHARED_BEAM_CLOSED_CELL
-                                : rule == "none"      ? InternalRule::NONE
-                                                      : InternalRule::UNREACHABLE;
-  s->graph = std::make_unique<AssemblyGraph>(*s->model, internal);
+  s->graph = std::make_unique<AssemblyGraph>(*s->model,
+                                             internalRuleFromName(s->goal.planner.internal_rule));
   s->proxy = std::make_unique<GeometricProxyCost>(*s->model);
   if (cost_model == "motion")
   {
@@ -70,6 +67,7 @@ std::shared_ptr<GoalSession> makeSession(const GoalSpec& goal, const std::string
     weight("reposition_cost", mo.reposition_cost);
     weight("misalignment", mo.misalignment);
     s->motion = std::make_unique<MotionEdgeEvaluator>(*s->model, mo);
+    s->motion_bound = std::make_unique<MotionBoundCost>(*s->motion);
   }
   return s;
 }

@@ -35,6 +35,7 @@ struct GoalSession
   std::unique_ptr<AssemblyGraph> graph;
   std::unique_ptr<GeometricProxyCost> proxy;
   std::unique_ptr<MotionEdgeEvaluator> motion;
+  std::unique_ptr<MotionBoundCost> motion_bound;  ///< the optimistic model over `motion`
   std::vector<ObstacleSpec> observed;  ///< proxy: obstacles reported (the proxy ignores them)
   bool counted = false;                ///< counts / count_outcome hold the (cached) count
   Outcome count_outcome;
@@ -43,7 +44,7 @@ struct GoalSession
   /// The evaluator searches use (motion, or the proxy).
   EdgeCostModel& costs() { return motion ? static_cast<EdgeCostModel&>(*motion) : *proxy; }
   /// The optimistic model of lazy and base searches (nullptr when costs() is the proxy).
-  EdgeCostModel* optimistic() { return motion ? proxy.get() : nullptr; }
+  EdgeCostModel* optimistic() { return motion_bound.get(); }
   /// Evaluations computed / answered from the cache so far (the proxy counts none: no cache).
   uint64_t computed() { return costs().computedEvaluations(); }
   uint64_t reused() { return costs().reusedEvaluations(); }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <string>
 #include <vector>
 
 #include "asm_planner/assembly_model.h"
@@ -27,6 +28,10 @@ enum class InternalRule
   /// Nothing is internal: every valid sequence is allowed.
   NONE,
 };
+
+/// The rule named as in goal files: "unreachable", "closed_cell" or "none" (the parser accepts
+/// no other; anything else gives the default, UNREACHABLE).
+InternalRule internalRuleFromName(const std::string& name);
 
 /// Validity and successor/predecessor generation over bitset states. Stateless after
 /// construction, so one graph may serve several threads.
