@@ -8,12 +8,13 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED)
+find_package(catkin REQUIRED COMPONENTS roscpp actionlib asm_msgs)
 find_package(yaml-cpp REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES asm_executive_core
+  CATKIN_DEPENDS roscpp actionlib asm_msgs
 )
 
 include_directories(include)
@@ -34,9 +35,32 @@ add_library(asm_executive_core
 )
 target_link_libraries(asm_executive_core ${YAML_CPP_LIBRARIES})
 
+# The ROS shell: the only code here that includes ros/ headers.
+add_executable(executive_node
+  src/executive_node.cpp
+  src/ros_behaviours.cpp
+  src/ros_config.cpp
+  src/ros_conversions.cpp
+  src/ros_operator.cpp
+  src/ros_planner.cpp
+)
+target_include_directories(executive_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(executive_node asm_executive_core ${catkin_LIBRARIES})
+add_dependencies(executive_node ${catkin_EXPORTED_TARGETS})
+
+catkin_install_python(PROGRAMS scripts/operator scripts/show_tree
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS executive_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
 if(CATKIN_ENABLE_TESTING)
   foreach(t test_task_tree test_task_template test_executive_recovery)
     catkin_add_gtest(${t} test/${t}.cpp)
     target_link_libraries(${t} asm_executive_core ${GTEST_MAIN_LIBRARIES})
+  endforeach()
+  # ROS shell: fake behaviour servers + the real planner_node + executive_node.
+  find_package(rostest REQUIRED)
+  foreach(t nominal transient repair replan cancel_resume operator no_planner)
+    add_rostest(test/${t}.test DEPENDENCIES executive_node)
   endforeach()
 endif()

@@ -11,5 +11,12 @@
   <license>BSD</license>
   <buildtool_depend>catkin</buildtool_depend>
   <depend>yaml-cpp</depend>
+  <depend>roscpp</depend>
+  <depend>actionlib</depend>
+  <depend>asm_msgs</depend>
+  <exec_depend>rospy</exec_depend>
+  <exec_depend>actionlib_msgs</exec_depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>asm_planner</test_depend>
   <test_depend>gtest</test_depend>
 </package>

@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.0.2)
 project(asm_msgs)
 
-find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs)
+find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs actionlib_msgs)
 
 add_message_files(FILES
   Outcome.msg
@@ -15,6 +15,12 @@ add_message_files(FILES
   FailureReport.msg
   ImpassableEdge.msg
   GraphCounts.msg
+  BehaviourOutcome.msg
+  RecoveryCounts.msg
+  TaskNode.msg
+  TaskTree.msg
+  OperatorRequest.msg
+  OperatorDecision.msg
 )
 add_service_files(FILES
   PlanAssembly.srv
@@ -22,6 +28,15 @@ add_service_files(FILES
   Replan.srv
   GetGraphStats.srv
 )
-generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+# Behaviour actions (served by asm_sim) and the executive's action (REP 144 names).
+add_action_files(FILES
+  Goto.action
+  Align.action
+  Manipulate.action
+  Brace.action
+  Reposition.action
+  AssembleStructure.action
+)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs actionlib_msgs)
 
-catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs)
+catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs actionlib_msgs)

@@ -4,7 +4,8 @@
   <version>0.1.0</version>
   <description>
     asm interfaces: the planner's messages (plans, steps, setup tasks, failure reports, typed
-    outcomes) and services (PlanAssembly, RepairStep, Replan, GetGraphStats). Every interface
+    outcomes) and services (PlanAssembly, RepairStep, Replan, GetGraphStats), the behaviour actions (Goto,
+    Align, Manipulate, Brace, Reposition), AssembleStructure, the task tree and operator messages. Every interface
     between asm nodes lives here.
   </description>
   <maintainer email="maintainers@asm-robotics.org">asm maintainers</maintainer>
@@ -13,5 +14,6 @@
   <build_depend>message_generation</build_depend>
   <depend>std_msgs</depend>
   <depend>geometry_msgs</depend>
+  <depend>actionlib_msgs</depend>
   <exec_depend>message_runtime</exec_depend>
 </package>

@@ -1,0 +1,133 @@
+/// @file ros_config.cpp
+/// rosparam -> ExecutiveConfig.
+#include "ros_config.h"
+
+#include <xmlrpcpp/XmlRpcValue.h>
+
+namespace asm_executive
+{
+namespace
+{
+bool toNumber(const XmlRpc::XmlRpcValue& v, double& out)
+{
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeInt)
+    out = static_cast<int>(const_cast<XmlRpc::XmlRpcValue&>(v));
+  else if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble)
+    out = static_cast<double>(const_cast<XmlRpc::XmlRpcValue&>(v));
+  else
+    return false;
+  return true;
+}
+
+bool readLimits(XmlRpc::XmlRpcValue& v, const std::string& name, RetryLimits& limits,
+                std::string& error)
+{
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeStruct)
+  {
+    error = name + ": must be a map {FAILURE_TYPE: retries}";
+    return false;
+  }
+  for (auto& kv : v)
+  {
+    FailureType t;
+    if (!parseFailureType(kv.first, t))
+    {
+      error = name + "/" + kv.first + ": unknown failure type";
+      return false;
+    }
+    if (kv.second.getType() != XmlRpc::XmlRpcValue::TypeInt || static_cast<int>(kv.second) < 0)
+    {
+      error = name + "/" + kv.first + ": must be an integer >= 0";
+      return false;
+    }
+    limits[t] = static_cast<int>(kv.second);
+  }
+  return true;
+}
+}  // namespace
+
+bool loadConfig(const ros::NodeHandle& pnh, ExecutiveConfig& config, std::string& error)
+{
+  XmlRpc::XmlRpcValue v;
+  if (pnh.getParam("retry_limits", v) &&
+      !readLimits(v, "~retry_limits", config.retry_limits, error))
+    return false;
+  if (pnh.getParam("behaviour_retry_limits", v))
+  {
+    if (v.getType() != XmlRpc::XmlRpcValue::TypeStruct)
+    {
+      error = "~behaviour_retry_limits: must be a map {Kind: {FAILURE_TYPE: retries}}";
+      return false;
+    }
+    for (auto& kv : v)
+    {
+      BehaviourKind k;
+      if (!parseBehaviourKind(kv.first, k))
+      {
+        error = "~behaviour_retry_limits/" + kv.first + ": unknown behaviour kind";
+        return false;
+      }
+      RetryLimits limits;
+      if (!readLimits(kv.second, "~behaviour_retry_limits/" + kv.first, limits, error))
+        return false;
+      config.behaviour_retry_limits[k] = limits;
+    }
+  }
+  if (pnh.getParam("timeouts", v))
+  {
+    if (v.getType() != XmlRpc::XmlRpcValue::TypeStruct)
+    {
+      error = "~timeouts: must be a map {Kind: seconds}";
+      return false;
+    }
+    for (auto& kv : v)
+    {
+      BehaviourKind k;
+      double s = 0.0;
+      if (!parseBehaviourKind(kv.first, k))
+      {
+        error = "~timeouts/" + kv.first + ": unknown behaviour kind";
+        return false;
+      }
+      if (!toNumber(kv.second, s) || s < 0.0)
+      {
+        error = "~timeouts/" + kv.first + ": must be a number of seconds >= 0";
+        return false;
+      }
+      config.timeouts[k] = s;
+    }
+  }
+  pnh.param("retry_delay", config.retry_delay, config.retry_delay);
+  pnh.param("max_repairs_per_step", config.max_repairs_per_step, config.max_repairs_per_step);
+  pnh.param("max_replans", config.max_replans, config.max_replans);
+  pnh.param("operator_mode", config.operator_mode, config.operator_mode);
+  pnh.param("crane_parallel", config.crane_parallel, config.crane_parallel);
+  if (config.retry_delay < 0.0)
+  {
+    error = "~retry_delay: must be >= 0";
+    return false;
+  }
+  if (config.max_repairs_per_step < 0 || config.max_replans < 0)
+  {
+    error = "~max_repairs_per_step and ~max_replans: must be >= 0";
+    return false;
+  }
+  std::vector<std::string> only;
+  if (pnh.getParam("operator_only", only))
+  {
+    config.operator_only.clear();
+    for (const std::string& s : only)
+    {
+      FailureType t;
+      if (!parseFailureType(s, t))
+      {
+        error = "~operator_only: unknown failure type " + s;
+        return false;
+      }
+      config.operator_only.insert(t);
+    }
+  }
+  return true;
+}
+
+}  // namespace asm_executive

@@ -1,0 +1,146 @@
+#!/usr/bin/python3
+"""rostest driver: sends one AssembleStructure goal to the executive and checks the result.
+
+~case selects the expectations: nominal (no failures), transient (level 1 only), repair
+(level 2, no re-plan) or replan (NO_REPAIR, then level 3); in these the assembly must end
+SUCCESS with the goal's components installed, both in the result and in the fake world.
+cancel_resume: the goal is cancelled after 3 installs (PREEMPTED, safe state, progress saved),
+then a second goal resumes from ~progress_file by re-planning. operator: an ESTOP goes to the
+operator, who answers RETRY. no_planner: without planner_node the goal ends PLANNER_UNAVAILABLE.
+"""
+import os
+import sys
+import unittest
+
+import actionlib
+import rospy
+import rostest
+from asm_msgs.msg import AssembleStructureAction, AssembleStructureGoal, AssembleStructureResult
+from asm_msgs.msg import OperatorDecision, OperatorRequest, TaskNode, TaskTree
+from asm_msgs.srv import GetGraphStats
+
+
+class TestExecutive(unittest.TestCase):
+    def setUp(self):
+        self.trees = []
+        self.feedback = []
+        rospy.Subscriber('executive/task_tree', TaskTree, self.trees.append)
+
+    def client(self):
+        client = actionlib.SimpleActionClient('executive/assemble', AssembleStructureAction)
+        self.assertTrue(client.wait_for_server(rospy.Duration(20)), 'no executive/assemble')
+        return client
+
+    def run_assembly(self, ignore_progress=True):
+        client = self.client()
+        goal = AssembleStructureGoal(time_limit=20.0, ignore_progress=ignore_progress)
+        client.send_goal(goal, feedback_cb=self.feedback.append)
+        self.assertTrue(client.wait_for_result(rospy.Duration(45)), 'the assembly timed out')
+        return client.get_result()
+
+    def cancel_after_installs(self, count):
+        """Sends a goal, cancels it once `count` components are installed; the result."""
+        client = self.client()
+        client.send_goal(AssembleStructureGoal(time_limit=20.0, ignore_progress=True),
+                         feedback_cb=self.feedback.append)
+        deadline = rospy.Time.now() + rospy.Duration(30)
+        while rospy.Time.now() < deadline and not (
+                self.feedback and self.feedback[-1].installed_count >= count):
+            rospy.sleep(0.01)
+        self.assertTrue(self.feedback and self.feedback[-1].installed_count >= count)
+        client.cancel_goal()
+        self.assertTrue(client.wait_for_result(rospy.Duration(10)), 'cancel not answered')
+        return client.get_result()
+
+    def goal_ids(self):
+        rospy.wait_for_service('planner_node/graph_stats', 10)
+        stats = rospy.ServiceProxy('planner_node/graph_stats', GetGraphStats)(plan_id='')
+        return sorted(c.id for c in stats.components)
+
+    def test_assembly(self):
+        case = rospy.get_param('~case', 'nominal')
+        if case == 'no_planner':
+            result = self.run_assembly()
+            self.assertEqual(result.code, AssembleStructureResult.PLANNER_UNAVAILABLE,
+                             '%s: %s' % (result.name, result.message))
+            self.assertIn('planner unavailable', result.message)
+            return
+        operator_requests = []
+        if case == 'operator':
+            decisions = rospy.Publisher('executive/operator_decision', OperatorDecision,
+                                        queue_size=5)
+
+            def answer(req):
+                if not req.withdrawn:
+                    operator_requests.append(req)
+                    decisions.publish(OperatorDecision(request_id=req.request_id,
+                                                       decision=OperatorDecision.RETRY))
+            rospy.Subscriber('executive/operator_request', OperatorRequest, answer)
+        if case == 'cancel_resume':
+            progress_file = rospy.get_param('executive/progress_file')
+            if os.path.exists(progress_file):
+                os.remove(progress_file)
+            result = self.cancel_after_installs(3)
+            self.assertEqual(result.code, AssembleStructureResult.PREEMPTED, result.message)
+            self.assertTrue(result.safe_state.endswith('nothing running'), result.safe_state)
+            self.assertGreaterEqual(len(result.installed), 3)
+            rospy.sleep(0.3)
+            self.assertTrue(os.path.exists(progress_file), 'no progress file after the cancel')
+            with open(progress_file) as f:
+                self.assertIn('asm_executive_progress', f.read())
+            self.feedback = []
+            result = self.run_assembly(ignore_progress=False)
+            self.assertFalse(os.path.exists(progress_file), 'progress file kept after SUCCESS')
+        else:
+            result = self.run_assembly()
+        msg = '%s: %s (%s)' % (result.name, result.message, result.recoveries)
+        self.assertEqual(result.code, AssembleStructureResult.SUCCESS, msg)
+        goal = self.goal_ids()
+        self.assertEqual(len(goal), 8)
+        self.assertEqual(sorted(result.installed), goal, msg)
+        self.assertEqual(sorted(rospy.get_param('sim/installed')), goal, 'fake world')
+        self.assertEqual(rospy.get_param('sim/carried'), '')
+        self.assertEqual(result.safe_state, 'robot free; crane free; nothing running')
+        rec = result.recoveries
+        log = rospy.get_param('sim/log')
+        if case == 'nominal':
+            self.assertEqual((rec.contingency, rec.repair, rec.replan, rec.operator_requests),
+                             (0, 0, 0, 0), msg)
+            self.assertFalse([e for e in log if 'OK' not in e], log)
+        elif case == 'transient':
+            self.assertGreaterEqual(rec.contingency, 1, msg)
+            self.assertEqual((rec.repair, rec.replan), (0, 0), msg)
+        elif case == 'repair':
+            self.assertGreaterEqual(rec.contingency, 2, msg)
+            self.assertGreaterEqual(rec.repair_succeeded, 1, msg)
+            self.assertEqual(rec.replan, 0, msg)
+        elif case == 'cancel_resume':
+            self.assertGreaterEqual(rec.replan_succeeded, 1, msg)  # the resume re-planned
+            installs = [e for e in log if 'INSTALL' in e]
+            self.assertEqual(len(installs), 8, log)  # nothing installed twice
+        elif case == 'operator':
+            self.assertEqual(len(operator_requests), 1, msg)
+            self.assertEqual(operator_requests[0].failure, 'ESTOP')
+            self.assertEqual(rec.operator_requests, 1, msg)
+            self.assertEqual((rec.repair, rec.replan), (0, 0), msg)
+        elif case == 'replan':
+            self.assertGreaterEqual(rec.repair, 1, msg)
+            self.assertEqual(rec.repair_succeeded, 0, msg)
+            self.assertGreaterEqual(rec.replan_succeeded, 1, msg)
+            self.assertTrue([e for e in log if 'PLACE' in e], 'ReturnComponent ran: %s' % log)
+        else:
+            self.fail('unknown ~case ' + case)
+        # The tree was published, and its last state is the finished assembly.
+        rospy.sleep(0.7)
+        self.assertTrue(self.trees, 'no executive/task_tree message')
+        last = self.trees[-1]
+        self.assertEqual(last.nodes[0].name, 'AssembleStructure')
+        self.assertEqual(last.nodes[0].state, TaskNode.SUCCEEDED)
+        self.assertEqual(sorted(last.installed), goal)
+        self.assertFalse([n for n in last.nodes if n.state == TaskNode.RUNNING])
+        self.assertTrue(self.feedback, 'no feedback')
+
+
+if __name__ == '__main__':
+    rospy.init_node('test_executive')
+    rostest.rosrun('asm_executive', 'test_executive', TestExecutive, sys.argv)
