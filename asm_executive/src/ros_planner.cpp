@@ -67,6 +67,8 @@ OutcomeCode RosPlanner::plan(asm_msgs::PlanAssembly::Request request, PlanData& 
   }
   if (request.time_limit <= 0.0)
     request.time_limit = options_.time_limit;
+  last_request_ = request;
+  have_request_ = true;
   asm_msgs::PlanAssembly srv;
   srv.request = request;
   if (!ros::service::call(ros::names::resolve(options_.plan_service), srv))
@@ -111,6 +113,14 @@ RepairAnswer RosPlanner::repair(int step, const Failure& failure)
   answer.message = o.name + ": " + o.message;
   ROS_INFO("executive: repair of step %d of %s: %s", step, plan_id_.c_str(),
            answer.message.c_str());
+  if (o.code == asm_msgs::Outcome::UNKNOWN_PLAN)
+  {
+    // A restarted planner has forgotten the plan: its steps cannot be repaired, but a re-plan
+    // from the current state (which re-registers the goal) can go on.
+    answer.code = OutcomeCode::NO_REPAIR;
+    answer.message += " (the planner was restarted: re-planning)";
+    return answer;
+  }
   if (answer.code != OutcomeCode::SUCCESS)
     return answer;
   const asm_msgs::AssemblyPlan& plan = srv.response.plan;
@@ -162,6 +172,28 @@ ReplanAnswer RosPlanner::replan(const ReplanQuery& query)
     answer.code = OutcomeCode::TIMEOUT;
     answer.message = "planner unavailable: the replan call failed (PLANNER_UNAVAILABLE)";
     return answer;
+  }
+  if (srv.response.outcome.code == asm_msgs::Outcome::UNKNOWN_PLAN && have_request_)
+  {
+    // The planner was restarted and lost its plans: register the goal again, then re-plan
+    // against the new plan id.
+    ROS_WARN("executive: the planner does not know %s (restarted?): planning the goal again",
+             plan_id_.c_str());
+    asm_msgs::PlanAssembly again;
+    again.request = last_request_;
+    if (ros::service::call(ros::names::resolve(options_.plan_service), again) &&
+        again.response.outcome.code == asm_msgs::Outcome::SUCCESS)
+    {
+      adopt(again.response.plan);
+      r.plan_id = plan_id_;
+      if (!ros::service::call(ros::names::resolve(options_.replan_service), srv))
+      {
+        last_unavailable_ = true;
+        answer.code = OutcomeCode::TIMEOUT;
+        answer.message = "planner unavailable: the replan call failed (PLANNER_UNAVAILABLE)";
+        return answer;
+      }
+    }
   }
   const asm_msgs::Outcome& o = srv.response.outcome;
   answer.code = outcomeFromCode(o.code);

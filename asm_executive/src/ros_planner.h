@@ -61,6 +61,9 @@ class RosPlanner : public PlannerInterface
   RosPlannerOptions options_;
   ComponentMap& components_;
   std::string plan_id_;
+  /// The last plan request: re-sent when a restarted planner no longer knows plan_id_.
+  asm_msgs::PlanAssembly::Request last_request_;
+  bool have_request_ = false;
   bool have_picks_ = false;
   bool last_unavailable_ = false;
   int repair_calls_ = 0;

@@ -7,8 +7,12 @@ SUCCESS with the goal's components installed, both in the result and in the fake
 cancel_resume: the goal is cancelled after 3 installs (PREEMPTED, safe state, progress saved),
 then a second goal resumes from ~progress_file by re-planning. operator: an ESTOP goes to the
 operator, who answers RETRY. no_planner: without planner_node the goal ends PLANNER_UNAVAILABLE.
+planner_restart: this test runs planner_node itself, kills it in the middle of the assembly and
+starts it again; the executive waits for it, finds its plan forgotten, re-plans, and finishes.
 """
 import os
+import signal
+import subprocess
 import sys
 import unittest
 
@@ -52,7 +56,51 @@ class TestExecutive(unittest.TestCase):
         self.assertTrue(client.wait_for_result(rospy.Duration(10)), 'cancel not answered')
         return client.get_result()
 
+    def start_planner(self):
+        goal_file = rospy.get_param('~goal_file')
+        proc = subprocess.Popen(['rosrun', 'asm_planner', 'planner_node', '__name:=planner_node',
+                                 '_goal_file:=' + goal_file, '_cost_model:=proxy'],
+                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                                start_new_session=True)
+        rospy.wait_for_service('planner_node/plan', 20)
+        return proc
+
+    def stop_planner(self, proc):
+        if proc.poll() is not None:
+            return
+        try:
+            os.killpg(proc.pid, signal.SIGINT)
+        except ProcessLookupError:
+            return
+        proc.wait(10)
+
+    def run_with_planner_restart(self):
+        planner = self.start_planner()
+        try:
+            client = self.client()
+            client.send_goal(AssembleStructureGoal(time_limit=20.0, ignore_progress=True),
+                             feedback_cb=self.feedback.append)
+            deadline = rospy.Time.now() + rospy.Duration(30)
+            while rospy.Time.now() < deadline and not (
+                    self.feedback and self.feedback[-1].installed_count >= 2):
+                rospy.sleep(0.01)
+            self.assertTrue(self.feedback and self.feedback[-1].installed_count >= 2)
+            self.stop_planner(planner)
+            rospy.sleep(1.0)
+            planner = self.start_planner()
+            self.assertTrue(client.wait_for_result(rospy.Duration(60)), 'the assembly timed out')
+            return client.get_result()
+        finally:
+            self.stop_planner(planner)
+
     def goal_ids(self):
+        if rospy.get_param('~case', '') == 'planner_restart':
+            planner = self.start_planner()
+            try:
+                stats = rospy.ServiceProxy('planner_node/graph_stats', GetGraphStats)(plan_id='')
+                return sorted(c.id for c in stats.components)
+            finally:
+                self.stop_planner(planner)
         rospy.wait_for_service('planner_node/graph_stats', 10)
         stats = rospy.ServiceProxy('planner_node/graph_stats', GetGraphStats)(plan_id='')
         return sorted(c.id for c in stats.components)
@@ -76,7 +124,9 @@ class TestExecutive(unittest.TestCase):
                     decisions.publish(OperatorDecision(request_id=req.request_id,
                                                        decision=OperatorDecision.RETRY))
             rospy.Subscriber('executive/operator_request', OperatorRequest, answer)
-        if case == 'cancel_resume':
+        if case == 'planner_restart':
+            result = self.run_with_planner_restart()
+        elif case == 'cancel_resume':
             progress_file = rospy.get_param('executive/progress_file')
             if os.path.exists(progress_file):
                 os.remove(progress_file)
@@ -91,7 +141,7 @@ class TestExecutive(unittest.TestCase):
             self.feedback = []
             result = self.run_assembly(ignore_progress=False)
             self.assertFalse(os.path.exists(progress_file), 'progress file kept after SUCCESS')
-        else:
+        elif case != 'planner_restart':
             result = self.run_assembly()
         msg = '%s: %s (%s)' % (result.name, result.message, result.recoveries)
         self.assertEqual(result.code, AssembleStructureResult.SUCCESS, msg)
@@ -123,6 +173,11 @@ class TestExecutive(unittest.TestCase):
             self.assertEqual(operator_requests[0].failure, 'ESTOP')
             self.assertEqual(rec.operator_requests, 1, msg)
             self.assertEqual((rec.repair, rec.replan), (0, 0), msg)
+        elif case == 'planner_restart':
+            # Its plan forgotten by the restarted planner, the repair became a re-plan.
+            self.assertGreaterEqual(rec.replan_succeeded, 1, msg)
+            installs = [e for e in log if 'INSTALL' in e]
+            self.assertEqual(len(installs), 8, log)
         elif case == 'replan':
             self.assertGreaterEqual(rec.repair, 1, msg)
             self.assertEqual(rec.repair_succeeded, 0, msg)

@@ -1,0 +1,369 @@
+/// @file base_motion.cpp
+/// The skid-steer base: pure-pursuit path following on the odometry pose, unicycle kinematics
+/// with acceleration limits, wheel slip (ground truth) against wheel encoders (odometry), the
+/// collision look-ahead (BLOCKED), the contact stop (COLLISION_STOP) and stall detection.
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "asm_planner/motion_world.h"
+#include "sim_internal.h"
+
+namespace asm_sim
+{
+namespace
+{
+double clamp(double v, double lo, double hi)
+{
+  return std::max(lo, std::min(hi, v));
+}
+
+/// Point of the path at arc length s (yaw: direction of travel of that segment).
+Pose2D pointAt(const std::vector<Pose2D>& path, const std::vector<double>& cum, double s)
+{
+  for (size_t i = 1; i < path.size(); ++i)
+  {
+    const double seg = cum[i] - cum[i - 1];
+    if (s <= cum[i] || i + 1 == path.size())
+    {
+      const double t = seg > 1e-9 ? clamp((s - cum[i - 1]) / seg, 0.0, 1.0) : 1.0;
+      Pose2D p;
+      p.x = path[i - 1].x + t * (path[i].x - path[i - 1].x);
+      p.y = path[i - 1].y + t * (path[i].y - path[i - 1].y);
+      p.yaw = std::atan2(path[i].y - path[i - 1].y, path[i].x - path[i - 1].x);
+      return p;
+    }
+  }
+  return path.back();
+}
+
+/// Arc length of the point of segment i closest to (x, y).
+double projectOnSegment(const std::vector<Pose2D>& path, const std::vector<double>& cum, size_t i,
+                        double x, double y, double* dist)
+{
+  const double ax = path[i - 1].x, ay = path[i - 1].y;
+  const double ex = path[i].x - ax, ey = path[i].y - ay;
+  const double len2 = ex * ex + ey * ey;
+  const double t = len2 > 1e-12 ? clamp(((x - ax) * ex + (y - ay) * ey) / len2, 0.0, 1.0) : 1.0;
+  *dist = std::hypot(ax + t * ex - x, ay + t * ey - y);
+  return cum[i - 1] + t * (cum[i] - cum[i - 1]);
+}
+
+/// True when the base must stop at path vertex i and turn: a sharp corner or a change between
+/// forward and reverse driving.
+bool stopCorner(const SimWorld::Goto& g, size_t i, double corner_angle)
+{
+  const auto& p = g.path;
+  const double a = std::atan2(p[i].y - p[i - 1].y, p[i].x - p[i - 1].x);
+  const double b = std::atan2(p[i + 1].y - p[i].y, p[i + 1].x - p[i].x);
+  return std::fabs(wrapAngle(b - a)) > corner_angle || g.reverse[i - 1] != g.reverse[i];
+}
+
+size_t segmentAt(const std::vector<double>& cum, double s)
+{
+  for (size_t i = 1; i < cum.size(); ++i)
+    if (s < cum[i] - 1e-9)
+      return i;
+  return cum.size() - 1;
+}
+}  // namespace
+
+const BehaviourState& SimWorld::startGoto(const GotoRequest& request)
+{
+  begin(BehaviourKind::GOTO);
+  if (!state_.running())
+    return state_;
+  if (request.waypoints.empty())
+  {
+    finish(ResultCode::BLOCKED, "goto: no waypoints");
+    return state_;
+  }
+  goto_.reset(new Goto);
+  Goto& g = *goto_;
+  g.request = request;
+  g.path.push_back(odom_);
+  for (const auto& w : request.waypoints)
+    if (std::hypot(w.x - g.path.back().x, w.y - g.path.back().y) > 1e-6 || g.path.size() == 1)
+      g.path.push_back(w);
+  g.path.back().yaw = request.waypoints.back().yaw;
+  g.cumulative.push_back(0.0);
+  for (size_t i = 1; i < g.path.size(); ++i)
+  {
+    const double dx = g.path[i].x - g.path[i - 1].x, dy = g.path[i].y - g.path[i - 1].y;
+    g.cumulative.push_back(g.cumulative.back() + std::hypot(dx, dy));
+    // A segment is driven backwards when its end waypoint faces away from it (the planner's
+    // holonomic "back out" segments); skid-steer bases cannot strafe.
+    const double heading = std::atan2(dy, dx);
+    g.reverse.push_back(std::hypot(dx, dy) > 1e-6 && std::hypot(dx, dy) <= config_.max_reverse &&
+                        std::cos(wrapAngle(heading - g.path[i].yaw)) < -0.3 &&
+                        std::cos(wrapAngle(heading - g.path[i - 1].yaw)) < -0.3);
+  }
+  g.length = g.cumulative.back();
+  g.turning = true;  // a skid-steer base first turns onto the path (it may stand in a tight spot)
+  g.best_remaining = g.length + std::fabs(wrapAngle(g.path.back().yaw - odom_.yaw));
+  g.last_progress = time_;
+  g.deadline =
+      time_ + (request.timeout > 0.0 ? request.timeout : 3.0 * g.length / config_.max_speed + 20.0);
+  fireNextBehaviourFaults(BehaviourKind::GOTO);
+  return state_;
+}
+
+void SimWorld::stepGoto(double h)
+{
+  Goto& g = *goto_;
+  const Pose2D& end = g.path.back();
+  // Progress along the path: the closest point within a window ahead (monotone).
+  double best_s = g.s, best_d = 1e18;
+  for (size_t i = segmentAt(g.cumulative, g.s); i < g.path.size(); ++i)
+  {
+    if (g.cumulative[i - 1] > g.s + 2.0)
+      break;
+    double d = 0.0;
+    const double s = projectOnSegment(g.path, g.cumulative, i, odom_.x, odom_.y, &d);
+    if (d < best_d - 1e-9)
+    {
+      best_d = d;
+      best_s = std::max(s, g.s);
+    }
+  }
+  g.s = best_s;
+  // Within reach of a corner where the base must stop and turn: that corner is reached.
+  for (size_t i = segmentAt(g.cumulative, g.s); i + 1 < g.path.size(); ++i)
+  {
+    if (g.cumulative[i] - g.s >= 0.08 || !stopCorner(g, i, config_.corner_angle))
+      break;
+    g.s = g.cumulative[i];
+  }
+  const double remaining = g.length - g.s;
+  const double dist_goal = std::hypot(end.x - odom_.x, end.y - odom_.y);
+  const double tol = g.request.position_tolerance;
+  if (!g.turning_final && dist_goal < tol && remaining < config_.lookahead)
+  {
+    g.turning_final = true;
+    g.best_remaining = std::fabs(wrapAngle(end.yaw - odom_.yaw));
+    g.last_progress = time_;
+  }
+  double v = 0.0, w = 0.0, metric = 0.0;
+  if (g.turning_final)
+  {
+    const double err = wrapAngle(end.yaw - odom_.yaw);
+    metric = std::fabs(err);
+    if (metric < g.request.yaw_tolerance && std::fabs(w_cmd_) < 0.2)
+    {
+      v_cmd_ = w_cmd_ = 0.0;
+      v_actual_ = w_actual_ = 0.0;
+      std::ostringstream msg;
+      msg << "reached (" << odom_.x << ", " << odom_.y << ", " << odom_.yaw << ") (odometry)";
+      finish(ResultCode::SUCCESS, msg.str());
+      return;
+    }
+    w = clamp(config_.heading_gain * err, -config_.max_omega, config_.max_omega);
+    if (std::fabs(w) < 0.1)
+      w = err > 0 ? 0.1 : -0.1;
+    state_.progress = 0.99;
+  }
+  else
+  {
+    // Pursue the point one lookahead ahead, but not past a sharp corner (or a change between
+    // forward and reverse): there the base stops and turns in place.
+    const size_t seg = segmentAt(g.cumulative, g.s);
+    double s_target = std::min(g.length, g.s + config_.lookahead);
+    double stop_at = dist_goal;
+    for (size_t i = seg; i + 1 < g.path.size() && g.cumulative[i] < s_target; ++i)
+    {
+      if (stopCorner(g, i, config_.corner_angle))
+      {
+        s_target = g.cumulative[i];
+        stop_at = std::hypot(g.path[i].x - odom_.x, g.path[i].y - odom_.y);
+        break;
+      }
+    }
+    const Pose2D target = pointAt(g.path, g.cumulative, s_target);
+    const bool reverse = g.reverse[seg - 1] != 0;
+    const double heading = odom_.yaw + (reverse ? M_PI : 0.0);
+    const double tx = target.x - odom_.x, ty = target.y - odom_.y;
+    const double ld = std::max(std::hypot(tx, ty), 1e-3);
+    const double alpha = wrapAngle(std::atan2(ty, tx) - heading);
+    metric = remaining + 0.3 * std::fabs(alpha);
+    if (std::fabs(alpha) > config_.rotate_threshold)
+      g.turning = true;
+    else if (std::fabs(alpha) < config_.rotate_exit)
+      g.turning = false;
+    if (g.turning)
+    {
+      w = clamp(config_.heading_gain * alpha, -config_.max_omega, config_.max_omega);
+    }
+    else
+    {
+      const double curvature = 2.0 * std::sin(alpha) / std::max(ld, 0.05);
+      double speed = std::min(config_.max_speed,
+                              std::sqrt(2.0 * 0.5 * config_.max_accel * std::max(0.0, stop_at)));
+      speed = std::max(speed, std::min(0.05, config_.max_speed));
+      speed *= 1.0 - 0.5 * std::fabs(alpha) / config_.rotate_threshold;
+      w = speed * curvature;
+      if (std::fabs(w) > config_.max_omega)
+      {
+        speed *= config_.max_omega / std::fabs(w);
+        w = w > 0 ? config_.max_omega : -config_.max_omega;
+      }
+      v = reverse ? -speed : speed;
+    }
+    state_.progress = g.length > 1e-9 ? clamp(g.s / g.length, 0.0, 0.99) : 0.99;
+  }
+  // Collision look-ahead on the true pose (the range sensors see the real world).
+  std::string what;
+  const double v_probe = std::fabs(v_cmd_) > std::fabs(v) ? v_cmd_ : v;
+  bool blocked = lookAheadBlocked(v_probe, w, g.turning_final ? 0.0 : remaining, what);
+  if (blocked && !g.turning_final && std::fabs(v) > 1e-3 && std::fabs(w) > 1e-3)
+  {
+    // Driving on would hit something: turn onto the path in place first, if that is free.
+    std::string ignored;
+    // The BLOCKED timer keeps running: a base that can only back up or turn is still blocked.
+    const double backup_speed = 0.15;
+    const double recovery_time =
+        config_.blocked_wait + config_.stall_time + config_.max_backup / backup_speed;
+    if (g.backed < config_.max_backup && !lookAheadBlocked(-backup_speed, 0.0, 1.0, ignored))
+    {
+      // First back away a little along the heading (a skid-steer base cannot slide sideways).
+      v = -backup_speed;
+      w = 0.0;
+      g.backed += backup_speed * h;
+      g.last_progress = time_;  // recovering, not stalled
+      blocked = false;
+      if (g.blocked_since < 0.0)
+        g.blocked_since = time_;
+    }
+    else if (std::fabs(v_cmd_) < 1e-3 && !lookAheadBlocked(0.0, w, 0.0, ignored))
+    {
+      g.turning = true;
+      v = 0.0;
+      w = w > 0 ? std::max(w, 0.2) : std::min(w, -0.2);
+      blocked = false;
+      if (g.blocked_since < 0.0)
+        g.blocked_since = time_;
+      if (time_ - g.blocked_since >= recovery_time)
+      {
+        finish(ResultCode::BLOCKED,
+               "blocked by " + what + " (backing up and turning do not clear it)");
+        return;
+      }
+    }
+  }
+  else if (!blocked)
+    g.blocked_since = -1.0;
+  if (blocked)
+  {
+    if (g.blocked_since < 0.0)
+      g.blocked_since = time_;
+    g.last_progress = time_;
+    v_cmd_ = w_cmd_ = 0.0;  // emergency braking within the look-ahead distance
+    v_actual_ = w_actual_ = 0.0;
+    if (time_ - g.blocked_since >= config_.blocked_wait)
+    {
+      std::ostringstream msg;
+      msg << "blocked by " << what << " at (" << truth_.x << ", " << truth_.y << ")";
+      finish(ResultCode::BLOCKED, msg.str());
+    }
+    return;
+  }
+  driveBase(v, w, h);
+  if (!state_.running())
+    return;
+  const bool turning_in_place = (g.turning || g.turning_final) && std::fabs(w_actual_) > 0.05;
+  if (metric < g.best_remaining - config_.stall_progress || turning_in_place)
+  {
+    if (turning_in_place && metric >= g.best_remaining)
+      metric = g.best_remaining;
+    g.best_remaining = metric;
+    g.last_progress = time_;
+  }
+  else if (time_ - g.last_progress > config_.stall_time)
+  {
+    std::ostringstream msg;
+    msg << "no progress for " << config_.stall_time << " s, " << remaining << " m to go";
+    finish(ResultCode::STALLED, msg.str());
+    return;
+  }
+  if (time_ > g.deadline)
+    finish(ResultCode::TIMEOUT, "goto: time limit exceeded");
+}
+
+bool SimWorld::lookAheadBlocked(double v, double w, double remaining, std::string& what) const
+{
+  std::vector<Pose2D> probes;
+  if (std::fabs(v) > 1e-3)
+  {
+    const double s =
+        std::min(v * v / (2.0 * config_.max_accel) + config_.stop_margin, remaining + 0.02);
+    const double dir = v > 0 ? 1.0 : -1.0;
+    const double turn = w * s / std::max(std::fabs(v), 0.05);
+    for (int k = 1; k <= 3; ++k)
+    {
+      const double f = k / 3.0;
+      const double yaw = truth_.yaw + turn * f * 0.5;
+      probes.push_back({truth_.x + dir * s * f * std::cos(yaw),
+                        truth_.y + dir * s * f * std::sin(yaw), truth_.yaw + turn * f});
+    }
+  }
+  else if (std::fabs(w) > 1e-3)
+  {
+    for (int k = 1; k <= 2; ++k)
+      probes.push_back({truth_.x, truth_.y, truth_.yaw + (w > 0 ? 0.08 : -0.08) * k});
+  }
+  for (const auto& p : probes)
+  {
+    const std::vector<int> hits = robotContacts(p);
+    if (!hits.empty())
+    {
+      what = collision_->name(hits.front());
+      return true;
+    }
+  }
+  return false;
+}
+
+void SimWorld::driveBase(double v_target, double w_target, double h)
+{
+  // Acceleration limits on the commanded body velocities.
+  const double dv = config_.max_accel * h, dw = config_.max_alpha * h;
+  v_cmd_ = clamp(v_target, v_cmd_ - dv, v_cmd_ + dv);
+  w_cmd_ = clamp(w_target, w_cmd_ - dw, w_cmd_ + dw);
+  if (std::fabs(v_cmd_) < 1e-9 && std::fabs(w_cmd_) < 1e-9)
+  {
+    v_cmd_ = w_cmd_ = v_actual_ = w_actual_ = 0.0;
+    return;
+  }
+  const double track = model_->goal().manipulator.footprint[1];
+  double left = v_cmd_ - w_cmd_ * track / 2, right = v_cmd_ + w_cmd_ * track / 2;
+  if (faultActive(FaultType::WHEEL_STALL))
+    left = right = 0.0;
+  // Encoders measure the wheels; the ground sees them slip (skid-steer: more while turning).
+  const double sl = slip_bias_[0] + rng_.normal(config_.slip_noise_std);
+  const double sr = slip_bias_[1] + rng_.normal(config_.slip_noise_std);
+  const double la = left * (1.0 - sl), ra = right * (1.0 - sr);
+  const double v_meas = (left + right) / 2, w_meas = (right - left) / track;
+  v_actual_ = (la + ra) / 2;
+  w_actual_ = (ra - la) / track * (1.0 - config_.turn_slip);
+  const Pose2D before = truth_;
+  auto integrate = [h](Pose2D& p, double v, double w)
+  {
+    const double mid = p.yaw + w * h / 2;
+    p.x += v * h * std::cos(mid);
+    p.y += v * h * std::sin(mid);
+    p.yaw = wrapAngle(p.yaw + w * h);
+  };
+  integrate(truth_, v_actual_, w_actual_);
+  integrate(odom_, v_meas, w_meas);
+  if (!robotContacts(truth_).empty() && robotContacts(before).empty())
+  {
+    const std::string what = collision_->name(robotContacts(truth_).front());
+    truth_ = before;
+    v_cmd_ = w_cmd_ = v_actual_ = w_actual_ = 0.0;
+    finish(ResultCode::COLLISION_STOP, "contact with " + what);
+  }
+  const BodyPose p = collision_->pose(robot_body_);
+  collision_->setPose(robot_body_, {truth_.x, truth_.y, p.z, truth_.yaw});
+  updateCarried();
+}
+
+}  // namespace asm_sim

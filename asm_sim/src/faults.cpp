@@ -1,0 +1,289 @@
+/// @file faults.cpp
+/// Fault injection: triggers, the change each fault makes to the world, expiry.
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "asm_planner/plan.h"
+#include "sim_internal.h"
+
+namespace asm_sim
+{
+namespace
+{
+const char* const FAULT_NAMES[] = {"TRANSIENT_OBSTACLE",   "PERMANENT_OBSTACLE", "WHEEL_STALL",
+                                   "MARKERS_OCCLUDED",     "GRASP_FAILURE",      "DROP_IN_TRANSIT",
+                                   "MISALIGNED_PLACEMENT", "BRACE_FAILURE",      "ESTOP"};
+
+double param(const Fault& f, const char* name, double fallback)
+{
+  const auto it = f.params.find(name);
+  return it == f.params.end() ? fallback : it->second;
+}
+}  // namespace
+
+const char* faultTypeName(FaultType type)
+{
+  return FAULT_NAMES[static_cast<int>(type)];
+}
+
+bool faultTypeFromName(const std::string& name, FaultType& type)
+{
+  for (int i = 0; i <= static_cast<int>(FaultType::ESTOP); ++i)
+    if (name == FAULT_NAMES[i])
+    {
+      type = static_cast<FaultType>(i);
+      return true;
+    }
+  return false;
+}
+
+int SimWorld::injectFault(const Fault& fault)
+{
+  FaultRecord r;
+  r.id = static_cast<int>(faults_.size());
+  r.fault = fault;
+  r.injected = time_;
+  faults_.push_back(r);
+  return r.id;
+}
+
+bool SimWorld::estopActive() const
+{
+  return estop_;
+}
+
+void SimWorld::clearEstop()
+{
+  estop_ = false;
+  for (auto& r : faults_)
+    if (r.fault.type == FaultType::ESTOP && r.fired)
+      r.expired = true;
+}
+
+bool SimWorld::faultActive(FaultType type) const
+{
+  for (const auto& r : faults_)
+    if (r.fault.type == type && r.fired && !r.expired)
+      return true;
+  return false;
+}
+
+bool SimWorld::consumeFault(FaultType type, int component, FaultRecord** record)
+{
+  for (auto& r : faults_)
+  {
+    if (r.fault.type != type || !r.fired || r.expired)
+      continue;
+    if (!r.fault.target.empty() &&
+        (component < 0 || model_->component(component).id != r.fault.target))
+      continue;
+    if (r.fault.duration <= 0.0)
+      r.expired = true;  // a one-shot fault
+    r.applied = true;
+    if (r.effect.empty())
+      r.effect = std::string(faultTypeName(type)) + " made the behaviour fail";
+    *record = &r;
+    return true;
+  }
+  return false;
+}
+
+void SimWorld::fireNextBehaviourFaults(BehaviourKind kind)
+{
+  for (auto& r : faults_)
+    if (!r.fired && r.fault.trigger == FaultTrigger::NEXT_BEHAVIOUR && r.fault.behaviour == kind)
+      fire(r);
+}
+
+void SimWorld::updateFaults()
+{
+  for (auto& r : faults_)
+  {
+    if (r.fired)
+      continue;
+    const Fault& f = r.fault;
+    if (f.trigger == FaultTrigger::NOW ||
+        (f.trigger == FaultTrigger::AT_STEP && step_count_ >= f.at_step) ||
+        (f.trigger == FaultTrigger::AFTER_TIME && time_ >= r.injected + f.after - 1e-9))
+      fire(r);
+  }
+  for (auto& r : faults_)
+  {
+    if (!r.fired || r.expired)
+      continue;
+    const Fault& f = r.fault;
+    double duration = f.duration;
+    if (f.type == FaultType::TRANSIENT_OBSTACLE && duration <= 0.0)
+      duration = 3.0;
+    if (f.type == FaultType::DROP_IN_TRANSIT)
+    {
+      if (carried_ >= 0 && (f.target.empty() || f.target == model_->component(carried_).id) &&
+          time_ >= r.fire_time + param(f, "delay", 0.0) - 1e-9)
+        applyDrop(r);
+      continue;
+    }
+    if (f.type == FaultType::PERMANENT_OBSTACLE || duration <= 0.0)
+      continue;
+    if (time_ >= r.fire_time + duration - 1e-9)
+    {
+      r.expired = true;
+      for (auto it = fault_bodies_.begin(); it != fault_bodies_.end();)
+      {
+        if (it->first == r.id)
+        {
+          collision_->remove(it->second);
+          it = fault_bodies_.erase(it);
+        }
+        else
+          ++it;
+      }
+      if (f.type == FaultType::ESTOP && !faultActive(FaultType::ESTOP))
+        estop_ = false;
+      r.effect += "; over";
+    }
+  }
+}
+
+Pose2D SimWorld::pointAhead(double distance) const
+{
+  // Keep clear of the robot itself and of what it carries.
+  double reach = model_->goal().manipulator.footprint[0] / 2;
+  if (carried_ >= 0)
+  {
+    const auto& c = model_->component(carried_);
+    reach = std::max(reach, model_->goal().manipulator.approach_standoff +
+                                std::fabs(std::cos(carried_yaw_)) * c.size[0] / 2 +
+                                std::fabs(std::sin(carried_yaw_)) * c.size[1] / 2);
+  }
+  distance = std::max(distance, reach);
+  if (goto_)
+  {
+    const Goto& g = *goto_;
+    double s = std::min(g.length, g.s + distance);
+    for (size_t i = 1; i < g.path.size(); ++i)
+      if (s <= g.cumulative[i] + 1e-9)
+      {
+        const double seg = g.cumulative[i] - g.cumulative[i - 1];
+        const double t = seg > 1e-9 ? (s - g.cumulative[i - 1]) / seg : 1.0;
+        Pose2D p;
+        p.x = g.path[i - 1].x + t * (g.path[i].x - g.path[i - 1].x);
+        p.y = g.path[i - 1].y + t * (g.path[i].y - g.path[i - 1].y);
+        p.yaw = std::atan2(g.path[i].y - g.path[i - 1].y, g.path[i].x - g.path[i - 1].x);
+        // Past the end of a short path: the obstacle stands on the goal.
+        return p;
+      }
+  }
+  return {truth_.x + distance * std::cos(truth_.yaw), truth_.y + distance * std::sin(truth_.yaw),
+          truth_.yaw};
+}
+
+void SimWorld::fire(FaultRecord& r)
+{
+  r.fired = true;
+  r.fire_time = time_;
+  const Fault& f = r.fault;
+  std::ostringstream eff;
+  eff.precision(3);
+  switch (f.type)
+  {
+    case FaultType::TRANSIENT_OBSTACLE:
+    case FaultType::PERMANENT_OBSTACLE:
+    {
+      const double size = param(f, "size", 0.4), height = param(f, "height", 1.0);
+      Pose2D at;
+      if (f.params.count("x") && f.params.count("y"))
+        at = {f.params.at("x"), f.params.at("y"), 0.0};
+      else
+        at = pointAhead(param(f, "distance", 1.2) + size / 2);
+      const int body =
+          collision_->addBox("fault obstacle " + std::to_string(r.id), {{size, size, height}},
+                             {at.x, at.y, height / 2, at.yaw}, GROUP_STATIC);
+      if (f.type == FaultType::TRANSIENT_OBSTACLE)
+        fault_bodies_.emplace_back(r.id, body);
+      eff << "obstacle " << size << " m at (" << at.x << ", " << at.y << ")";
+      r.applied = true;
+      break;
+    }
+    case FaultType::WHEEL_STALL:
+      eff << "wheels stalled";
+      r.applied = true;
+      break;
+    case FaultType::MARKERS_OCCLUDED:
+    {
+      std::vector<int> ids;
+      const int c = f.target.empty() ? -1 : componentIndex(f.target);
+      if (c >= 0)
+        for (int k = 0; k < asm_planner::MARKERS_PER_COMPONENT; ++k)
+          ids.push_back(c * asm_planner::MARKERS_PER_COMPONENT + k);
+      else if (timed_ && timed_->kind == BehaviourKind::ALIGN)
+        ids = timed_->align.markers;
+      else
+        for (int k = 0; k < model_->size() * asm_planner::MARKERS_PER_COMPONENT; ++k)
+          ids.push_back(k);
+      addOccluders(r, ids);
+      eff << ids.size() << " markers occluded";
+      r.applied = true;
+      break;
+    }
+    case FaultType::GRASP_FAILURE:
+    case FaultType::MISALIGNED_PLACEMENT:
+    case FaultType::BRACE_FAILURE:
+      eff << "armed";
+      break;
+    case FaultType::DROP_IN_TRANSIT:
+      eff << "armed";
+      break;
+    case FaultType::ESTOP:
+      estop_ = true;
+      v_cmd_ = w_cmd_ = v_actual_ = w_actual_ = 0.0;
+      finish(ResultCode::ESTOP, "emergency stop (fault " + std::to_string(r.id) + ")");
+      eff << "emergency stop";
+      r.applied = true;
+      break;
+  }
+  r.effect = eff.str();
+}
+
+void SimWorld::applyDrop(FaultRecord& r)
+{
+  const int c = carried_;
+  const auto& comp = model_->component(c);
+  ComponentState& s = components_[c];
+  carried_ = -1;
+  BodyPose p = s.pose;
+  p.z = comp.size[2] / 2 + 1e-3;
+  s.location = ComponentLocation::DROPPED;
+  setComponentPose(c, p);
+  collision_->setGroup(s.body, GROUP_COMPONENT);
+  r.applied = true;
+  r.expired = true;
+  std::ostringstream eff;
+  eff.precision(3);
+  eff << comp.id << " fell to the floor at (" << p.x << ", " << p.y << ")";
+  r.effect = eff.str();
+  finish(ResultCode::DROPPED, comp.id + " dropped in transit");
+}
+
+void SimWorld::addOccluders(FaultRecord& r, const std::vector<int>& markers)
+{
+  const int n = model_->size() * asm_planner::MARKERS_PER_COMPONENT;
+  for (int id : markers)
+  {
+    if (id < 0 || id >= n)
+      continue;
+    const Marker m = marker(id);
+    const int c = id / asm_planner::MARKERS_PER_COMPONENT;
+    const auto& size = model_->component(c).size;
+    const double face = (id % 2 == 0 ? size[1] : size[0]) + 0.1;
+    const double yaw = std::atan2(m.normal[1], m.normal[0]);
+    const int body = collision_->addBox("occluder of marker " + std::to_string(id),
+                                        {{0.02, face, size[2] + 0.1}},
+                                        {m.position[0] + 0.06 * m.normal[0],
+                                         m.position[1] + 0.06 * m.normal[1], m.position[2], yaw},
+                                        GROUP_OCCLUDER);
+    fault_bodies_.emplace_back(r.id, body);
+  }
+}
+
+}  // namespace asm_sim

@@ -1,0 +1,220 @@
+/// @file test_sim_faults.cpp
+/// Every fault type changes the world as documented and produces its failure code.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim_fixture.h"
+
+using namespace asm_sim;
+using asm_sim::test::loadScenario;
+
+namespace
+{
+Fault fault(FaultType type, FaultTrigger trigger = FaultTrigger::NEXT_BEHAVIOUR,
+            BehaviourKind kind = BehaviourKind::GOTO)
+{
+  Fault f;
+  f.type = type;
+  f.trigger = trigger;
+  f.behaviour = kind;
+  return f;
+}
+
+GotoRequest eastward()
+{
+  GotoRequest r;
+  r.waypoints = {{5.4, 9.5, 0.0}};
+  return r;
+}
+
+/// A world with the robot at (1.5, 9.5) facing east, along an empty corridor.
+struct FaultTest : ::testing::Test
+{
+  FaultTest() : sim(loadScenario("single_square"), test::idealConfig(), 3)
+  {
+    sim.resetRobot({1.5, 9.5, 0.0});
+  }
+  SimWorld sim;
+};
+}  // namespace
+
+TEST_F(FaultTest, TransientObstacleBlocksThenGoesAway)
+{
+  const int bodies = sim.collision().bodyCount();
+  sim.injectFault(fault(FaultType::TRANSIENT_OBSTACLE));
+  sim.startGoto(eastward());
+  EXPECT_TRUE(sim.faults()[0].fired);
+  EXPECT_EQ(sim.collision().bodyCount(), bodies + 1);
+  EXPECT_EQ(test::run(sim), ResultCode::BLOCKED) << sim.behaviour().message;
+  EXPECT_NE(sim.behaviour().message.find("fault obstacle 0"), std::string::npos);
+  for (int i = 0; i < 150; ++i)
+    sim.step(0.02);
+  EXPECT_EQ(sim.collision().bodyCount(), bodies);  // gone after its 3 s
+  EXPECT_TRUE(sim.faults()[0].expired);
+  sim.startGoto(eastward());
+  EXPECT_EQ(test::run(sim), ResultCode::SUCCESS) << sim.behaviour().message;
+}
+
+TEST_F(FaultTest, PermanentObstacleStays)
+{
+  Fault f = fault(FaultType::PERMANENT_OBSTACLE);
+  f.params["distance"] = 1.5;
+  sim.injectFault(f);
+  sim.startGoto(eastward());
+  EXPECT_EQ(test::run(sim), ResultCode::BLOCKED);
+  for (int i = 0; i < 500; ++i)
+    sim.step(0.02);
+  sim.startGoto(eastward());
+  EXPECT_EQ(test::run(sim), ResultCode::BLOCKED);
+  EXPECT_LT(sim.truePose().x, 1.5 + 1.5);
+}
+
+TEST_F(FaultTest, WheelStallStalls)
+{
+  Fault f = fault(FaultType::WHEEL_STALL, FaultTrigger::AT_STEP);
+  f.at_step = 20;
+  sim.injectFault(f);
+  sim.startGoto(eastward());
+  for (int i = 0; i < 20; ++i)
+    sim.step(0.05);
+  const double x = sim.truePose().x;
+  EXPECT_GT(x, 1.5);
+  EXPECT_EQ(test::run(sim), ResultCode::STALLED) << sim.behaviour().message;
+  EXPECT_NEAR(sim.truePose().x, x, 1e-9);  // the wheels do not turn
+}
+
+TEST_F(FaultTest, MarkersOccludedByPlates)
+{
+  const int c = sim.model().indexOf("n0_0");
+  ASSERT_EQ(test::teleportInstall(sim, c), ResultCode::SUCCESS);
+  const auto& ctr = sim.model().component(c).center;
+  sim.resetRobot({ctr[0] + 1.8, ctr[1] + 1.8, -3 * M_PI / 4});
+  const std::vector<int> ids{4 * c, 4 * c + 1};
+  ASSERT_EQ(sim.visibleMarkers(ids).size(), 2u);
+  Fault f = fault(FaultType::MARKERS_OCCLUDED, FaultTrigger::NEXT_BEHAVIOUR, BehaviourKind::ALIGN);
+  f.target = "n0_0";
+  f.duration = 5.0;
+  const int bodies = sim.collision().bodyCount();
+  sim.injectFault(f);
+  sim.startAlign({ids, 2});
+  EXPECT_EQ(sim.collision().bodyCount(), bodies + 4);
+  EXPECT_EQ(test::run(sim), ResultCode::MARKERS_NOT_VISIBLE);
+  EXPECT_TRUE(sim.visibleMarkers(ids).empty());
+  for (int i = 0; i < 250; ++i)
+    sim.step(0.02);
+  EXPECT_EQ(sim.visibleMarkers(ids).size(), 2u);
+  sim.startAlign({ids, 2});
+  EXPECT_EQ(test::run(sim), ResultCode::SUCCESS);
+}
+
+TEST_F(FaultTest, GraspFailureNudgesTheComponent)
+{
+  const int c = sim.model().indexOf("n1_0");
+  sim.resetRobot(sim.model().component(c).pick);
+  const BodyPose before = sim.component(c).pose;
+  sim.injectFault(
+      fault(FaultType::GRASP_FAILURE, FaultTrigger::NEXT_BEHAVIOUR, BehaviourKind::MANIPULATE));
+  ManipulateRequest g;
+  g.component = c;
+  sim.startManipulate(g);
+  EXPECT_EQ(test::run(sim), ResultCode::GRASP_FAILED);
+  EXPECT_EQ(sim.carried(), -1);
+  EXPECT_NEAR(std::hypot(sim.component(c).pose.x - before.x, sim.component(c).pose.y - before.y),
+              0.03, 1e-9);
+  sim.startManipulate(g);  // one-shot: the retry works
+  EXPECT_EQ(test::run(sim), ResultCode::SUCCESS);
+}
+
+TEST_F(FaultTest, DropInTransitPutsItOnTheFloor)
+{
+  const int c = sim.model().indexOf("n1_0");
+  sim.resetRobot(sim.model().component(c).pick);
+  ManipulateRequest g;
+  g.component = c;
+  sim.startManipulate(g);
+  ASSERT_EQ(test::run(sim), ResultCode::SUCCESS);
+  sim.resetRobot({1.5, 9.5, 0.0});
+  Fault f = fault(FaultType::DROP_IN_TRANSIT);
+  f.params["delay"] = 1.0;
+  sim.injectFault(f);
+  sim.startGoto(eastward());
+  EXPECT_EQ(test::run(sim), ResultCode::DROPPED);
+  EXPECT_EQ(sim.carried(), -1);
+  EXPECT_EQ(sim.component(c).location, ComponentLocation::DROPPED);
+  const BodyPose p = sim.collision().pose(sim.component(c).body);
+  EXPECT_NEAR(p.z, sim.model().component(c).size[2] / 2, 0.01);
+  EXPECT_GT(p.x, 2.5);  // it fell where it was carried, ahead of the base
+  EXPECT_EQ(sim.collision().group(sim.component(c).body), GROUP_COMPONENT);
+}
+
+TEST_F(FaultTest, MisalignedPlacementIsOffset)
+{
+  const int c = sim.model().indexOf("n0_0");
+  Fault f = fault(FaultType::MISALIGNED_PLACEMENT, FaultTrigger::NOW);
+  f.params["dx"] = 0.0;
+  f.params["dy"] = 0.1;
+  sim.injectFault(f);
+  EXPECT_EQ(test::teleportInstall(sim, c), ResultCode::MISALIGNED);
+  EXPECT_EQ(sim.component(c).location, ComponentLocation::MISPLACED);
+  EXPECT_NEAR(sim.component(c).pose.y, sim.model().component(c).center[1] + 0.1, 1e-9);
+  EXPECT_TRUE(sim.faults()[0].applied);
+}
+
+TEST_F(FaultTest, BraceFailureRefuses)
+{
+  const int c = sim.model().indexOf("n0_0");
+  ASSERT_EQ(test::teleportInstall(sim, c), ResultCode::SUCCESS);
+  sim.injectFault(fault(FaultType::BRACE_FAILURE, FaultTrigger::NOW));
+  sim.step(0.02);
+  sim.startBrace({c, false});
+  EXPECT_EQ(sim.behaviour().code, ResultCode::BRACE_FAILED);
+  EXPECT_NE(sim.behaviour().message.find("refuses"), std::string::npos);
+  EXPECT_EQ(sim.braced(), -1);
+  sim.startBrace({c, false});
+  EXPECT_EQ(test::run(sim), ResultCode::SUCCESS);
+}
+
+TEST_F(FaultTest, EstopStopsEverything)
+{
+  Fault f = fault(FaultType::ESTOP, FaultTrigger::AFTER_TIME);
+  f.after = 1.0;
+  sim.injectFault(f);
+  sim.startGoto(eastward());
+  EXPECT_EQ(test::run(sim), ResultCode::ESTOP);
+  EXPECT_NEAR(sim.time(), 1.0, 0.03);
+  EXPECT_DOUBLE_EQ(sim.velocity().first, 0.0);
+  const double x = sim.truePose().x;
+  sim.startGoto(eastward());
+  EXPECT_EQ(sim.behaviour().code, ResultCode::ESTOP);
+  sim.step(1.0);
+  EXPECT_DOUBLE_EQ(sim.truePose().x, x);
+  EXPECT_TRUE(sim.estopActive());
+  sim.clearEstop();
+  sim.startGoto(eastward());
+  EXPECT_EQ(test::run(sim), ResultCode::SUCCESS);
+}
+
+TEST_F(FaultTest, TimedEstopEndsByItself)
+{
+  Fault f = fault(FaultType::ESTOP, FaultTrigger::NOW);
+  f.duration = 0.5;
+  sim.injectFault(f);
+  sim.step(0.1);
+  EXPECT_TRUE(sim.estopActive());
+  sim.step(0.5);
+  EXPECT_FALSE(sim.estopActive());
+}
+
+TEST(FaultNames, RoundTrip)
+{
+  for (int i = 0; i <= static_cast<int>(FaultType::ESTOP); ++i)
+  {
+    FaultType t;
+    ASSERT_TRUE(faultTypeFromName(faultTypeName(static_cast<FaultType>(i)), t));
+    EXPECT_EQ(static_cast<int>(t), i);
+  }
+  FaultType t;
+  EXPECT_FALSE(faultTypeFromName("NOPE", t));
+  EXPECT_STREQ(resultName(ResultCode::MARKERS_NOT_VISIBLE), "MARKERS_NOT_VISIBLE");
+}

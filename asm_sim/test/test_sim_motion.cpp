@@ -1,0 +1,212 @@
+/// @file test_sim_motion.cpp
+/// The base: path following with a real controller, drift, the collision look-ahead,
+/// carrying, determinism.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim_fixture.h"
+
+using namespace asm_sim;
+using asm_sim::test::loadScenario;
+
+namespace
+{
+/// Steps a Goto and records the true poses.
+std::vector<Pose2D> drive(SimWorld& sim, const GotoRequest& req, double max_time = 120.0)
+{
+  std::vector<Pose2D> trace{sim.truePose()};
+  sim.startGoto(req);
+  while (sim.behaviour().running() && sim.time() < max_time + 1000)
+  {
+    sim.step(0.05);
+    trace.push_back(sim.truePose());
+  }
+  return trace;
+}
+}  // namespace
+
+TEST(SimMotion, DrivesToWaypointAndCutsTheCorner)
+{
+  SimWorld sim(loadScenario("single_square"), test::idealConfig(), 1);
+  ASSERT_NEAR(sim.truePose().x, 3.15, 1e-9);
+  GotoRequest req;
+  req.waypoints = {{4.5, 7.3, 0.0}, {5.5, 8.3, M_PI / 4}, {5.5, 10.0, M_PI / 2}};
+  const auto trace = drive(sim, req);
+  ASSERT_EQ(sim.behaviour().status, BehaviourStatus::SUCCEEDED) << sim.behaviour().message;
+  EXPECT_NEAR(sim.truePose().x, 5.5, 0.05);
+  EXPECT_NEAR(sim.truePose().y, 10.0, 0.05);
+  EXPECT_NEAR(sim.truePose().yaw, M_PI / 2, 0.06);
+  EXPECT_DOUBLE_EQ(sim.behaviour().progress, 1.0);
+  // A skid-steer base cannot take the holonomic corners: pure pursuit rounds them.
+  std::vector<Pose2D> polyline{{3.15, 7.3, 0.0}};
+  polyline.insert(polyline.end(), req.waypoints.begin(), req.waypoints.end());
+  const double deviation = test::maxDeviation(trace, polyline);
+  EXPECT_GT(deviation, 0.03);
+  EXPECT_LT(deviation, 0.3);
+  // Ideal wheels: odometry is the truth.
+  EXPECT_NEAR(sim.odomPose().x, sim.truePose().x, 1e-9);
+}
+
+TEST(SimMotion, StopsAndTurnsAtSharpCorners)
+{
+  SimWorld sim(loadScenario("single_square"), test::idealConfig(), 1);
+  GotoRequest req;
+  req.waypoints = {{5.0, 7.3, 0.0}, {5.0, 10.0, M_PI / 2}};
+  const auto trace = drive(sim, req);
+  ASSERT_EQ(sim.behaviour().status, BehaviourStatus::SUCCEEDED) << sim.behaviour().message;
+  EXPECT_NEAR(sim.truePose().y, 10.0, 0.05);
+  const std::vector<Pose2D> polyline{{3.15, 7.3, 0.0}, {5.0, 7.3, 0.0}, {5.0, 10.0, 0.0}};
+  const double deviation = test::maxDeviation(trace, polyline);
+  EXPECT_GT(deviation, 0.0);
+  EXPECT_LT(deviation, 0.1);
+}
+
+TEST(SimMotion, SlipMakesOdometryDrift)
+{
+  SimWorld sim(loadScenario("single_square"), SimConfig(), 5);
+  GotoRequest req;
+  req.waypoints = {{5.0, 7.3, 0.0}, {5.0, 11.0, M_PI / 2}, {1.5, 11.0, M_PI}};
+  drive(sim, req);
+  ASSERT_EQ(sim.behaviour().status, BehaviourStatus::SUCCEEDED) << sim.behaviour().message;
+  EXPECT_NEAR(sim.odomPose().x, 1.5, 0.05);
+  EXPECT_NEAR(sim.odomPose().y, 11.0, 0.05);
+  const double drift =
+      std::hypot(sim.odomPose().x - sim.truePose().x, sim.odomPose().y - sim.truePose().y);
+  EXPECT_GT(drift, 0.005);
+  EXPECT_LT(drift, 0.5);
+}
+
+TEST(SimMotion, ReversesOnBackOutSegments)
+{
+  SimWorld sim(loadScenario("single_square"), test::idealConfig(), 1);
+  GotoRequest req;
+  req.waypoints = {{1.5, 7.3, 0.0}};  // behind the robot, facing the same way: back up
+  drive(sim, req);
+  ASSERT_EQ(sim.behaviour().status, BehaviourStatus::SUCCEEDED) << sim.behaviour().message;
+  EXPECT_NEAR(sim.truePose().x, 1.5, 0.05);
+  EXPECT_NEAR(std::remainder(sim.truePose().yaw, 2 * M_PI), 0.0, 0.06);
+}
+
+TEST(SimMotion, StopsBeforeAnObstacleAndReportsBlocked)
+{
+  SimWorld sim(loadScenario("single_square"), test::idealConfig(), 1);
+  sim.resetRobot({2.0, 8.5, 0.0});
+  asm_planner::ObstacleSpec box;
+  box.id = "box";
+  box.center = {{4.6, 8.5}};
+  box.size = {{0.4, 0.4}};
+  sim.addObstacle(box);
+  GotoRequest req;
+  req.waypoints = {{5.6, 8.5, 0.0}};
+  drive(sim, req);
+  EXPECT_EQ(sim.behaviour().code, ResultCode::BLOCKED) << sim.behaviour().message;
+  EXPECT_NE(sim.behaviour().message.find("obstacle box"), std::string::npos);
+  const double front = sim.truePose().x + 0.5;
+  EXPECT_LT(front, 4.4);        // stopped before the box ...
+  EXPECT_GT(front, 4.4 - 0.4);  // ... close to it
+  EXPECT_TRUE(sim.robotContacts(sim.truePose()).empty());
+  EXPECT_DOUBLE_EQ(sim.velocity().first, 0.0);
+}
+
+TEST(SimMotion, CarriedComponentCollidesAsPartOfTheRobot)
+{
+  auto goal = loadScenario("single_square");
+  asm_planner::ObstacleSpec post;
+  post.id = "post";
+  post.center = {{4.6, 8.7}};  // beside the base's path, in the carried beam's
+  post.size = {{0.3, 0.3}};
+  goal.environment.obstacles.push_back(post);
+  for (bool carrying : {false, true})
+  {
+    SimWorld sim(goal, test::idealConfig(), 1);
+    const int beam = sim.model().indexOf("bx0_0");
+    if (carrying)
+    {
+      sim.resetRobot(sim.model().component(beam).pick);
+      ManipulateRequest g;
+      g.component = beam;
+      sim.startManipulate(g);
+      ASSERT_EQ(test::run(sim), ResultCode::SUCCESS) << sim.behaviour().message;
+      EXPECT_EQ(sim.component(beam).location, ComponentLocation::CARRIED);
+    }
+    sim.resetRobot({2.5, 8.0, 0.0});
+    if (carrying)  // the beam is held across, one standoff ahead of the base
+    {
+      EXPECT_NEAR(sim.component(beam).pose.x, 3.5, 1e-6);
+      EXPECT_NEAR(std::fabs(std::remainder(sim.component(beam).pose.yaw, M_PI)), M_PI / 2, 1e-6);
+    }
+    GotoRequest req;
+    req.waypoints = {{4.9, 8.0, 0.0}};
+    drive(sim, req);
+    if (carrying)
+    {
+      EXPECT_EQ(sim.behaviour().code, ResultCode::BLOCKED) << sim.behaviour().message;
+      EXPECT_NE(sim.behaviour().message.find("obstacle post"), std::string::npos);
+    }
+    else
+      EXPECT_EQ(sim.behaviour().code, ResultCode::SUCCESS) << sim.behaviour().message;
+  }
+}
+
+TEST(SimMotion, SameSeedSameTrajectory)
+{
+  auto run_once = [](uint64_t seed)
+  {
+    SimWorld sim(loadScenario("single_square"), SimConfig(), seed);
+    GotoRequest req;
+    req.waypoints = {{5.0, 7.3, 0.0}, {5.0, 11.0, M_PI / 2}, {1.5, 11.0, M_PI}};
+    std::vector<Pose2D> trace = drive(sim, req);
+    trace.push_back(sim.odomPose());
+    return trace;
+  };
+  const auto a = run_once(42), b = run_once(42), c = run_once(43);
+  ASSERT_EQ(a.size(), b.size());
+  bool differs = a.size() != c.size();
+  for (size_t i = 0; i < a.size(); ++i)
+  {
+    EXPECT_EQ(a[i].x, b[i].x);
+    EXPECT_EQ(a[i].y, b[i].y);
+    EXPECT_EQ(a[i].yaw, b[i].yaw);
+    if (i < c.size() && (a[i].x != c[i].x || a[i].y != c[i].y))
+      differs = true;
+  }
+  EXPECT_TRUE(differs);
+}
+
+TEST(SimMotion, TimeStepIsInjected)
+{
+  SimWorld sim(loadScenario("single_square"), test::idealConfig(), 1);
+  sim.step(0.1);
+  sim.step(0.25);
+  EXPECT_NEAR(sim.time(), 0.35, 1e-12);
+  EXPECT_EQ(sim.stepCount(), 2);
+  GotoRequest req;
+  req.waypoints = {{4.15, 7.3, 0.0}};
+  sim.startGoto(req);
+  sim.step(0.5);
+  EXPECT_TRUE(sim.behaviour().running());
+  EXPECT_GT(sim.behaviour().progress, 0.0);
+  EXPECT_GT(sim.truePose().x, 3.15);
+}
+
+TEST(SimMotion, PreemptStopsTheBase)
+{
+  SimWorld sim(loadScenario("single_square"), test::idealConfig(), 1);
+  GotoRequest req;
+  req.waypoints = {{5.0, 7.3, 0.0}};
+  sim.startGoto(req);
+  sim.step(2.0);
+  sim.preempt();
+  EXPECT_EQ(sim.behaviour().code, ResultCode::PREEMPTED);
+  sim.startGoto(req);
+  sim.startAlign({{0, 1}, 2});  // replaces the running Goto
+  EXPECT_EQ(sim.previousBehaviour().kind, BehaviourKind::GOTO);
+  EXPECT_EQ(sim.previousBehaviour().code, ResultCode::PREEMPTED);
+  EXPECT_EQ(sim.behaviour().kind, BehaviourKind::ALIGN);
+  test::run(sim);
+  EXPECT_DOUBLE_EQ(sim.velocity().first, 0.0);  // braked to a stop
+  const double x = sim.truePose().x;
+  sim.step(1.0);
+  EXPECT_DOUBLE_EQ(sim.truePose().x, x);
+}
