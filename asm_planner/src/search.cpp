@@ -370,10 +370,8 @@ PlanResult AssemblyPlanner::search(const Word* initial, int start_position, doub
   const bool extended = options_.graph == GraphKind::EXTENDED;
   // BASE searches rank candidates by the components' lower bounds only; LAZY defers the real
   // evaluation to when an edge's target is popped.
-  EdgeCostModel* generate_model = optimistic_ ? optimistic_ : &costs_;
   const bool lazy = extended && options_.mode == SearchMode::LAZY && optimistic_;
-  if (extended && !lazy)
-    generate_model = &costs_;
+  EdgeCostModel* generate_model = lazy ? optimistic_ : &costs_;
   if (!extended)
     start_position = ANY_POSITION;
 
@@ -472,11 +470,11 @@ PlanResult AssemblyPlanner::search(const Word* initial, int start_position, doub
         if (isImpassable(s.data(), c, a, impassable))
           continue;
         const EdgeCost e = generate_model->evaluate(query(s.data(), c, a, node.position));
-        if (generate_model == &costs_)
+        if (!lazy)
           ++stats.edges_evaluated;
         if (!e.feasible)
         {
-          if (generate_model == &costs_)
+          if (!lazy)
             ++stats.edges_impassable;
           last_reason = e.reason;
         }
