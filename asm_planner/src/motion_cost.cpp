@@ -145,6 +145,9 @@ struct MotionEdgeEvaluator::Impl
   MotionCostOptions options;
   GeometricProxyCost proxy;
   double max_radius = 0.0;
+  /// Per component: the clearance penalty every edge installing it pays at least (its drives
+  /// pass its pick pose, whose clearance can only shrink as the structure grows).
+  std::vector<double> pick_penalty;
 
   mutable std::shared_mutex world_mutex;  // shared: evaluations; exclusive: obstacle changes
   std::vector<ObstacleSpec> observed;
@@ -433,6 +436,13 @@ MotionEdgeEvaluator::MotionEdgeEvaluator(const AssemblyModel& model,
 {
   std::unique_ptr<Worker> w = impl_->acquire();
   impl_->max_radius = w->world->maxFootprintRadius();
+  for (const Component& c : model.components())
+  {
+    w->world->setScene(WorldScene{nullptr, c.index, {}});
+    const double clear = w->world->clearance(c.pick, options.drive.clearance_cap);
+    impl_->pick_penalty.push_back(options.clearance_weight *
+                                  std::max(0.0, options.clearance_soft - clear));
+  }
   impl_->release(std::move(w));
 }
 
@@ -495,7 +505,7 @@ double MotionEdgeEvaluator::stateLowerBound(const Word* state) const
 
 double MotionEdgeEvaluator::lowerBound(int component) const
 {
-  return impl_->proxy.lowerBound(component);
+  return impl_->proxy.lowerBound(component) + impl_->pick_penalty[component];
 }
 
 double MotionEdgeEvaluator::retrieveLowerBound(int from_position, int component) const
@@ -505,7 +515,7 @@ double MotionEdgeEvaluator::retrieveLowerBound(int from_position, int component)
 
 double MotionEdgeEvaluator::installLowerBound(int component) const
 {
-  return impl_->proxy.installLowerBound(component);
+  return impl_->proxy.installLowerBound(component) + impl_->pick_penalty[component];
 }
 
 double MotionEdgeEvaluator::retrieveLowerBoundFromPose(const Pose2D& pose, int component) const

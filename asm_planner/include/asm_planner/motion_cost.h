@@ -65,7 +65,9 @@ class MotionEdgeEvaluator : public EdgeCostModel
   EdgeCost bound(const EdgeQuery& query);
   /// brace_cost times a lower bound on the braces still to come (see motion_cost.cpp).
   double stateLowerBound(const Word* state) const override;
-  /// GeometricProxyCost's bounds (every motion cost is at least the proxy cost).
+  /// GeometricProxyCost's bounds (every motion cost is at least the proxy cost), plus the
+  /// clearance penalty at the component's pick pose without any structure (every edge installing
+  /// it drives through that pose, whose clearance only shrinks as the structure grows).
   double lowerBound(int component) const override;
   double retrieveLowerBound(int from_position, int component) const override;
   double installLowerBound(int component) const override;
