@@ -47,6 +47,7 @@ add_library(asm_planner_core
   src/drive_planner.cpp
   src/crane_rules.cpp
   src/motion_cost.cpp
+  src/motion_evaluator.cpp
 )
 target_include_directories(asm_planner_core SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 target_link_libraries(asm_planner_core ${YAML_CPP_LIBRARIES} Eigen3::Eigen ${OMPL_LIBRARIES} fcl)

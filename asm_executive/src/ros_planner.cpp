@@ -35,6 +35,21 @@ bool RosPlanner::waitFor(const std::string& service, std::string& message)
   return false;
 }
 
+bool RosPlanner::registerGoalAgain()
+{
+  if (!have_request_)
+    return false;
+  ROS_WARN("executive: the planner does not know %s (restarted?): planning the goal again",
+           plan_id_.c_str());
+  asm_msgs::PlanAssembly again;
+  again.request = last_request_;
+  if (!ros::service::call(ros::names::resolve(options_.plan_service), again) ||
+      again.response.outcome.code != asm_msgs::Outcome::SUCCESS)
+    return false;
+  adopt(again.response.plan);
+  return true;
+}
+
 void RosPlanner::adopt(const asm_msgs::AssemblyPlan& plan)
 {
   plan_id_ = plan.plan_id;
@@ -166,34 +181,21 @@ ReplanAnswer RosPlanner::replan(const ReplanQuery& query)
   for (const Obstacle& o : query.obstacles)
     r.obstacles.push_back(toObstacle(o));
   r.time_limit = options_.time_limit;
-  if (!ros::service::call(ros::names::resolve(options_.replan_service), srv))
+  // A second attempt only when a restarted planner no longer knows the plan and the goal could
+  // be registered with it again.
+  for (int attempt = 0;; ++attempt)
   {
-    last_unavailable_ = true;
-    answer.code = OutcomeCode::TIMEOUT;
-    answer.message = "planner unavailable: the replan call failed (PLANNER_UNAVAILABLE)";
-    return answer;
-  }
-  if (srv.response.outcome.code == asm_msgs::Outcome::UNKNOWN_PLAN && have_request_)
-  {
-    // The planner was restarted and lost its plans: register the goal again, then re-plan
-    // against the new plan id.
-    ROS_WARN("executive: the planner does not know %s (restarted?): planning the goal again",
-             plan_id_.c_str());
-    asm_msgs::PlanAssembly again;
-    again.request = last_request_;
-    if (ros::service::call(ros::names::resolve(options_.plan_service), again) &&
-        again.response.outcome.code == asm_msgs::Outcome::SUCCESS)
+    if (!ros::service::call(ros::names::resolve(options_.replan_service), srv))
     {
-      adopt(again.response.plan);
-      r.plan_id = plan_id_;
-      if (!ros::service::call(ros::names::resolve(options_.replan_service), srv))
-      {
-        last_unavailable_ = true;
-        answer.code = OutcomeCode::TIMEOUT;
-        answer.message = "planner unavailable: the replan call failed (PLANNER_UNAVAILABLE)";
-        return answer;
-      }
+      last_unavailable_ = true;
+      answer.code = OutcomeCode::TIMEOUT;
+      answer.message = "planner unavailable: the replan call failed (PLANNER_UNAVAILABLE)";
+      return answer;
     }
+    if (attempt > 0 || srv.response.outcome.code != asm_msgs::Outcome::UNKNOWN_PLAN ||
+        !registerGoalAgain())
+      break;
+    r.plan_id = plan_id_;
   }
   const asm_msgs::Outcome& o = srv.response.outcome;
   answer.code = outcomeFromCode(o.code);

@@ -57,6 +57,9 @@ class RosPlanner : public PlannerInterface
   bool waitFor(const std::string& service, std::string& message);
   /// Makes `plan` current: learns its components (and, once, the goal's pick poses).
   void adopt(const asm_msgs::AssemblyPlan& plan);
+  /// Re-sends the last plan request (the planner was restarted and forgot plan_id_); true when
+  /// it gave a plan, now adopted.
+  bool registerGoalAgain();
 
   RosPlannerOptions options_;
   ComponentMap& components_;

@@ -1,0 +1,229 @@
+// MotionEdgeEvaluator's public side: the edge cache, observed obstacles, bounds, statistics.
+#include "motion_cost_impl.h"
+
+namespace asm_planner
+{
+using namespace motion_detail;
+
+MotionEdgeEvaluator::MotionEdgeEvaluator(const AssemblyModel& model)
+    : MotionEdgeEvaluator(model, motionCostOptions(model.goal()))
+{
+}
+
+MotionEdgeEvaluator::MotionEdgeEvaluator(const AssemblyModel& model,
+                                         const MotionCostOptions& options)
+    : impl_(new Impl(model, options))
+{
+  std::unique_ptr<Worker> w = impl_->acquire();
+  impl_->max_radius = w->world->maxFootprintRadius();
+  for (const Component& c : model.components())
+  {
+    w->world->setScene(WorldScene{nullptr, c.index, {}});
+    const double clear = w->world->clearance(c.pick, options.drive.clearance_cap);
+    impl_->pick_penalty.push_back(options.clearance_weight *
+                                  std::max(0.0, options.clearance_soft - clear));
+  }
+  impl_->release(std::move(w));
+}
+
+MotionEdgeEvaluator::~MotionEdgeEvaluator() = default;
+
+EdgeCost MotionEdgeEvaluator::evaluate(const EdgeQuery& query)
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  if (query.from_pose)
+  {
+    // Repair / re-plan from where the robot stopped: a one-off, not cached.
+    std::shared_lock<std::shared_mutex> world_lock(impl_->world_mutex);
+    std::unique_ptr<Worker> w = impl_->acquire();
+    bool sampled = false;
+    EdgeCost e = impl_->compute(query, *w, sampled);
+    impl_->release(std::move(w));
+    std::lock_guard<std::mutex> lock(impl_->cache_mutex);
+    ++impl_->evaluations;
+    return e;
+  }
+  Key key = impl_->edgeKey(query);
+  {
+    std::lock_guard<std::mutex> lock(impl_->cache_mutex);
+    auto it = impl_->edges.find(key);
+    if (it != impl_->edges.end())
+    {
+      ++impl_->hits;
+      return it->second.cost;
+    }
+  }
+  // Held until the entry is stored, so that no obstacle change slips in between.
+  std::shared_lock<std::shared_mutex> world_lock(impl_->world_mutex);
+  std::unique_ptr<Worker> w = impl_->acquire();
+  bool sampled = false;
+  EdgeCost e = impl_->compute(query, *w, sampled);
+  impl_->release(std::move(w));
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  std::lock_guard<std::mutex> lock(impl_->cache_mutex);
+  impl_->edges.emplace(std::move(key), EdgeEntry{e, sampled});
+  ++impl_->evaluations;
+  impl_->durations_ms.push_back(ms);
+  return e;
+}
+
+EdgeCost MotionEdgeEvaluator::bound(const EdgeQuery& query)
+{
+  std::shared_lock<std::shared_mutex> world_lock(impl_->world_mutex);
+  std::unique_ptr<Worker> w = impl_->acquire();
+  bool sampled = false;
+  EdgeCost e = impl_->compute(query, *w, sampled, true);
+  impl_->release(std::move(w));
+  return e;
+}
+
+double MotionEdgeEvaluator::stateLowerBound(const Word* state) const
+{
+  return impl_->options.brace_cost * bracesStillNeeded(impl_->model, state);
+}
+
+double MotionEdgeEvaluator::lowerBound(int component) const
+{
+  return impl_->proxy.lowerBound(component) + impl_->pick_penalty[component];
+}
+
+double MotionEdgeEvaluator::retrieveLowerBound(int from_position, int component) const
+{
+  return impl_->proxy.retrieveLowerBound(from_position, component);
+}
+
+double MotionEdgeEvaluator::installLowerBound(int component) const
+{
+  return impl_->proxy.installLowerBound(component) + impl_->pick_penalty[component];
+}
+
+double MotionEdgeEvaluator::retrieveLowerBoundFromPose(const Pose2D& pose, int component) const
+{
+  return impl_->proxy.retrieveLowerBoundFromPose(pose, component);
+}
+
+EdgeCost MotionEdgeEvaluator::evaluateDrive(const Word* state, const Pose2D& from, const Pose2D& to,
+                                            int carried)
+{
+  std::shared_lock<std::shared_mutex> world_lock(impl_->world_mutex);
+  std::unique_ptr<Worker> w = impl_->acquire();
+  const std::vector<Word> words(state, state + wordsFor(impl_->model));
+  WorldScene scene{words.data(), carried, {}};
+  if (carried >= 0)
+    scene.carried = CarriedComponent{carried, MotionWorld::carriedYaw(impl_->model, carried, 0)};
+  const DriveResult d = impl_->poseDrive(*w, from, to, scene, -100);
+  impl_->release(std::move(w));
+  EdgeCost e;
+  e.feasible = d.found;
+  if (!d.found)
+  {
+    e.failed_subtask = "ReturnComponent";
+    e.reason = "no path from " + at(from) + " to " + at(to) + " (" + d.reason + ")";
+    return e;
+  }
+  e.retrieve_path = d.path;
+  e.drive_to_storage = d.length;
+  e.clearance = d.clearance;
+  e.cost = d.length;
+  return e;
+}
+
+std::size_t MotionEdgeEvaluator::addObstacle(const ObstacleSpec& obstacle)
+{
+  std::unique_lock<std::shared_mutex> world_lock(impl_->world_mutex);
+  ObstacleSpec o = obstacle;
+  if (o.id.empty())
+    o.id = "observed" + std::to_string(impl_->observed.size());
+  impl_->observed.push_back(o);
+  const geometry::Vec2 centre{o.center[0], o.center[1]};
+  const double size = 0.5 * std::hypot(o.size[0], o.size[1]) + 1e-6;
+  const double near = size + impl_->max_radius + impl_->options.drive.clearance_cap;
+  std::lock_guard<std::mutex> lock(impl_->cache_mutex);
+  std::size_t dropped =
+      eraseIf(impl_->edges,
+              [&](const Key& k, const EdgeEntry& entry)
+              {
+                const EdgeCost& e = entry.cost;
+                const Component& comp = impl_->model.component(k.a);
+                return !e.feasible || entry.sampled || pathNear(e.retrieve_path, centre, near) ||
+                       pathNear(e.install_path, centre, near) ||
+                       geometry::norm(centre - geometry::Vec2{comp.center[0], comp.center[1]}) <
+                           size + 0.5 * std::hypot(comp.size[0], comp.size[1]);
+              });
+  dropped += eraseIf(impl_->drives, [&](const Key&, const DriveResult& d)
+                     { return !d.found || d.sampled || pathNear(d.path, centre, near); });
+  return dropped;
+}
+
+std::size_t MotionEdgeEvaluator::clearObstacles()
+{
+  std::unique_lock<std::shared_mutex> world_lock(impl_->world_mutex);
+  impl_->observed.clear();
+  ++impl_->generation;  // workers rebuild their worlds
+  std::lock_guard<std::mutex> lock(impl_->cache_mutex);
+  const std::size_t dropped = impl_->edges.size() + impl_->drives.size();
+  impl_->edges.clear();
+  impl_->drives.clear();
+  return dropped;
+}
+
+std::vector<ObstacleSpec> MotionEdgeEvaluator::observedObstacles() const
+{
+  std::shared_lock<std::shared_mutex> lock(impl_->world_mutex);
+  return impl_->observed;
+}
+
+std::size_t MotionEdgeEvaluator::cacheSize() const
+{
+  std::lock_guard<std::mutex> lock(impl_->cache_mutex);
+  return impl_->edges.size();
+}
+
+std::size_t MotionEdgeEvaluator::driveCacheSize() const
+{
+  std::lock_guard<std::mutex> lock(impl_->cache_mutex);
+  return impl_->drives.size();
+}
+
+uint64_t MotionEdgeEvaluator::cacheHits() const
+{
+  std::lock_guard<std::mutex> lock(impl_->cache_mutex);
+  return impl_->hits;
+}
+
+uint64_t MotionEdgeEvaluator::evaluations() const
+{
+  std::lock_guard<std::mutex> lock(impl_->cache_mutex);
+  return impl_->evaluations;
+}
+
+double MotionEdgeEvaluator::medianEvaluationMs() const
+{
+  std::vector<double> d;
+  {
+    std::lock_guard<std::mutex> lock(impl_->cache_mutex);
+    d = impl_->durations_ms;
+  }
+  if (d.empty())
+    return 0.0;
+  auto mid = d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2);
+  std::nth_element(d.begin(), mid, d.end());
+  if (d.size() % 2 == 1)
+    return *mid;
+  return 0.5 * (*mid + *std::max_element(d.begin(), mid));
+}
+
+void MotionEdgeEvaluator::clearCache()
+{
+  std::lock_guard<std::mutex> lock(impl_->cache_mutex);
+  impl_->edges.clear();
+  impl_->drives.clear();
+}
+
+const MotionCostOptions& MotionEdgeEvaluator::options() const
+{
+  return impl_->options;
+}
+
+}  // namespace asm_planner
