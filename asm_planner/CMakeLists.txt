@@ -38,6 +38,7 @@ add_library(asm_planner_core
   src/cost_models.cpp
   src/assignment.cpp
   src/search.cpp
+  src/search_modes.cpp
   src/plan.cpp
   src/plan_io.cpp
   src/plan_validator.cpp

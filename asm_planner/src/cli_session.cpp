@@ -16,7 +16,11 @@ const char* SESSION_FLAGS_HELP =
     "                           motion plans (every edge of the plan motion-checked)\n"
     "  --internal-rule unreachable|closed_cell|none  (default: planner.internal_rule)\n"
     "  --seed N                 seed of every random choice (default: planner.seed)\n"
-    "  --time-limit S           search time limit in seconds (default: planner.time_limit)\n";
+    "  --time-limit S           search time limit in seconds (default: planner.time_limit)\n"
+    "  --weight W               weighted A*: a plan at most W times the optimum (default 1:\n"
+    "                           optimal); the JSON reports the proven lower bound cost_bound\n"
+    "  --anytime                repeat with smaller weights down to 1 while time is left\n"
+    "  --threads N              lazy motion search: evaluate N edges at once (default 1)\n";
 
 int parseSessionFlag(int argc, char** argv, int& i, SessionFlags& flags, std::string& error)
 {
@@ -62,6 +66,32 @@ int parseSessionFlag(int argc, char** argv, int& i, SessionFlags& flags, std::st
       error = "--seed takes a non-negative integer";
       return -1;
     }
+    return 1;
+  }
+  if (arg == "--anytime")
+  {
+    flags.anytime = true;
+    return 1;
+  }
+  if (arg == "--weight")
+  {
+    if (!value(v) || !parseDouble(v, flags.weight) || !(flags.weight >= 1.0) ||
+        flags.weight > MAX_WEIGHT)
+    {
+      error = "--weight takes a number between 1 and 100";
+      return -1;
+    }
+    return 1;
+  }
+  if (arg == "--threads")
+  {
+    long n = 0;
+    if (!value(v) || !parseInt(v, n) || n < 1 || n > 64)
+    {
+      error = "--threads takes an integer between 1 and 64";
+      return -1;
+    }
+    flags.threads = static_cast<int>(n);
     return 1;
   }
   if (arg == "--time-limit")
@@ -124,6 +154,9 @@ bool openSession(const std::string& goal_path, const SessionFlags& flags, bool j
   o.mode = goal.planner.search == "eager" ? SearchMode::EAGER : SearchMode::LAZY;
   o.seed = goal.planner.seed;
   o.time_limit = goal.planner.time_limit;
+  o.weight = flags.weight;
+  o.anytime = flags.anytime;
+  o.threads = flags.threads;
   return true;
 }
 

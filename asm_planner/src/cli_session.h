@@ -25,6 +25,9 @@ struct SessionFlags
   std::string internal_rule;  ///< "" (goal's), unreachable, closed_cell, none
   long seed = -1;             ///< -1: the goal's
   double time_limit = -1.0;   ///< <= 0: the goal's
+  double weight = 1.0;        ///< weighted A* (1: optimal)
+  bool anytime = false;       ///< restarting weighted A* down to weight 1 while time is left
+  int threads = 1;            ///< lazy search: edges evaluated together (one thread each)
 };
 
 /// A loaded goal with everything needed to search it.

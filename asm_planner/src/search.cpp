@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <queue>
+#include <thread>
 #include <unordered_map>
 
 namespace asm_planner
@@ -17,17 +19,11 @@ using Clock = std::chrono::steady_clock;
 
 /// Most missing components for which the heuristic solves the assignment (O(m^3)).
 constexpr int ASSIGNMENT_LIMIT = 48;
+/// Parallel lazy evaluation: how many evaluated items at the top of the open list a batch may
+/// look past for more unevaluated edges.
+constexpr int BATCH_LOOKAHEAD = 8;
 /// Assignment cost of a component retrieved from its own approach pose: never chosen.
 constexpr double FORBIDDEN = 1e9;
-
-std::vector<int> installedList(const Word* s, int n)
-{
-  std::vector<int> out;
-  for (int i = 0; i < n; ++i)
-    if (testBit(s, i))
-      out.push_back(i);
-  return out;
-}
 
 uint64_t mix(uint64_t x)
 {
@@ -38,10 +34,19 @@ uint64_t mix(uint64_t x)
 
 struct QueueItem
 {
-  double f;
+  double f;  ///< g + weight * h
   double g;
   uint64_t tie;
   uint32_t node;
+  uint32_t seq;  ///< push number: its entry in the lower-bound heap
+};
+
+/// An entry of the lower-bound heap: unweighted f = g + h of the push `seq`.
+struct BoundItem
+{
+  double f;
+  uint32_t seq;
+  bool operator>(const BoundItem& o) const { return f > o.f || (f == o.f && seq > o.seq); }
 };
 
 struct WorseFirst
@@ -228,139 +233,10 @@ bool AssemblyPlanner::isImpassable(const Word* source, int component, int approa
   return false;
 }
 
-PlanResult AssemblyPlanner::solve(const Word* initial, int start_position)
-{
-  PlanResult result;
-  const int words = graph_.words();
-  const int n = graph_.components();
-  const int k = graph_.model().approachCount();
-  if (!(options_.time_limit > 0.0) || !std::isfinite(options_.time_limit))
-  {
-    result.outcome = Outcome::failure(StatusCode::INVALID_REQUEST,
-                                      "time limit must be a positive number of seconds");
-    return result;
-  }
-  std::vector<Word> s(words, 0);
-  if (initial)
-    std::copy(initial, initial + words, s.begin());
-  if (!graph_.isValid(s.data()))
-  {
-    result.outcome =
-        Outcome::failure(StatusCode::INVALID_REQUEST,
-                         "the initial structure state is not a valid partial structure");
-    return result;
-  }
-  if (start_position < START_POSITION || start_position >= n * k)
-  {
-    result.outcome =
-        Outcome::failure(StatusCode::INVALID_REQUEST, "robot start position out of range");
-    return result;
-  }
-  if (options_.graph == GraphKind::BASE)
-    return solveBase(s.data(), start_position);
-  return search(s.data(), start_position, options_.time_limit, options_.impassable);
-}
-
-PlanResult AssemblyPlanner::solveBase(const Word* initial, int start_position)
-{
-  const auto t0 = Clock::now();
-  const int words = graph_.words();
-  const int k = graph_.model().approachCount();
-  std::vector<ImpassableEdge> impassable = options_.impassable;
-  SearchStats total;
-  total.iterations = 0;
-  std::string last_failure;
-  while (total.iterations < options_.max_iterations)
-  {
-    ++total.iterations;
-    const double left = options_.time_limit - since(t0);
-    PlanResult candidate =
-        left > 0 ? search(initial, ANY_POSITION, left, impassable) : PlanResult();
-    if (left <= 0)
-      candidate.outcome = Outcome::failure(StatusCode::TIMEOUT, "time limit reached");
-    total.expansions += candidate.stats.expansions;
-    total.generated += candidate.stats.generated;
-    total.edges_evaluated += candidate.stats.edges_evaluated;
-    total.edges_impassable += candidate.stats.edges_impassable;
-    if (!candidate.outcome.ok())
-    {
-      candidate.stats = total;
-      candidate.stats.seconds = since(t0);
-      if (candidate.outcome.code == StatusCode::INFEASIBLE && !last_failure.empty())
-        candidate.outcome.message += "; last instantiation failure: " + last_failure;
-      return candidate;
-    }
-    // Instantiate step by step from where the robot actually is; the cheapest feasible
-    // approach pose for each step (others would invalidate nothing, but the paper's method
-    // does not search them: a step with none fails the candidate).
-    Plan& plan = candidate.plan;
-    int position = start_position;
-    std::vector<Word> s(initial, initial + words);
-    bool failed = false;
-    plan.cost = 0.0;
-    for (PlanStep& step : plan.steps)
-    {
-      EdgeCost best;
-      best.feasible = false;
-      int best_k = -1;
-      for (int a = 0; a < k; ++a)
-      {
-        if (isImpassable(s.data(), step.component, a, impassable))
-          continue;
-        const EdgeCost e = costs_.evaluate(query(s.data(), step.component, a, position));
-        ++total.edges_evaluated;
-        if (!e.feasible)
-        {
-          ++total.edges_impassable;
-          last_failure = e.reason;
-          continue;
-        }
-        if (best_k < 0 || e.cost < best.cost)
-        {
-          best = e;
-          best_k = a;
-        }
-      }
-      if (best_k < 0)
-      {
-        impassable.push_back(ImpassableEdge{step.source, step.component, -1});
-        failed = true;
-        break;
-      }
-      step.approach = best_k;
-      step.from_position = position;
-      step.robot_from = robotPose(position);
-      applyEvaluation(step, best);
-      fillStepParameters(step, graph_.model());
-      plan.cost += step.cost;
-      setBit(s.data(), step.component);
-      position = step.component * k + best_k;
-    }
-    if (!failed)
-    {
-      plan.graph = "base";
-      plan.search = "iterative";
-      plan.cost_model = costs_.name();
-      candidate.stats = total;
-      candidate.stats.seconds = since(t0);
-      candidate.outcome =
-          Outcome::success("plan of " + std::to_string(plan.steps.size()) + " steps after " +
-                           std::to_string(total.iterations) + " candidate sequences");
-      return candidate;
-    }
-  }
-  PlanResult result;
-  result.stats = total;
-  result.stats.seconds = since(t0);
-  result.outcome =
-      Outcome::failure(StatusCode::INFEASIBLE, "no candidate sequence instantiated in " +
-                                                   std::to_string(total.iterations) +
-                                                   " iterations (last: " + last_failure + ")");
-  return result;
-}
-
-PlanResult AssemblyPlanner::search(const Word* initial, int start_position, double time_limit,
-                                   const std::vector<ImpassableEdge>& impassable)
+PlanResult AssemblyPlanner::searchWeighted(const Word* initial, int start_position,
+                                           double time_limit,
+                                           const std::vector<ImpassableEdge>& impassable,
+                                           double weight)
 {
   const auto t0 = Clock::now();
   PlanResult result;
@@ -390,10 +266,33 @@ PlanResult AssemblyPlanner::search(const Word* initial, int start_position, doub
                static_cast<uint64_t>(position + 2));
   };
 
+  // The lower bound on the optimum: the smallest g + h of the pushes still open (popped ones
+  // are dropped lazily). Unevaluated edges count with their optimistic cost, so it stays a bound.
+  std::priority_queue<BoundItem, std::vector<BoundItem>, std::greater<BoundItem>> bounds;
+  std::vector<char> open_seq;
+  auto push = [&](double g, double h, uint64_t tie, uint32_t node)
+  {
+    const uint32_t seq = static_cast<uint32_t>(open_seq.size());
+    open_seq.push_back(1);
+    open.push(QueueItem{g + weight * h, g, tie, node, seq});
+    bounds.push(BoundItem{g + h, seq});
+  };
+  auto lower_bound = [&]()
+  {
+    while (!bounds.empty() && !open_seq[bounds.top().seq])
+      bounds.pop();
+    return bounds.empty() ? std::numeric_limits<double>::infinity() : bounds.top().f;
+  };
+  stats.weight = weight;
+
   const uint32_t root_state = states_.intern(s.data());
   nodes_.push_back(Node{root_state, start_position, StateTable::NONE, -1, 0, 0.0, true});
   best[key(root_state, start_position)] = 0;
-  open.push(QueueItem{heuristic(s.data(), start_position), 0.0, 0, 0});
+  push(0.0, heuristic(s.data(), start_position), 0, 0);
+  const int batch_size = lazy && costs_.parallelSafe() ? std::max(1, options_.threads) : 1;
+  std::vector<QueueItem> batch, skipped;
+  std::vector<std::vector<Word>> batch_states;
+  std::vector<EdgeCost> batch_costs;
 
   std::vector<int> addable;
   std::string last_reason;
@@ -402,47 +301,90 @@ PlanResult AssemblyPlanner::search(const Word* initial, int start_position, doub
   {
     const QueueItem item = open.top();
     open.pop();
+    open_seq[item.seq] = 0;
     Node node = nodes_[item.node];
     if ((++pops & 63) == 0 && since(t0) > time_limit)
     {
+      open_seq[item.seq] = 1;  // not processed: still bounds the optimum
+      stats.cost_bound = std::min(lower_bound(), item.f);
+      if (!std::isfinite(stats.cost_bound))
+        stats.cost_bound = 0.0;
       result.outcome = Outcome::failure(
           StatusCode::TIMEOUT, "no plan within the time limit of " + std::to_string(time_limit) +
                                    " s after " + std::to_string(stats.expansions) + " expansions");
       stats.seconds = since(t0);
       return result;
     }
-    const uint64_t node_key = key(node.state, node.position);
     if (!node.evaluated)
     {
-      // Lazy: the search wants this edge now; evaluate it and re-queue with its true cost.
-      const Node& parent = nodes_[node.parent];
-      std::copy(states_.state(parent.state), states_.state(parent.state) + words, s.begin());
-      const EdgeCost e =
-          costs_.evaluate(query(s.data(), node.component, node.approach, parent.position));
-      ++stats.edges_evaluated;
-      if (!e.feasible)
+      // Lazy: the search wants this edge now; evaluate it (with the next unevaluated edges at
+      // the top of the open list when evaluations run in parallel) and re-queue with the true
+      // cost. The batch depends only on the queue, so the plan does not depend on timing.
+      batch.assign(1, item);
+      skipped.clear();
+      while (static_cast<int>(batch.size()) < batch_size && !open.empty() &&
+             static_cast<int>(skipped.size()) < BATCH_LOOKAHEAD)
       {
-        ++stats.edges_impassable;
-        last_reason = e.reason;
-        continue;
+        const QueueItem next = open.top();
+        open.pop();
+        (nodes_[next.node].evaluated ? skipped : batch).push_back(next);
       }
-      const double g = parent.g + e.cost;
-      auto it = best.find(node_key);
-      if (it != best.end() && nodes_[it->second].g <= g)
-        continue;
-      nodes_[item.node].g = g;
-      nodes_[item.node].evaluated = true;
-      best[node_key] = item.node;
-      std::copy(states_.state(node.state), states_.state(node.state) + words, t.begin());
-      open.push(QueueItem{g + heuristic(t.data(), node.position), g, item.tie, item.node});
+      for (const QueueItem& q : skipped)
+        open.push(q);  // same item, same seq: still open
+      for (const QueueItem& q : batch)
+        open_seq[q.seq] = 0;
+      batch_states.resize(batch.size());
+      batch_costs.assign(batch.size(), EdgeCost());
+      for (std::size_t b = 0; b < batch.size(); ++b)
+      {
+        const Node& parent = nodes_[nodes_[batch[b].node].parent];
+        batch_states[b].assign(states_.state(parent.state), states_.state(parent.state) + words);
+      }
+      auto evaluate_one = [&](std::size_t b)
+      {
+        const Node& child = nodes_[batch[b].node];
+        batch_costs[b] = costs_.evaluate(query(batch_states[b].data(), child.component,
+                                               child.approach, nodes_[child.parent].position));
+      };
+      std::vector<std::thread> workers;
+      for (std::size_t b = 1; b < batch.size(); ++b)
+        workers.emplace_back(evaluate_one, b);
+      evaluate_one(0);
+      for (std::thread& w : workers)
+        w.join();
+      for (std::size_t b = 0; b < batch.size(); ++b)
+      {
+        const EdgeCost& e = batch_costs[b];
+        const uint32_t idx = batch[b].node;
+        const Node& child = nodes_[idx];
+        ++stats.edges_evaluated;
+        if (!e.feasible)
+        {
+          ++stats.edges_impassable;
+          last_reason = e.reason;
+          continue;
+        }
+        const double g = nodes_[child.parent].g + e.cost;
+        const uint64_t child_key = key(child.state, child.position);
+        auto it = best.find(child_key);
+        if (it != best.end() && nodes_[it->second].g <= g)
+          continue;
+        nodes_[idx].g = g;
+        nodes_[idx].evaluated = true;
+        best[child_key] = idx;
+        std::copy(states_.state(child.state), states_.state(child.state) + words, t.begin());
+        push(g, heuristic(t.data(), child.position), batch[b].tie, idx);
+      }
       continue;
     }
+    const uint64_t node_key = key(node.state, node.position);
     auto bit = best.find(node_key);
     if (bit == best.end() || bit->second != item.node)
       continue;  // superseded by a cheaper evaluated path
     std::copy(states_.state(node.state), states_.state(node.state) + words, s.begin());
     if (graph_.isGoal(s.data()))
     {
+      stats.cost_bound = std::min(node.g, lower_bound());
       stats.seconds = since(t0);
       PlanResult done = extract(item.node, stats);
       done.plan.search = extended ? modeName(options_.mode) : "iterative";
@@ -502,7 +444,7 @@ PlanResult AssemblyPlanner::search(const Word* initial, int start_position, doub
         if (evaluated)
           best[key(child_state, child_pos)] = idx;
         ++stats.generated;
-        open.push(QueueItem{g + h, g, tie_of(child_state, child_pos), idx});
+        push(g, h, tie_of(child_state, child_pos), idx);
       }
     }
   }
@@ -512,64 +454,6 @@ PlanResult AssemblyPlanner::search(const Word* initial, int start_position, doub
   if (!last_reason.empty())
     msg += " (last: " + last_reason + ")";
   result.outcome = Outcome::failure(StatusCode::INFEASIBLE, msg);
-  return result;
-}
-
-PlanResult AssemblyPlanner::extract(uint32_t goal_node, const SearchStats& stats) const
-{
-  PlanResult result;
-  result.stats = stats;
-  const AssemblyModel& model = graph_.model();
-  const int n = graph_.components();
-  const int k = model.approachCount();
-  const int words = graph_.words();
-  std::vector<uint32_t> chain;
-  for (uint32_t i = goal_node; i != StateTable::NONE; i = nodes_[i].parent)
-    chain.push_back(i);
-  std::reverse(chain.begin(), chain.end());
-
-  Plan& plan = result.plan;
-  plan.graph = graphName(options_.graph);
-  plan.cost_model = costs_.name();
-  plan.seed = options_.seed;
-  plan.goal_name = model.goal().name;
-  plan.initial = installedList(states_.state(nodes_[chain[0]].state), n);
-  const bool extended = options_.graph == GraphKind::EXTENDED;
-  int position = nodes_[chain[0]].position;
-  std::vector<Word> s(words);
-  for (std::size_t i = 1; i < chain.size(); ++i)
-  {
-    const Node& prev = nodes_[chain[i - 1]];
-    const Node& node = nodes_[chain[i]];
-    std::copy(states_.state(prev.state), states_.state(prev.state) + words, s.begin());
-    PlanStep step;
-    step.component = node.component;
-    step.component_id = model.component(node.component).id;
-    step.approach = node.approach;
-    step.from_position = position;
-    step.robot_from = robotPose(position);
-    step.storage = model.component(node.component).storage;
-    step.approach_pose = model.component(node.component).approaches[node.approach];
-    step.source = installedList(s.data(), n);
-    setBit(s.data(), node.component);
-    step.target = installedList(s.data(), n);
-    clearBit(s.data(), node.component);
-    fillStepParameters(step, model);
-    if (extended)
-    {
-      // The evaluator caches, so this returns the evaluation the search used.
-      applyEvaluation(step,
-                      costs_.evaluate(query(s.data(), node.component, node.approach, position)));
-      plan.cost += step.cost;
-      position = node.component * k + node.approach;
-    }
-    else
-    {
-      step.cost = node.g - prev.g;  // optimistic until solveBase instantiates it
-    }
-    plan.steps.push_back(step);
-  }
-  result.outcome = Outcome::success("plan of " + std::to_string(plan.steps.size()) + " steps");
   return result;
 }
 

@@ -18,7 +18,8 @@ GoalSpec scenario(const std::string& name)
   return r.goal;
 }
 
-PlanResult planMotion(const GoalSpec& goal, SearchMode mode, GraphKind graph = GraphKind::EXTENDED)
+PlanResult planMotion(const GoalSpec& goal, SearchMode mode, GraphKind graph = GraphKind::EXTENDED,
+                      double weight = 1.0, int threads = 1)
 {
   AssemblyModel model(goal);
   AssemblyGraph g(model);
@@ -29,6 +30,8 @@ PlanResult planMotion(const GoalSpec& goal, SearchMode mode, GraphKind graph = G
   o.mode = mode;
   o.graph = graph;
   o.time_limit = 120;
+  o.weight = weight;
+  o.threads = threads;
   planner.setup(o);
   PlanResult r = planner.solve();
   if (r.outcome.ok())
@@ -140,5 +143,41 @@ TEST(MotionSearch, BraceBoundIsConsistentOnEveryEdge)
     g.goalState(goal.data());
     EXPECT_EQ(bracesStillNeeded(model, goal.data()), 0);
     EXPECT_GT(edges, 100);
+  }
+}
+
+TEST(MotionSearch, ParallelLazyEvaluationKeepsTheOptimumAndIsDeterministic)
+{
+  const GoalSpec goal = scenario("two_squares.yaml");
+  const PlanResult one = planMotion(goal, SearchMode::LAZY, GraphKind::EXTENDED, 1.0, 1);
+  const PlanResult two = planMotion(goal, SearchMode::LAZY, GraphKind::EXTENDED, 1.0, 2);
+  const PlanResult again = planMotion(goal, SearchMode::LAZY, GraphKind::EXTENDED, 1.0, 2);
+  ASSERT_TRUE(one.outcome.ok() && two.outcome.ok() && again.outcome.ok());
+  EXPECT_NEAR(one.plan.cost, two.plan.cost, 1e-6)
+      << "evaluating more edges never changes the optimum";
+  EXPECT_EQ(two.stats.edges_evaluated, again.stats.edges_evaluated);
+  ASSERT_EQ(two.plan.steps.size(), again.plan.steps.size());
+  for (std::size_t i = 0; i < two.plan.steps.size(); ++i)
+  {
+    EXPECT_EQ(two.plan.steps[i].component, again.plan.steps[i].component);
+    EXPECT_EQ(two.plan.steps[i].approach, again.plan.steps[i].approach);
+  }
+}
+
+TEST(MotionSearch, WeightedLazyStaysWithinItsBoundOfTheOptimum)
+{
+  const GoalSpec goal = scenario("two_squares.yaml");
+  const PlanResult optimal = planMotion(goal, SearchMode::LAZY);
+  ASSERT_TRUE(optimal.outcome.ok());
+  EXPECT_NEAR(optimal.stats.cost_bound, optimal.plan.cost, 1e-6);
+  for (double w : {1.5, 2.0})
+  {
+    const PlanResult r = planMotion(goal, SearchMode::LAZY, GraphKind::EXTENDED, w);
+    ASSERT_TRUE(r.outcome.ok()) << w;
+    EXPECT_LE(r.plan.cost, w * optimal.plan.cost + 1e-6) << w;
+    EXPECT_GE(r.plan.cost, optimal.plan.cost - 1e-6) << w;
+    EXPECT_LE(r.stats.cost_bound, optimal.plan.cost + 1e-6) << "the bound is a lower bound";
+    EXPECT_GT(r.stats.cost_bound, 0.0);
+    EXPECT_LT(r.stats.edges_evaluated, optimal.stats.edges_evaluated) << w;
   }
 }

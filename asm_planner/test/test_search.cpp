@@ -97,13 +97,15 @@ double dijkstra(const AssemblyGraph& g, EdgeCostModel& costs, bool extended)
 }
 
 PlanResult plan(const AssemblyGraph& g, EdgeCostModel& costs, GraphKind kind, unsigned seed = 0,
-                bool heuristic = true)
+                bool heuristic = true, double weight = 1.0, bool anytime = false)
 {
   AssemblyPlanner p(g, costs);
   SearchOptions o;
   o.graph = kind;
   o.seed = seed;
   o.use_heuristic = heuristic;
+  o.weight = weight;
+  o.anytime = anytime;
   p.setup(o);
   return p.solve();
 }
@@ -336,4 +338,78 @@ TEST_F(ValidatorTest, RejectsClosingBothCellsBeforeTheMiddleBeam)
   EXPECT_FALSE(o.ok());
   EXPECT_NE(o.message.find("step 13"), std::string::npos) << o.message;
   EXPECT_NE(o.message.find("enclosed"), std::string::npos) << o.message;
+}
+
+TEST(Search, WeightedNeverExceedsWTimesTheOptimumAndBoundsIt)
+{
+  for (auto [w, h] : {std::pair<int, int>{1, 1}, {2, 1}})
+  {
+    AssemblyModel m(lattice(w, h));
+    AssemblyGraph g(m);
+    GeometricProxyCost proxy(m);
+    for (unsigned seed = 1; seed <= 3; ++seed)
+    {
+      RandomCost random(g.words(), seed);
+      for (EdgeCostModel* costs :
+           {static_cast<EdgeCostModel*>(&random), static_cast<EdgeCostModel*>(&proxy)})
+      {
+        const double best = dijkstra(g, *costs, true);
+        for (double weight : {1.0, 1.3, 2.0, 5.0})
+        {
+          const PlanResult r = plan(g, *costs, GraphKind::EXTENDED, seed, true, weight);
+          ASSERT_TRUE(r.outcome.ok()) << r.outcome.message;
+          EXPECT_TRUE(validatePlan(g, r.plan).ok());
+          EXPECT_LE(r.plan.cost, weight * best + 1e-9) << costs->name() << " w " << weight;
+          EXPECT_LE(r.stats.cost_bound, best + 1e-9) << costs->name() << " w " << weight;
+          EXPECT_GE(r.stats.cost_bound * weight, r.plan.cost - 1e-9)
+              << "the bound proves the weight's guarantee";
+          EXPECT_DOUBLE_EQ(r.stats.weight, weight);
+          if (weight == 1.0)
+          {
+            EXPECT_NEAR(r.plan.cost, best, 1e-9);
+            EXPECT_NEAR(r.stats.cost_bound, best, 1e-9);
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(Search, AnytimeEndsOptimalWithTheBoundClosed)
+{
+  AssemblyModel m(lattice(2, 1));
+  AssemblyGraph g(m);
+  RandomCost costs(g.words(), 7);
+  const double best = dijkstra(g, costs, true);
+  const PlanResult r = plan(g, costs, GraphKind::EXTENDED, 7, true, 4.0, true);
+  ASSERT_TRUE(r.outcome.ok()) << r.outcome.message;
+  EXPECT_GT(r.stats.runs, 2);
+  EXPECT_DOUBLE_EQ(r.stats.weight, 1.0) << "the last run (weight 1) is optimal";
+  EXPECT_NEAR(r.plan.cost, best, 1e-9);
+  EXPECT_NEAR(r.stats.cost_bound, best, 1e-9);
+}
+
+TEST(Search, RejectsABadWeightOrThreadCount)
+{
+  AssemblyModel m(lattice(1, 1));
+  AssemblyGraph g(m);
+  GeometricProxyCost costs(m);
+  for (double weight : {0.5, 0.999, 101.0, double(NAN), double(INFINITY)})
+  {
+    AssemblyPlanner p(g, costs);
+    SearchOptions o;
+    o.weight = weight;
+    p.setup(o);
+    const PlanResult r = p.solve();
+    EXPECT_EQ(r.outcome.code, StatusCode::INVALID_REQUEST) << weight;
+    EXPECT_NE(r.outcome.message.find("weight"), std::string::npos);
+  }
+  for (int threads : {0, -1, 65})
+  {
+    AssemblyPlanner p(g, costs);
+    SearchOptions o;
+    o.threads = threads;
+    p.setup(o);
+    EXPECT_EQ(p.solve().outcome.code, StatusCode::INVALID_REQUEST) << threads;
+  }
 }

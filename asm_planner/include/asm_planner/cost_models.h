@@ -85,6 +85,9 @@ class EdgeCostModel
   /// is none. The default drives straight.
   virtual EdgeCost evaluateDrive(const Word* state, const Pose2D& from, const Pose2D& to,
                                  int carried);
+  /// True when evaluate() is thread-safe and costly enough to run several at once (the lazy
+  /// search then evaluates SearchOptions::threads edges together).
+  virtual bool parallelSafe() const { return false; }
   /// Evaluator work so far: evaluations computed and answered from a cache.
   virtual uint64_t computedEvaluations() const { return 0; }
   virtual uint64_t reusedEvaluations() const { return 0; }

@@ -73,6 +73,7 @@ class MotionEdgeEvaluator : public EdgeCostModel
   double installLowerBound(int component) const override;
   double retrieveLowerBoundFromPose(const Pose2D& pose, int component) const override;
   std::string name() const override { return "motion"; }
+  bool parallelSafe() const override { return true; }
   /// A drive between two poses (setup tasks), not cached; see EdgeCostModel::evaluateDrive.
   EdgeCost evaluateDrive(const Word* state, const Pose2D& from, const Pose2D& to,
                          int carried) override;

@@ -55,7 +55,22 @@ struct SearchOptions
   /// Re-plan: the robot starts at `start_pose` instead of the goal's start pose.
   bool use_start_pose = false;
   Pose2D start_pose;
+  /// Weighted A*: f = g + weight * h. 1 is optimal; w > 1 returns a plan costing at most w times
+  /// the optimum (bounded suboptimal). Must be finite and in [1, MAX_WEIGHT].
+  double weight = 1.0;
+  /// Anytime (restarting weighted A*): search with `weight`, then again with a smaller weight
+  /// (1 + (w - 1) / 2, down to 1) while time is left, keeping the best plan; evaluations are
+  /// cached by the evaluator, so later runs reuse them. The result's cost_bound is the best
+  /// lower bound any run proved.
+  bool anytime = false;
+  /// Lazy search: how many unevaluated edges at the top of the open list are evaluated together,
+  /// one thread each, when the evaluator is expensive (EdgeCostModel::parallelSafe()). A fixed
+  /// number, not the machine's core count, so the same inputs give the same plan anywhere.
+  int threads = 1;
 };
+
+/// Largest weight SearchOptions::weight accepts.
+constexpr double MAX_WEIGHT = 100.0;
 
 /// Work done by a search.
 struct SearchStats
@@ -65,6 +80,12 @@ struct SearchStats
   uint64_t edges_evaluated = 0;   ///< calls of the edge evaluator
   uint64_t edges_impassable = 0;  ///< of which impassable
   int iterations = 1;             ///< BASE: candidate sequences tried
+  int runs = 1;                   ///< anytime: weighted A* runs
+  double weight = 1.0;  ///< the plan costs at most this times the optimum (anytime: the last run's)
+  /// A proven lower bound on the optimal plan cost over the same graph and evaluator: the
+  /// smallest unweighted f = g + h left in the open list when the search stopped (or the plan's
+  /// cost when nothing cheaper is left). 0 when unknown. With weight 1 it equals the plan cost.
+  double cost_bound = 0.0;
   double seconds = 0.0;
 };
 
@@ -109,6 +130,9 @@ class AssemblyPlanner
     double g;
     bool evaluated;
   };
+  /// One weighted A* run (SearchOptions::anytime repeats it).
+  PlanResult searchWeighted(const Word* initial, int start_position, double time_limit,
+                            const std::vector<ImpassableEdge>& impassable, double weight);
 
   /// One A* run over the graph of options_.graph; BASE runs use only the optimistic model.
   PlanResult search(const Word* initial, int start_position, double deadline_s,

@@ -1,0 +1,275 @@
+#include "asm_planner/search.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace asm_planner
+{
+namespace
+{
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point t0)
+{
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::vector<int> installedList(const Word* s, int n)
+{
+  std::vector<int> out;
+  for (int i = 0; i < n; ++i)
+    if (testBit(s, i))
+      out.push_back(i);
+  return out;
+}
+}  // namespace
+
+PlanResult AssemblyPlanner::solve(const Word* initial, int start_position)
+{
+  PlanResult result;
+  const int words = graph_.words();
+  const int n = graph_.components();
+  const int k = graph_.model().approachCount();
+  if (!(options_.time_limit > 0.0) || !std::isfinite(options_.time_limit))
+  {
+    result.outcome = Outcome::failure(StatusCode::INVALID_REQUEST,
+                                      "time limit must be a positive number of seconds");
+    return result;
+  }
+  std::vector<Word> s(words, 0);
+  if (initial)
+    std::copy(initial, initial + words, s.begin());
+  if (!graph_.isValid(s.data()))
+  {
+    result.outcome =
+        Outcome::failure(StatusCode::INVALID_REQUEST,
+                         "the initial structure state is not a valid partial structure");
+    return result;
+  }
+  if (start_position < START_POSITION || start_position >= n * k)
+  {
+    result.outcome =
+        Outcome::failure(StatusCode::INVALID_REQUEST, "robot start position out of range");
+    return result;
+  }
+  if (!std::isfinite(options_.weight) || options_.weight < 1.0 || options_.weight > MAX_WEIGHT)
+  {
+    result.outcome = Outcome::failure(
+        StatusCode::INVALID_REQUEST,
+        "weight must be a number between 1 and 100, found " + std::to_string(options_.weight));
+    return result;
+  }
+  if (options_.threads < 1 || options_.threads > 64)
+  {
+    result.outcome =
+        Outcome::failure(StatusCode::INVALID_REQUEST, "threads must be between 1 and 64, found " +
+                                                          std::to_string(options_.threads));
+    return result;
+  }
+  if (options_.graph == GraphKind::BASE)
+    return solveBase(s.data(), start_position);
+  return search(s.data(), start_position, options_.time_limit, options_.impassable);
+}
+
+PlanResult AssemblyPlanner::solveBase(const Word* initial, int start_position)
+{
+  const auto t0 = Clock::now();
+  const int words = graph_.words();
+  const int k = graph_.model().approachCount();
+  std::vector<ImpassableEdge> impassable = options_.impassable;
+  SearchStats total;
+  total.iterations = 0;
+  std::string last_failure;
+  while (total.iterations < options_.max_iterations)
+  {
+    ++total.iterations;
+    const double left = options_.time_limit - since(t0);
+    PlanResult candidate =
+        left > 0 ? search(initial, ANY_POSITION, left, impassable) : PlanResult();
+    if (left <= 0)
+      candidate.outcome = Outcome::failure(StatusCode::TIMEOUT, "time limit reached");
+    total.expansions += candidate.stats.expansions;
+    total.generated += candidate.stats.generated;
+    total.edges_evaluated += candidate.stats.edges_evaluated;
+    total.edges_impassable += candidate.stats.edges_impassable;
+    if (!candidate.outcome.ok())
+    {
+      candidate.stats = total;
+      candidate.stats.seconds = since(t0);
+      if (candidate.outcome.code == StatusCode::INFEASIBLE && !last_failure.empty())
+        candidate.outcome.message += "; last instantiation failure: " + last_failure;
+      return candidate;
+    }
+    // Instantiate step by step from where the robot actually is; the cheapest feasible
+    // approach pose for each step (others would invalidate nothing, but the paper's method
+    // does not search them: a step with none fails the candidate).
+    Plan& plan = candidate.plan;
+    int position = start_position;
+    std::vector<Word> s(initial, initial + words);
+    bool failed = false;
+    plan.cost = 0.0;
+    for (PlanStep& step : plan.steps)
+    {
+      EdgeCost best;
+      best.feasible = false;
+      int best_k = -1;
+      for (int a = 0; a < k; ++a)
+      {
+        if (isImpassable(s.data(), step.component, a, impassable))
+          continue;
+        const EdgeCost e = costs_.evaluate(query(s.data(), step.component, a, position));
+        ++total.edges_evaluated;
+        if (!e.feasible)
+        {
+          ++total.edges_impassable;
+          last_failure = e.reason;
+          continue;
+        }
+        if (best_k < 0 || e.cost < best.cost)
+        {
+          best = e;
+          best_k = a;
+        }
+      }
+      if (best_k < 0)
+      {
+        impassable.push_back(ImpassableEdge{step.source, step.component, -1});
+        failed = true;
+        break;
+      }
+      step.approach = best_k;
+      step.from_position = position;
+      step.robot_from = robotPose(position);
+      applyEvaluation(step, best);
+      fillStepParameters(step, graph_.model());
+      plan.cost += step.cost;
+      setBit(s.data(), step.component);
+      position = step.component * k + best_k;
+    }
+    if (!failed)
+    {
+      plan.graph = "base";
+      plan.search = "iterative";
+      plan.cost_model = costs_.name();
+      candidate.stats = total;
+      candidate.stats.seconds = since(t0);
+      candidate.outcome =
+          Outcome::success("plan of " + std::to_string(plan.steps.size()) + " steps after " +
+                           std::to_string(total.iterations) + " candidate sequences");
+      return candidate;
+    }
+  }
+  PlanResult result;
+  result.stats = total;
+  result.stats.seconds = since(t0);
+  result.outcome =
+      Outcome::failure(StatusCode::INFEASIBLE, "no candidate sequence instantiated in " +
+                                                   std::to_string(total.iterations) +
+                                                   " iterations (last: " + last_failure + ")");
+  return result;
+}
+
+PlanResult AssemblyPlanner::search(const Word* initial, int start_position, double time_limit,
+                                   const std::vector<ImpassableEdge>& impassable)
+{
+  if (!options_.anytime)
+    return searchWeighted(initial, start_position, time_limit, impassable, options_.weight);
+  // Restarting weighted A*: every run is a complete weighted search; the evaluator's cache makes
+  // the later runs cheap. The best plan and the best proven bound are kept.
+  const auto t0 = Clock::now();
+  PlanResult best;
+  SearchStats total;
+  total.runs = 0;
+  double bound = 0.0;
+  for (double w = options_.weight;; w = w - 1.0 < 0.02 ? 1.0 : 1.0 + 0.5 * (w - 1.0))
+  {
+    const double left = time_limit - since(t0);
+    if (left <= 0.0)
+      break;
+    PlanResult run = searchWeighted(initial, start_position, left, impassable, w);
+    ++total.runs;
+    total.expansions += run.stats.expansions;
+    total.generated += run.stats.generated;
+    total.edges_evaluated += run.stats.edges_evaluated;
+    total.edges_impassable += run.stats.edges_impassable;
+    bound = std::max(bound, run.stats.cost_bound);
+    const bool better = run.outcome.ok() && (!best.outcome.ok() || run.plan.cost < best.plan.cost);
+    if (better || total.runs == 1)
+    {
+      best.outcome = run.outcome;
+      best.plan = run.plan;
+    }
+    if (run.outcome.ok())
+      total.weight = w;  // the best plan costs at most w times the optimum
+    if (!run.outcome.ok() || w <= 1.0)
+      break;  // INFEASIBLE stays infeasible with a smaller weight; a timed-out run has no time
+  }
+  total.cost_bound = best.outcome.ok() ? std::min(bound, best.plan.cost) : bound;
+  total.seconds = since(t0);
+  best.stats = total;
+  if (best.outcome.ok())
+    best.outcome.message += " (anytime: " + std::to_string(total.runs) + " runs, weight " +
+                            std::to_string(total.weight) + ")";
+  return best;
+}
+
+PlanResult AssemblyPlanner::extract(uint32_t goal_node, const SearchStats& stats) const
+{
+  PlanResult result;
+  result.stats = stats;
+  const AssemblyModel& model = graph_.model();
+  const int n = graph_.components();
+  const int k = model.approachCount();
+  const int words = graph_.words();
+  std::vector<uint32_t> chain;
+  for (uint32_t i = goal_node; i != StateTable::NONE; i = nodes_[i].parent)
+    chain.push_back(i);
+  std::reverse(chain.begin(), chain.end());
+
+  Plan& plan = result.plan;
+  plan.graph = graphName(options_.graph);
+  plan.cost_model = costs_.name();
+  plan.seed = options_.seed;
+  plan.goal_name = model.goal().name;
+  plan.initial = installedList(states_.state(nodes_[chain[0]].state), n);
+  const bool extended = options_.graph == GraphKind::EXTENDED;
+  int position = nodes_[chain[0]].position;
+  std::vector<Word> s(words);
+  for (std::size_t i = 1; i < chain.size(); ++i)
+  {
+    const Node& prev = nodes_[chain[i - 1]];
+    const Node& node = nodes_[chain[i]];
+    std::copy(states_.state(prev.state), states_.state(prev.state) + words, s.begin());
+    PlanStep step;
+    step.component = node.component;
+    step.component_id = model.component(node.component).id;
+    step.approach = node.approach;
+    step.from_position = position;
+    step.robot_from = robotPose(position);
+    step.storage = model.component(node.component).storage;
+    step.approach_pose = model.component(node.component).approaches[node.approach];
+    step.source = installedList(s.data(), n);
+    setBit(s.data(), node.component);
+    step.target = installedList(s.data(), n);
+    clearBit(s.data(), node.component);
+    fillStepParameters(step, model);
+    if (extended)
+    {
+      // The evaluator caches, so this returns the evaluation the search used.
+      applyEvaluation(step,
+                      costs_.evaluate(query(s.data(), node.component, node.approach, position)));
+      plan.cost += step.cost;
+      position = node.component * k + node.approach;
+    }
+    else
+    {
+      step.cost = node.g - prev.g;  // optimistic until solveBase instantiates it
+    }
+    plan.steps.push_back(step);
+  }
+  result.outcome = Outcome::success("plan of " + std::to_string(plan.steps.size()) + " steps");
+  return result;
+}
+
+}  // namespace asm_planner
