@@ -21,6 +21,11 @@ add_message_files(FILES
   TaskTree.msg
   OperatorRequest.msg
   OperatorDecision.msg
+  SimComponentState.msg
+  SimConnection.msg
+  SimState.msg
+  SimFault.msg
+  SimFaultStatus.msg
 )
 add_service_files(FILES
   PlanAssembly.srv

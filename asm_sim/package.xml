@@ -5,7 +5,9 @@
   <description>
     asm simulator: asm_sim_core (ROS-free; Bullet collision world, Eigen) simulates the room, the
     components, a skid-steer ATRV-2 mobile manipulator, the overhead crane, visual markers and
-    injected faults, stepped with an injected time step. The ROS node comes next (issue 6).
+    injected faults, stepped with an injected time step. sim_node serves the behaviour actions
+    over it (sim/goto, align, manipulate, brace, reposition) and publishes /clock, tf, state and
+    markers; faults arrive over LCM (ASM_FAULT; rosrun asm_sim inject_fault).
   </description>
   <maintainer email="maintainers@asm-robotics.org">asm maintainers</maintainer>
   <license>BSD</license>
@@ -14,5 +16,16 @@
   <depend>asm_planner</depend>
   <depend>bullet</depend>
   <depend>eigen</depend>
+  <depend>yaml-cpp</depend>
+  <depend>lcm</depend>
+  <depend>roscpp</depend>
+  <depend>actionlib</depend>
+  <depend>tf2_ros</depend>
+  <depend>asm_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>visualization_msgs</depend>
+  <depend>rosgraph_msgs</depend>
   <test_depend>gtest</test_depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>rospy</test_depend>
 </package>

@@ -212,8 +212,9 @@ void SimWorld::stepGoto(double h)
   }
   // Collision look-ahead on the true pose (the range sensors see the real world).
   std::string what;
+  int what_body = -1;
   const double v_probe = std::fabs(v_cmd_) > std::fabs(v) ? v_cmd_ : v;
-  bool blocked = lookAheadBlocked(v_probe, w, g.turning_final ? 0.0 : remaining, what);
+  bool blocked = lookAheadBlocked(v_probe, w, g.turning_final ? 0.0 : remaining, what, &what_body);
   if (blocked && !g.turning_final && std::fabs(v) > 1e-3 && std::fabs(w) > 1e-3)
   {
     // Driving on would hit something: turn onto the path in place first, if that is free.
@@ -245,6 +246,7 @@ void SimWorld::stepGoto(double h)
       {
         finish(ResultCode::BLOCKED,
                "blocked by " + what + " (backing up and turning do not clear it)");
+        state_.obstacle_body = what_body;
         return;
       }
     }
@@ -263,6 +265,7 @@ void SimWorld::stepGoto(double h)
       std::ostringstream msg;
       msg << "blocked by " << what << " at (" << truth_.x << ", " << truth_.y << ")";
       finish(ResultCode::BLOCKED, msg.str());
+      state_.obstacle_body = what_body;
     }
     return;
   }
@@ -288,7 +291,8 @@ void SimWorld::stepGoto(double h)
     finish(ResultCode::TIMEOUT, "goto: time limit exceeded");
 }
 
-bool SimWorld::lookAheadBlocked(double v, double w, double remaining, std::string& what) const
+bool SimWorld::lookAheadBlocked(double v, double w, double remaining, std::string& what,
+                                int* body) const
 {
   std::vector<Pose2D> probes;
   if (std::fabs(v) > 1e-3)
@@ -316,6 +320,8 @@ bool SimWorld::lookAheadBlocked(double v, double w, double remaining, std::strin
     if (!hits.empty())
     {
       what = collision_->name(hits.front());
+      if (body)
+        *body = hits.front();
       return true;
     }
   }
@@ -356,10 +362,14 @@ void SimWorld::driveBase(double v_target, double w_target, double h)
   integrate(odom_, v_meas, w_meas);
   if (!robotContacts(truth_).empty() && robotContacts(before).empty())
   {
-    const std::string what = collision_->name(robotContacts(truth_).front());
+    const int hit = robotContacts(truth_).front();
+    const std::string what = collision_->name(hit);
     truth_ = before;
     v_cmd_ = w_cmd_ = v_actual_ = w_actual_ = 0.0;
+    const bool was_running = state_.running();
     finish(ResultCode::COLLISION_STOP, "contact with " + what);
+    if (was_running)
+      state_.obstacle_body = hit;
   }
   const BodyPose p = collision_->pose(robot_body_);
   collision_->setPose(robot_body_, {truth_.x, truth_.y, p.z, truth_.yaw});

@@ -190,6 +190,15 @@ int CollisionWorld::bodyCount() const
   return impl_->live;
 }
 
+std::vector<int> CollisionWorld::bodies() const
+{
+  std::vector<int> ids;
+  for (size_t i = 0; i < impl_->bodies.size(); ++i)
+    if (impl_->bodies[i])
+      ids.push_back(static_cast<int>(i));
+  return ids;
+}
+
 std::vector<int> CollisionWorld::overlaps(const std::array<double, 3>& size, const BodyPose& pose,
                                           int mask, const std::vector<int>& ignore,
                                           double tolerance) const

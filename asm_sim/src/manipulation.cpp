@@ -112,6 +112,16 @@ const BehaviourState& SimWorld::startManipulate(const ManipulateRequest& request
   return state_;
 }
 
+bool SimWorld::reorientCarried(int approach)
+{
+  if (carried_ < 0 || approach < 0 ||
+      approach >= static_cast<int>(model_->component(carried_).approaches.size()))
+    return false;
+  carried_yaw_ = asm_planner::MotionWorld::carriedYaw(*model_, carried_, approach);
+  updateCarried();
+  return true;
+}
+
 std::string SimWorld::checkGrasp(int c) const
 {
   const auto& comp = model_->component(c);

@@ -58,6 +58,8 @@ class CollisionWorld
               const std::vector<int>& ignore, double* fraction = nullptr) const;
   /// Number of live bodies.
   int bodyCount() const;
+  /// Ids of the live bodies, ascending.
+  std::vector<int> bodies() const;
 
  private:
   struct Impl;

@@ -66,6 +66,8 @@ struct BehaviourState
   std::string message;
   double progress = 0.0;  ///< 0..1
   double started = 0.0;   ///< simulated time when it started (s)
+  /// BLOCKED / COLLISION_STOP: CollisionWorld id of the body in the way (-1: none).
+  int obstacle_body = -1;
 
   bool running() const { return status == BehaviourStatus::RUNNING; }
   bool done() const

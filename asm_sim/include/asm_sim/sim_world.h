@@ -103,6 +103,10 @@ class SimWorld
   const ComponentState& component(int i) const { return components_[i]; }
   /// The component the gripper holds, or -1.
   int carried() const { return carried_; }
+  /// The arm turns the carried component to be held for installing from `approach` (the
+  /// grasp's approach was a guess). Kinematic, no collision check; false when nothing is carried
+  /// or `approach` is not one of its approaches.
+  bool reorientCarried(int approach);
   /// The braced component, or -1.
   int braced() const { return braced_; }
   /// Pose of the `structure` frame in `world` (the goal's placement moved by repositions).
@@ -145,7 +149,8 @@ class SimWorld
   // base
   void stepGoto(double h);
   void driveBase(double v_cmd, double w_cmd, double h);
-  bool lookAheadBlocked(double v, double w, double remaining, std::string& what) const;
+  bool lookAheadBlocked(double v, double w, double remaining, std::string& what,
+                        int* body = nullptr) const;
   void updateCarried();
   // manipulator, crane, Align
   void stepTimed(double h);

@@ -1,0 +1,595 @@
+/// @file sim_node.cpp
+/// sim_node: the ROS shell over asm_sim_core. It steps the SimWorld itself with the injected
+/// time step ~dt, serves the behaviour actions (sim/goto, sim/align, sim/manipulate, sim/brace,
+/// sim/reposition), publishes /clock (simulated time), tf, the world state, markers and the
+/// faults, and takes faults from LCM (ASM_FAULT). asm_sim/README.md documents the interface.
+#include <chrono>
+#include <functional>
+#include <map>
+#include <memory>
+#include <thread>
+
+#include <actionlib/server/simple_action_server.h>
+#include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
+#include <tf2_ros/transform_broadcaster.h>
+#include <lcm/lcm-cpp.hpp>
+
+#include "asm_planner/goal_parser.h"
+#include "asm_sim/fault_io.h"
+#include "asm_sim/sim_report.h"
+#include "sim_ros.h"
+
+namespace asm_sim
+{
+// The outcome codes of sim_report.cpp are those of the message.
+static_assert(asm_msgs::BehaviourOutcome::REPOSITION_FAILED == 7 &&
+                  asm_msgs::BehaviourOutcome::COLLISION_STOP == 9 &&
+                  asm_msgs::BehaviourOutcome::ESTOP == 13,
+              "asm_msgs/BehaviourOutcome changed: update asm_sim::outcomeCode");
+
+/// sim_node's parameters (README, "sim_node").
+struct SimNodeParams
+{
+  std::string goal_file;
+  int seed = 0;
+  double dt = 0.02;
+  double real_time_factor = 0.0;       ///< while a behaviour runs; <= 0: as fast as possible
+  double idle_real_time_factor = 1.0;  ///< while none runs (> 0, so that clients see time pass)
+  std::string lcm_url = DEFAULT_LCM_URL;
+  std::string fault_channel = FAULT_CHANNEL;  ///< answers on fault_channel + "_STATUS"
+  SimConfig config;                           ///< with the ~config/NAME overrides
+};
+
+class SimNode;
+
+/// One action server; the node's loop drives it (no execute thread).
+class ServerBase
+{
+ public:
+  virtual ~ServerBase() = default;
+  /// True while it has an active goal.
+  virtual bool active() const = 0;
+  /// Ends the active goal with `state` (SUCCEEDED, PREEMPTED or ABORTED by its code).
+  virtual void finish(const BehaviourState& state) = 0;
+  /// Publishes the progress and the believed pose of the running behaviour.
+  virtual void feedback() = 0;
+};
+
+/// The simulator node.
+class SimNode
+{
+ public:
+  SimNode(const asm_planner::GoalSpec& goal, const SimNodeParams& params);
+  /// Opens LCM, starts the servers; false (logged) when LCM cannot be opened.
+  bool start();
+  /// Steps until shutdown; returns the exit status.
+  int run();
+
+  SimWorld& world() { return world_; }
+  /// Before a server starts a behaviour: another server's active goal ends PREEMPTED.
+  void releaseOthers(ServerBase* server, BehaviourKind kind);
+  /// The server whose goal the world now runs.
+  void setCurrent(ServerBase* server) { current_ = server; }
+  ServerBase* current() const { return current_; }
+  /// A server ended its goal with `state`.
+  void goalEnded(ServerBase* server, const BehaviourState& state);
+  /// Align is starting: remember the belief (Align moves world -> odom, not odom -> base_link).
+  void noteAlignStart() { align_start_belief_ = world_.odomPose(); }
+
+ private:
+  template <class ActionT>
+  void addServer(
+      const std::string& name, BehaviourKind kind, ResultCode reject_code,
+      std::function<bool(const typename ActionT::_action_goal_type::_goal_type&, std::string&)>
+          start);
+  void pollIo();
+  void afterStep(double wall_now);
+  void publishClock();
+  void publishFrames();
+  void onFault(const lcm::ReceiveBuffer* buffer, const std::string& channel,
+               const asm_lcm::fault_command_t* command);
+  void publishFaultStatus(int request_id, bool accepted, const std::string& error, int fault_id);
+  bool faultsChanged();
+
+  SimNodeParams params_;
+  SimWorld world_;
+  ros::NodeHandle nh_, pnh_{"~"};
+  ros::Publisher clock_pub_, state_pub_, markers_pub_, faults_pub_;
+  tf2_ros::TransformBroadcaster tf_;
+  std::unique_ptr<lcm::LCM> lcm_;
+  std::vector<std::unique_ptr<ServerBase>> servers_;
+  ServerBase* current_ = nullptr;
+  OdomFrames frames_;
+  Pose2D align_start_belief_;
+  StepPacer pacer_;
+  std::vector<int> fault_requests_;  ///< request id per fault id
+  std::vector<int> fault_signature_;
+  bool ended_ = false;  ///< a goal ended since the last publication
+  double last_io_ = -1.0, last_clock_ = -1.0, last_frames_ = -1.0, last_state_ = -1.0,
+         last_markers_ = -1.0, last_feedback_ = -1.0;
+  double busy_wall_ = 0.0, busy_sim_ = 0.0;
+};
+
+namespace
+{
+double wallNow()
+{
+  using namespace std::chrono;
+  return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+template <class ActionT>
+class BehaviourServer : public ServerBase
+{
+ public:
+  using Goal = typename ActionT::_action_goal_type::_goal_type;
+  using Result = typename ActionT::_action_result_type::_result_type;
+  using Feedback = typename ActionT::_action_feedback_type::_feedback_type;
+  using Starter = std::function<bool(const Goal&, std::string&)>;
+
+  BehaviourServer(ros::NodeHandle& nh, const std::string& name, SimNode& node, BehaviourKind kind,
+                  ResultCode reject_code, Starter start)
+      : server_(nh, name, false),
+        node_(node),
+        kind_(kind),
+        reject_code_(reject_code),
+        start_(std::move(start))
+  {
+    server_.registerGoalCallback([this]() { onGoal(); });
+    server_.registerPreemptCallback([this]() { onPreempt(); });
+    server_.start();
+  }
+
+  bool active() const override { return server_.isActive(); }
+
+  void finish(const BehaviourState& state) override
+  {
+    if (!server_.isActive())
+      return;
+    const SimWorld& w = node_.world();
+    Result r;
+    r.outcome = outcomeMsg(state);
+    r.final_pose = finalPose(w, kind_);
+    r.progress = state.progress;
+    r.obstacles = observedObstacles(w, state);
+    const std::string text = r.outcome.name + ": " + state.message;
+    if (state.code == ResultCode::SUCCESS)
+      server_.setSucceeded(r, text);
+    else if (state.code == ResultCode::PREEMPTED && server_.isPreemptRequested())
+      server_.setPreempted(r, text);
+    else
+      server_.setAborted(r, text);
+    node_.goalEnded(this, state);
+  }
+
+  void feedback() override
+  {
+    if (!server_.isActive())
+      return;
+    Feedback f;
+    f.progress = node_.world().behaviour().progress;
+    f.robot_pose = toMsg(node_.world().odomPose());
+    server_.publishFeedback(f);
+  }
+
+ private:
+  void onGoal()
+  {
+    if (server_.isActive())  // a new goal replaces ours: preempted
+      finish(preemptedState("replaced by a new goal"));
+    const auto goal = server_.acceptNewGoal();
+    std::string error;
+    if (!goal || !start_(*goal, error))
+    {
+      BehaviourState s;
+      s.kind = kind_;
+      s.status = BehaviourStatus::FAILED;
+      s.code = reject_code_;
+      s.message = goal ? error : "no goal";
+      ROS_WARN("sim: %s goal rejected: %s", behaviourName(kind_), s.message.c_str());
+      finish(s);
+      return;
+    }
+    node_.setCurrent(this);
+    if (node_.world().behaviour().done())  // failed at the start (bad request, ESTOP)
+      finish(node_.world().behaviour());
+  }
+
+  void onPreempt()
+  {
+    if (!server_.isActive() || server_.isNewGoalAvailable())
+      return;  // a new goal: onGoal() handles it
+    finish(preemptedState("cancelled"));
+  }
+
+  BehaviourState preemptedState(const std::string& why)
+  {
+    SimWorld& w = node_.world();
+    if (node_.current() == this && w.behaviour().running())
+      w.preempt();
+    BehaviourState s = node_.current() == this ? w.behaviour() : BehaviourState();
+    s.kind = kind_;
+    s.status = BehaviourStatus::FAILED;
+    s.code = ResultCode::PREEMPTED;
+    s.message = why;
+    return s;
+  }
+
+  mutable actionlib::SimpleActionServer<ActionT> server_;  // isActive() is not const
+  SimNode& node_;
+  BehaviourKind kind_;
+  ResultCode reject_code_;
+  Starter start_;
+};
+}  // namespace
+
+SimNode::SimNode(const asm_planner::GoalSpec& goal, const SimNodeParams& params)
+    : params_(params), world_(goal, params.config, static_cast<uint64_t>(params.seed))
+{
+}
+
+template <class ActionT>
+void SimNode::addServer(
+    const std::string& name, BehaviourKind kind, ResultCode reject_code,
+    std::function<bool(const typename ActionT::_action_goal_type::_goal_type&, std::string&)> start)
+{
+  servers_.push_back(
+      std::make_unique<BehaviourServer<ActionT>>(pnh_, name, *this, kind, reject_code, start));
+}
+
+bool SimNode::start()
+{
+  if (!params_.lcm_url.empty())
+  {
+    lcm_ = std::make_unique<lcm::LCM>(params_.lcm_url);
+    if (!lcm_->good())
+    {
+      ROS_FATAL(
+          "sim: ~lcm_url: cannot open LCM at '%s' (udpm needs a multicast route, "
+          "e.g. ip route add 224.0.0.0/4 dev lo; \"\" disables LCM faults)",
+          params_.lcm_url.c_str());
+      return false;
+    }
+    lcm_->subscribe(params_.fault_channel, &SimNode::onFault, this);
+  }
+  clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  state_pub_ = pnh_.advertise<asm_msgs::SimState>("state", 1, true);
+  markers_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 1, true);
+  faults_pub_ = pnh_.advertise<asm_msgs::SimFaultStatus>("faults", 1, true);
+
+  // A Goto while carrying turns the held component to the approach its last waypoint stands on
+  // (ManipulateGoal GRASP names no approach).
+  addServer<asm_msgs::GotoAction>(
+      "goto", BehaviourKind::GOTO, ResultCode::BLOCKED,
+      [this](const asm_msgs::GotoGoal& g, std::string&)
+      {
+        releaseOthers(nullptr, BehaviourKind::GOTO);
+        const GotoRequest r = gotoRequest(g);
+        if (world_.carried() >= 0 && !r.waypoints.empty())
+        {
+          const int k = matchingApproach(world_.model(), world_.carried(), r.waypoints.back());
+          if (k >= 0)
+            world_.reorientCarried(k);
+        }
+        if (g.carrying && world_.carried() < 0)
+          ROS_WARN("sim: goto says carrying %s, but the gripper is empty", g.component_id.c_str());
+        world_.startGoto(r);
+        return true;
+      });
+  addServer<asm_msgs::AlignAction>("align", BehaviourKind::ALIGN, ResultCode::MARKERS_NOT_VISIBLE,
+                                   [this](const asm_msgs::AlignGoal& g, std::string&)
+                                   {
+                                     releaseOthers(nullptr, BehaviourKind::ALIGN);
+                                     noteAlignStart();
+                                     world_.startAlign(alignRequest(g));
+                                     return true;
+                                   });
+  addServer<asm_msgs::ManipulateAction>(
+      "manipulate", BehaviourKind::MANIPULATE, ResultCode::GRASP_FAILED,
+      [this](const asm_msgs::ManipulateGoal& g, std::string& error)
+      {
+        ManipulateRequest r;
+        if (!manipulateRequest(g, world_, r, error))
+          return false;
+        releaseOthers(nullptr, BehaviourKind::MANIPULATE);
+        world_.startManipulate(r);
+        return true;
+      });
+  addServer<asm_msgs::BraceAction>("brace", BehaviourKind::BRACE, ResultCode::BRACE_FAILED,
+                                   [this](const asm_msgs::BraceGoal& g, std::string& error)
+                                   {
+                                     BraceRequest r;
+                                     if (!braceRequest(g, world_, r, error))
+                                       return false;
+                                     releaseOthers(nullptr, BehaviourKind::BRACE);
+                                     world_.startBrace(r);
+                                     return true;
+                                   });
+  addServer<asm_msgs::RepositionAction>("reposition", BehaviourKind::REPOSITION,
+                                        ResultCode::BRACE_FAILED,
+                                        [this](const asm_msgs::RepositionGoal& g, std::string&)
+                                        {
+                                          releaseOthers(nullptr, BehaviourKind::REPOSITION);
+                                          world_.startReposition(repositionRequest(g));
+                                          return true;
+                                        });
+  ROS_INFO("sim: %d components, seed %d, dt %g s, real-time factor %s, faults on LCM %s %s",
+           world_.model().size(), params_.seed, params_.dt,
+           params_.real_time_factor > 0 ? std::to_string(params_.real_time_factor).c_str()
+                                        : "as fast as possible",
+           params_.lcm_url.empty() ? "off" : params_.lcm_url.c_str(),
+           params_.fault_channel.c_str());
+  return true;
+}
+
+void SimNode::releaseOthers(ServerBase* server, BehaviourKind kind)
+{
+  if (current_ && current_ != server && current_->active())
+  {
+    if (world_.behaviour().running())
+      world_.preempt();
+    BehaviourState s = world_.behaviour();
+    s.status = BehaviourStatus::FAILED;
+    s.code = ResultCode::PREEMPTED;
+    s.message = std::string("preempted by ") + behaviourName(kind);
+    current_->finish(s);
+  }
+}
+
+void SimNode::goalEnded(ServerBase* server, const BehaviourState& state)
+{
+  if (state.kind == BehaviourKind::ALIGN && state.code == ResultCode::SUCCESS && current_ == server)
+    frames_.jump(align_start_belief_, world_.odomPose());
+  if (current_ == server)
+    current_ = nullptr;
+  ROS_DEBUG("sim: %s ended %s: %s", behaviourName(state.kind), resultName(state.code),
+            state.message.c_str());
+  ended_ = true;
+}
+
+void SimNode::pollIo()
+{
+  ros::spinOnce();
+  if (lcm_)
+    while (lcm_->handleTimeout(0) > 0)
+    {
+    }
+}
+
+void SimNode::onFault(const lcm::ReceiveBuffer*, const std::string&,
+                      const asm_lcm::fault_command_t* command)
+{
+  FaultCommand c;
+  std::string error;
+  if (!fromLcm(*command, c, error))
+  {
+    ROS_WARN("sim: fault command %d rejected: %s", command->request_id, error.c_str());
+    publishFaultStatus(command->request_id, false, error, -1);
+    return;
+  }
+  if (c.clear_estop)
+  {
+    world_.clearEstop();
+    ROS_INFO("sim: emergency stop cleared (request %d)", command->request_id);
+    publishFaultStatus(command->request_id, true, "", -1);
+    return;
+  }
+  const std::string problem = checkFault(c.fault, &world_.model());
+  if (!problem.empty())
+  {
+    ROS_WARN("sim: fault command %d rejected: %s", command->request_id, problem.c_str());
+    publishFaultStatus(command->request_id, false, problem, -1);
+    return;
+  }
+  const int id = world_.injectFault(c.fault);
+  fault_requests_.resize(id + 1, -1);
+  fault_requests_[id] = command->request_id;
+  ROS_INFO("sim: fault %d %s (%s) injected at step %ld", id, faultTypeName(c.fault.type),
+           triggerName(c.fault.trigger), world_.stepCount());
+  faultsChanged();
+  publishFaultStatus(command->request_id, true, "", id);
+}
+
+bool SimNode::faultsChanged()
+{
+  std::vector<int> sig;
+  for (const auto& r : world_.faults())
+    sig.push_back(r.fired + 2 * r.applied + 4 * r.expired);
+  sig.push_back(world_.estopActive());
+  if (sig == fault_signature_)
+    return false;
+  fault_signature_ = sig;
+  return true;
+}
+
+void SimNode::publishFaultStatus(int request_id, bool accepted, const std::string& error,
+                                 int fault_id)
+{
+  faults_pub_.publish(faultStatusMsg(world_, ros::Time(world_.time())));
+  if (!lcm_)
+    return;
+  asm_lcm::fault_status_t s;
+  s.utime = static_cast<int64_t>(world_.time() * 1e6);
+  s.step = world_.stepCount();
+  s.request_id = request_id;
+  s.accepted = accepted;
+  s.error = error;
+  s.fault_id = fault_id;
+  s.estop = world_.estopActive();
+  for (const auto& r : world_.faults())
+    s.faults.push_back(
+        toLcm(r, r.id < static_cast<int>(fault_requests_.size()) ? fault_requests_[r.id] : -1));
+  s.num_faults = static_cast<int32_t>(s.faults.size());
+  lcm_->publish(params_.fault_channel + "_STATUS", &s);
+}
+
+void SimNode::publishClock()
+{
+  rosgraph_msgs::Clock c;
+  c.clock = ros::Time(world_.time());
+  clock_pub_.publish(c);
+}
+
+void SimNode::publishFrames()
+{
+  const ros::Time stamp(world_.time());
+  const Pose2D& belief = world_.odomPose();
+  std::vector<geometry_msgs::TransformStamped> t;
+  t.push_back(transformMsg(frames_.worldToOdom(), WORLD_FRAME, ODOM_FRAME, stamp));
+  t.push_back(transformMsg(frames_.odomToBase(belief), ODOM_FRAME, BASE_FRAME, stamp));
+  t.push_back(transformMsg(world_.truePose(), WORLD_FRAME, TRUE_BASE_FRAME, stamp));
+  t.push_back(transformMsg(world_.structurePlacement(), WORLD_FRAME, SIM_STRUCTURE_FRAME, stamp));
+  tf_.sendTransform(t);
+}
+
+void SimNode::afterStep(double now)
+{
+  // A goal that ended in this step: publish the time first, then its result.
+  if (current_ && world_.behaviour().done())
+  {
+    publishClock();
+    last_clock_ = now;
+    current_->finish(world_.behaviour());
+  }
+  const bool ended = ended_;
+  ended_ = false;
+  if (ended || now - last_clock_ >= 1e-3)
+  {
+    publishClock();
+    last_clock_ = now;
+  }
+  if (faultsChanged())
+    publishFaultStatus(-1, true, "", -1);
+  const ros::Time stamp(world_.time());
+  if (ended || now - last_frames_ >= 0.02)
+  {
+    publishFrames();
+    last_frames_ = now;
+  }
+  if (current_ && now - last_feedback_ >= 0.05)
+  {
+    current_->feedback();
+    last_feedback_ = now;
+  }
+  if (ended || now - last_state_ >= 0.1)
+  {
+    state_pub_.publish(stateMsg(world_, stamp));
+    last_state_ = now;
+  }
+  if (ended || now - last_markers_ >= 0.5)
+  {
+    markers_pub_.publish(worldMarkers(world_, stamp));
+    last_markers_ = now;
+  }
+}
+
+int SimNode::run()
+{
+  while (ros::ok())
+  {
+    double now = wallNow();
+    bool busy = world_.behaviour().running();
+    if (!busy || now - last_io_ >= 1e-3)
+    {
+      pollIo();
+      last_io_ = now;
+      busy = world_.behaviour().running();
+    }
+    const double rate = busy ? params_.real_time_factor : params_.idle_real_time_factor;
+    const double at = pacer_.next(now, params_.dt, rate);
+    if (at > now)
+      std::this_thread::sleep_for(std::chrono::duration<double>(at - now));
+    const double before = wallNow();
+    world_.step(params_.dt);
+    if (busy)
+    {
+      busy_wall_ += wallNow() - before;
+      busy_sim_ += params_.dt;
+    }
+    afterStep(wallNow());
+  }
+  ROS_INFO(
+      "sim: %ld steps, %.1f s simulated; behaviours ran %.1f simulated s in %.3f s of "
+      "stepping (real-time factor %.3g)",
+      world_.stepCount(), world_.time(), busy_sim_, busy_wall_,
+      busy_wall_ > 0 ? busy_sim_ / busy_wall_ : 0.0);
+  return 0;
+}
+
+}  // namespace asm_sim
+
+int main(int argc, char** argv)
+{
+  ros::init(argc, argv, "sim");
+  ros::NodeHandle pnh("~");
+  asm_sim::SimNodeParams p;
+  pnh.param<std::string>("goal_file", p.goal_file, "");
+  pnh.param("seed", p.seed, 0);
+  pnh.param("dt", p.dt, 0.02);
+  pnh.param("real_time_factor", p.real_time_factor, 0.0);
+  pnh.param("idle_real_time_factor", p.idle_real_time_factor, 1.0);
+  pnh.param<std::string>("lcm_url", p.lcm_url, asm_sim::DEFAULT_LCM_URL);
+  pnh.param<std::string>("fault_channel", p.fault_channel, asm_sim::FAULT_CHANNEL);
+  if (p.fault_channel.rfind("ASM_", 0) != 0)
+  {
+    ROS_FATAL("sim: ~fault_channel: '%s' does not start with ASM_", p.fault_channel.c_str());
+    return 2;
+  }
+  if (pnh.hasParam("config"))
+  {
+    std::map<std::string, double> overrides;
+    if (!pnh.getParam("config", overrides))
+    {
+      ROS_FATAL("sim: ~config: expected a map NAME: number of simulator constants");
+      return 2;
+    }
+    for (const auto& [name, value] : overrides)
+    {
+      std::string error;
+      if (!asm_sim::setConfigValue(p.config, name, value, error))
+      {
+        ROS_FATAL("sim: ~config/%s", error.c_str());
+        return 2;
+      }
+    }
+  }
+  if (p.goal_file.empty())
+  {
+    ROS_FATAL(
+        "sim: ~goal_file is not set (a goal YAML, e.g. asm_planner/scenarios/single_square.yaml)");
+    return 2;
+  }
+  if (!(p.dt > 0.0 && p.dt <= 1.0))
+  {
+    ROS_FATAL("sim: ~dt: %g is not in (0, 1] s", p.dt);
+    return 2;
+  }
+  if (p.seed < 0)
+  {
+    ROS_FATAL("sim: ~seed: %d is negative", p.seed);
+    return 2;
+  }
+  if (!(p.idle_real_time_factor > 0.0))
+  {
+    ROS_FATAL("sim: ~idle_real_time_factor: %g must be > 0 (the clock must run while idle)",
+              p.idle_real_time_factor);
+    return 2;
+  }
+  if (p.real_time_factor > 0.0 && p.idle_real_time_factor == 1.0)
+    p.idle_real_time_factor = p.real_time_factor;
+  const asm_planner::GoalParseResult goal = asm_planner::parseGoalFile(p.goal_file);
+  if (!goal.errors.empty() || !goal.outcome.ok())
+  {
+    ROS_FATAL("sim: ~goal_file: %s is not a valid goal:", p.goal_file.c_str());
+    for (const auto& e : goal.errors)
+      ROS_FATAL("  %s", e.str().c_str());
+    if (goal.errors.empty())
+      ROS_FATAL("  %s", goal.outcome.message.c_str());
+    return 2;
+  }
+  asm_sim::SimNode node(goal.goal, p);
+  if (!node.start())
+    return 1;
+  return node.run();
+}

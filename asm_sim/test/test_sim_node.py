@@ -1,0 +1,248 @@
+#!/usr/bin/python3
+"""rostest driver for sim_node on single_square (~case: actions or faults).
+
+actions: every action server answers (Goto, Align, Manipulate GRASP / INSTALL / PLACE, Brace,
+         Reposition, release), cancel and cross-server preemption, /sim/state, /clock and tf.
+faults:  faults sent over LCM with `rosrun asm_sim inject_fault` make the next behaviour fail with
+         the right code (TRANSIENT_OBSTACLE -> BLOCKED, then the same Goto succeeds once it is
+         gone; GRASP_FAILURE -> GRASP_FAILED; MARKERS_OCCLUDED -> MARKERS_NOT_VISIBLE;
+         ESTOP -> ESTOP until CLEAR_ESTOP); bad faults, arguments and goal files are refused.
+"""
+import math
+import os
+import subprocess
+import sys
+import time
+import unittest
+
+import actionlib
+import rospy
+import rostest
+import tf2_ros
+from actionlib_msgs.msg import GoalStatus
+from asm_msgs.msg import (AlignAction, AlignGoal, BehaviourOutcome, BraceAction, BraceGoal,
+                          GotoAction, GotoGoal, ManipulateAction, ManipulateGoal,
+                          RepositionAction, RepositionGoal, SimComponentState, SimFaultStatus,
+                          SimState)
+from geometry_msgs.msg import Pose2D
+
+PKG = 'asm_sim'
+NODES = ['n0_0', 'n1_0', 'n0_1', 'n1_1']
+# single_square: robot start (3.15, 7.3, 0); n1_0's slot (1.6, 5.25, 0) -> pick pose 1 m north
+# facing it; n1_0 installs at structure (2, 0) = world (4.15, 8.45); approach 1 at 1 m on the
+# south-west diagonal, facing it.
+VIEW_POSE = (1.9, 7.3, -math.pi / 2)  # sees the +y markers of the four stored nodes
+PICK_N1_0 = (1.6, 6.25, -math.pi / 2)
+BACK_OUT = (1.6, 7.0, -math.pi / 2)
+APPROACH_N1_0 = (4.15 - math.sqrt(0.5), 8.45 - math.sqrt(0.5), math.pi / 4)
+FREE = (4.5, 7.3, 0.0)
+
+
+def pose(p):
+    return Pose2D(x=p[0], y=p[1], theta=p[2])
+
+
+class SimNodeTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node('test_sim_node')
+        cls.state = None
+        cls.faults = None
+        rospy.Subscriber('/sim/state', SimState, cls.on_state)
+        rospy.Subscriber('/sim/faults', SimFaultStatus, cls.on_faults)
+        cls.clients = {}
+        for name, action in (('goto', GotoAction), ('align', AlignAction),
+                             ('manipulate', ManipulateAction), ('brace', BraceAction),
+                             ('reposition', RepositionAction)):
+            c = actionlib.SimpleActionClient('/sim/' + name, action)
+            if not c.wait_for_server(rospy.Duration(30.0)):
+                raise RuntimeError('no action server /sim/' + name)
+            cls.clients[name] = c
+        end = time.time() + 20
+        while cls.state is None and time.time() < end:
+            time.sleep(0.05)
+        if cls.state is None:
+            raise RuntimeError('no /sim/state')
+        cls.index = {c.id: c.index for c in cls.state.components}
+
+    @classmethod
+    def on_state(cls, msg):
+        cls.state = msg
+
+    @classmethod
+    def on_faults(cls, msg):
+        cls.faults = msg
+
+    # --- helpers -------------------------------------------------------------------------
+    def run_goal(self, kind, goal, expect_code, expect_state=None):
+        c = self.clients[kind]
+        c.send_goal(goal)
+        self.assertTrue(c.wait_for_result(rospy.Duration(600.0)), kind + ': no result')
+        r = c.get_result()
+        self.assertIsNotNone(r, kind + ': empty result')
+        state = c.get_state()
+        msg = '%s: %s (%d) %s, state %d' % (kind, r.outcome.name, r.outcome.code,
+                                            r.outcome.message, state)
+        self.assertEqual(r.outcome.code, expect_code, msg)
+        if expect_state is None:
+            expect_state = (GoalStatus.SUCCEEDED if expect_code == BehaviourOutcome.SUCCESS
+                            else GoalStatus.ABORTED)
+        self.assertEqual(state, expect_state, msg)
+        self.wait_state()
+        return r
+
+    def wait_state(self):
+        """Waits for a /sim/state newer than now (sim time)."""
+        t = rospy.Time.now()
+        end = time.time() + 10
+        while time.time() < end and (self.state is None or self.state.header.stamp < t):
+            time.sleep(0.02)
+        return self.state
+
+    def goto(self, waypoints, expect=BehaviourOutcome.SUCCESS, carrying=False, cid=''):
+        r = self.run_goal('goto', GotoGoal(waypoints=[pose(w) for w in waypoints],
+                                           carrying=carrying, component_id=cid), expect)
+        if expect == BehaviourOutcome.SUCCESS:
+            end = waypoints[-1]
+            self.assertLess(math.hypot(r.final_pose.x - end[0], r.final_pose.y - end[1]), 0.1)
+        return r
+
+    def manipulate(self, cid, op, expect, **kw):
+        g = ManipulateGoal(component_id=cid, component=self.index[cid], operation=op, **kw)
+        return self.run_goal('manipulate', g, expect)
+
+    def align(self, expect):
+        marks = [4 * self.index[n] + 1 for n in NODES]
+        return self.run_goal('align', AlignGoal(markers=marks, component_id='n1_0'), expect)
+
+    def component(self, cid):
+        return [c for c in self.state.components if c.id == cid][0]
+
+    def inject(self, *args, expect_rc=0):
+        channel = rospy.get_param('/sim/fault_channel')
+        cmd = ['rosrun', PKG, 'inject_fault'] + list(args) + ['--channel', channel]
+        p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                           universal_newlines=True, timeout=30)
+        self.assertEqual(p.returncode, expect_rc, '%s: %s %s' % (cmd, p.stdout, p.stderr))
+        return p
+
+    # --- cases ---------------------------------------------------------------------------
+    def test_actions(self):
+        if rospy.get_param('~case') != 'actions':
+            return
+        self.assertGreater(rospy.get_time(), 0.0, '/clock is not published')
+        self.goto([VIEW_POSE])
+        self.align(BehaviourOutcome.SUCCESS)
+        self.goto([PICK_N1_0])
+        self.manipulate('n1_0', ManipulateGoal.GRASP, BehaviourOutcome.SUCCESS)
+        self.assertEqual(self.state.carried, 'n1_0')
+        self.assertEqual(self.component('n1_0').location, SimComponentState.CARRIED)
+        self.goto([BACK_OUT, APPROACH_N1_0], carrying=True, cid='n1_0')
+        g = ManipulateGoal(component_id='n1_0', component=self.index['n1_0'],
+                           operation=ManipulateGoal.INSTALL)
+        g.install_pose.position.x, g.install_pose.position.y = 2.0, 0.0
+        g.install_pose.position.z = 0.5
+        g.install_pose.orientation.w = 1.0
+        self.run_goal('manipulate', g, BehaviourOutcome.SUCCESS)
+        self.assertEqual(self.component('n1_0').location, SimComponentState.INSTALLED)
+        self.assertEqual(self.state.carried, '')
+        # the crane
+        self.run_goal('brace', BraceGoal(component_id='n1_0', component=self.index['n1_0']),
+                      BehaviourOutcome.SUCCESS)
+        self.assertEqual(self.state.braced, 'n1_0')
+        r = self.run_goal('reposition', RepositionGoal(component_id='n1_0', dx=0.2, dy=0.0),
+                          BehaviourOutcome.SUCCESS)
+        self.assertAlmostEqual(self.state.structure.x, 2.35, places=6)
+        self.assertAlmostEqual(r.final_pose.x, 4.35, places=6)  # the hook: the braced node
+        self.assertAlmostEqual(self.component('n1_0').pose.position.x, 4.35, places=6)
+        self.run_goal('brace', BraceGoal(component_id='n1_0', component=self.index['n1_0'],
+                                         release=True), BehaviourOutcome.SUCCESS)
+        self.assertEqual(self.state.braced, '')
+        self.run_goal('reposition', RepositionGoal(dx=0.1), BehaviourOutcome.REPOSITION_FAILED)
+        self.run_goal('brace', BraceGoal(component_id='n0_0', component=self.index['n0_0']),
+                      BehaviourOutcome.BRACE_FAILED)  # n0_0 is in storage
+        # PLACE (return to the slot) of what is not held; an unknown component is refused
+        self.manipulate('n0_0', ManipulateGoal.PLACE, BehaviourOutcome.GRASP_FAILED)
+        self.run_goal('manipulate', ManipulateGoal(component_id='zz', component=99),
+                      BehaviourOutcome.GRASP_FAILED)
+        # tf: belief, truth, the moved structure
+        buf = tf2_ros.Buffer()
+        tf2_ros.TransformListener(buf)
+        for child in ('base_link', 'sim/base_link', 'sim/structure', 'odom'):
+            t = buf.lookup_transform('world', child, rospy.Time(0), rospy.Duration(10.0))
+            if child == 'sim/structure':
+                self.assertAlmostEqual(t.transform.translation.x, 2.35, places=6)
+        # cancel: a long Goto ends PREEMPTED
+        c = self.clients['goto']
+        c.send_goal(GotoGoal(waypoints=[pose((1.5, 11.0, math.pi / 2))]))
+        end = time.time() + 10
+        while c.get_state() != GoalStatus.ACTIVE and time.time() < end:
+            time.sleep(0.01)
+        c.cancel_goal()
+        self.assertTrue(c.wait_for_result(rospy.Duration(60.0)))
+        self.assertEqual(c.get_state(), GoalStatus.PREEMPTED)
+        self.assertEqual(c.get_result().outcome.code, BehaviourOutcome.PREEMPTED)
+        # another behaviour preempts the running one: that Goto ends ABORTED with PREEMPTED
+        c.send_goal(GotoGoal(waypoints=[pose((1.5, 11.0, math.pi / 2))]))
+        end = time.time() + 10
+        while c.get_state() != GoalStatus.ACTIVE and time.time() < end:
+            time.sleep(0.01)
+        a = self.clients['align']
+        a.send_goal(AlignGoal(markers=[1, 5]))
+        self.assertTrue(c.wait_for_result(rospy.Duration(60.0)))
+        self.assertEqual(c.get_state(), GoalStatus.ABORTED)
+        self.assertEqual(c.get_result().outcome.code, BehaviourOutcome.PREEMPTED)
+        self.assertTrue(a.wait_for_result(rospy.Duration(60.0)))
+
+    def test_faults(self):
+        if rospy.get_param('~case') != 'faults':
+            return
+        # TRANSIENT_OBSTACLE: BLOCKED with the obstacle reported, then gone: the Goto succeeds.
+        self.inject('TRANSIENT_OBSTACLE', '--next', 'goto', '--duration', '3', '--wait-status')
+        r = self.goto([FREE], expect=BehaviourOutcome.BLOCKED)
+        self.assertEqual(len(r.obstacles), 1, r)
+        self.assertTrue(r.obstacles[0].id.startswith('fault'), r.obstacles[0].id)
+        end = time.time() + 30
+        while time.time() < end and not (self.faults and self.faults.faults[0].expired):
+            time.sleep(0.05)
+        self.assertTrue(self.faults.faults[0].expired, self.faults)
+        self.goto([FREE])
+        # GRASP_FAILURE on the next manipulate
+        self.inject('GRASP_FAILURE', '--next', 'manipulate', '--target', 'n1_0', '--wait-status')
+        self.goto([VIEW_POSE])
+        self.goto([PICK_N1_0])
+        self.manipulate('n1_0', ManipulateGoal.GRASP, BehaviourOutcome.GRASP_FAILED)
+        # MARKERS_OCCLUDED on the next Align
+        self.goto([VIEW_POSE])
+        self.inject('MARKERS_OCCLUDED', '--next', 'align', '--duration', '5', '--wait-status')
+        self.align(BehaviourOutcome.MARKERS_NOT_VISIBLE)
+        # ESTOP now: every behaviour fails until CLEAR_ESTOP
+        self.inject('ESTOP', '--wait-status')
+        self.wait_state()
+        self.assertTrue(self.state.estop)
+        self.goto([FREE], expect=BehaviourOutcome.ESTOP)
+        self.run_goal('align', AlignGoal(markers=[1, 5]), BehaviourOutcome.ESTOP)
+        self.inject('CLEAR_ESTOP', '--wait-status')
+        self.goto([FREE])
+        # bad faults are refused by the node (exit 1), bad arguments by inject_fault (exit 2)
+        p = self.inject('GRASP_FAILURE', '--target', 'nope', '--wait-status', expect_rc=1)
+        self.assertIn("target: no component 'nope'", p.stderr)
+        p = self.inject('FIRE', expect_rc=2)
+        self.assertIn("unknown fault type 'FIRE'", p.stderr)
+        p = self.inject('ESTOP', '--param', 'distance=1', expect_rc=2)
+        self.assertIn('params.distance', p.stderr)
+        # a schedule: every entry accepted
+        sched = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'config',
+                             'faults_example.yaml')
+        p = self.inject('--schedule', sched, '--wait-status')
+        self.assertEqual(p.stdout.count('accepted'), 6, p.stdout)
+        # a bad goal file: sim_node exits non-zero naming the file
+        p = subprocess.run(['rosrun', PKG, 'sim_node', '__name:=sim_bad_goal',
+                            '_goal_file:=/nonexistent/goal.yaml'], stdout=subprocess.PIPE,
+                           stderr=subprocess.STDOUT, universal_newlines=True, timeout=30)
+        self.assertNotEqual(p.returncode, 0)
+        self.assertIn('/nonexistent/goal.yaml', p.stdout)
+
+
+if __name__ == '__main__':
+    rostest.rosrun(PKG, 'test_sim_node', SimNodeTest, sys.argv)
