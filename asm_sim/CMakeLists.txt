@@ -103,6 +103,8 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   catkin_add_gtest(test_fault_io test/test_fault_io.cpp)
   target_link_libraries(test_fault_io asm_sim_faults ${GTEST_MAIN_LIBRARIES})
+  # lcm-gen's decode() reads msg_hash through a pointer GCC cannot follow.
+  target_compile_options(test_fault_io PRIVATE -Wno-maybe-uninitialized)
   target_compile_definitions(test_fault_io PRIVATE ${ASM_SIM_TEST_DEFS}
     ASM_SIM_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config")
 

@@ -12,7 +12,8 @@ packages=(build-essential cmake ros-base-dev python3-rostest librostest-dev rosb
   libtf2-ros-dev python3-tf2-ros libactionlib-dev python3-actionlib libompl-dev libfcl-dev
   libbullet-dev libeigen3-dev liblcm-dev liblcm-bin libstd-srvs-dev libgtest-dev libyaml-cpp-dev
   libvisualization-msgs-dev python3-yaml clang-format
-  libgeometry-msgs-dev python3-visualization-msgs libactionlib-msgs-dev python3-actionlib-msgs)
+  libgeometry-msgs-dev python3-visualization-msgs libactionlib-msgs-dev python3-actionlib-msgs
+  libros-rosgraph-msgs-dev python3-rosgraph-msgs)
 
 missing=()
 for p in "${packages[@]}"; do
