@@ -39,6 +39,7 @@ add_library(asm_planner_core
   src/assignment.cpp
   src/search.cpp
   src/search_modes.cpp
+  src/search_heuristic.cpp
   src/plan.cpp
   src/plan_io.cpp
   src/plan_validator.cpp
@@ -91,6 +92,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_search test/test_search.cpp)
   target_link_libraries(test_search asm_planner_core ${GTEST_MAIN_LIBRARIES})
   target_compile_definitions(test_search PRIVATE ${ASM_TEST_DEFS})
+  catkin_add_gtest(test_scale test/test_scale.cpp)
+  target_link_libraries(test_scale asm_planner_core ${GTEST_MAIN_LIBRARIES})
   catkin_add_gtest(test_motion test/test_motion.cpp)
   target_link_libraries(test_motion asm_planner_core ${GTEST_MAIN_LIBRARIES})
   target_compile_definitions(test_motion PRIVATE ${ASM_TEST_DEFS})

@@ -41,6 +41,14 @@ AssemblyGraph::AssemblyGraph(const AssemblyModel& model, InternalRule rule)
     std::sort(r.begin(), r.end());
     r.erase(std::unique(r.begin(), r.end()), r.end());
   }
+  region_beams_.assign(outside + 1, {});
+  for (int b = 0; b < n; ++b)
+    if (sides_[b][0] >= 0)
+    {
+      region_beams_[sides_[b][0]].push_back(b);
+      if (sides_[b][1] != sides_[b][0])
+        region_beams_[sides_[b][1]].push_back(b);
+    }
 }
 
 void AssemblyGraph::reachableRegions(const Word* s, std::vector<char>& reachable) const
@@ -48,20 +56,22 @@ void AssemblyGraph::reachableRegions(const Word* s, std::vector<char>& reachable
   const int outside = static_cast<int>(model_.cells().size());
   reachable.assign(outside + 1, 0);
   reachable[outside] = 1;
-  // Few regions: relax until nothing changes (each pass opens at least one region).
-  bool changed = true;
-  while (changed)
+  // Breadth-first from the outside through the missing beams: O(components).
+  thread_local std::vector<int> todo;
+  todo.assign(1, outside);
+  while (!todo.empty())
   {
-    changed = false;
-    for (int b = 0; b < components(); ++b)
+    const int r = todo.back();
+    todo.pop_back();
+    for (int b : region_beams_[r])
     {
-      if (sides_[b][0] < 0 || testBit(s, b))
+      if (testBit(s, b))
         continue;
-      const int r0 = sides_[b][0], r1 = sides_[b][1];
-      if (reachable[r0] != reachable[r1])
+      const int other = sides_[b][0] == r ? sides_[b][1] : sides_[b][0];
+      if (!reachable[other])
       {
-        reachable[r0] = reachable[r1] = 1;
-        changed = true;
+        reachable[other] = 1;
+        todo.push_back(other);
       }
     }
   }
@@ -180,24 +190,58 @@ bool AssemblyGraph::canAdd(const Word* s, int c) const
   }
   if (rule_ == InternalRule::NONE)
     return true;
+  thread_local std::vector<Word> t;
+  t.assign(s, s + words_);
+  setBit(t.data(), c);
   if (rule_ == InternalRule::UNREACHABLE)
   {
-    std::vector<Word> t(s, s + words_);
-    setBit(t.data(), c);
-    return !isInternal(t.data(), c);
+    thread_local std::vector<char> reachable;
+    reachableRegions(t.data(), reachable);
+    return !internalGiven(reachable, c) && strandedGiven(t.data(), reachable) < 0;
   }
-  if (model_.cellsOf(c).size() < 2)
-    return true;
   // Internal in s + c: one of c's cells holds every beam but c.
-  for (int cell : model_.cellsOf(c))
+  if (model_.cellsOf(c).size() >= 2)
+    for (int cell : model_.cellsOf(c))
+      if (cellClosed(t.data(), cell))
+        return false;
+  return stranded(t.data()) < 0;
+}
+
+int AssemblyGraph::strandedGiven(const Word* s, const std::vector<char>& reachable) const
+{
+  for (int m = 0; m < components(); ++m)
+    if (!testBit(s, m) && internalGiven(reachable, m))
+      return m;
+  return -1;
+}
+
+int AssemblyGraph::stranded(const Word* s) const
+{
+  if (rule_ == InternalRule::NONE)
+    return -1;
+  if (rule_ == InternalRule::UNREACHABLE)
   {
-    bool closed = true;
-    for (int b : model_.cells()[cell].beams)
-      closed = closed && (b == c || testBit(s, b));
-    if (closed)
-      return false;
+    thread_local std::vector<char> reachable;
+    reachableRegions(s, reachable);
+    return strandedGiven(s, reachable);
   }
-  return true;
+  // Closed-cell rule: a missing shared beam whose other beams of a cell are all installed would
+  // close that cell.
+  thread_local std::vector<Word> t;
+  t.assign(s, s + words_);
+  for (int m = 0; m < components(); ++m)
+  {
+    if (testBit(t.data(), m) || model_.cellsOf(m).size() < 2)
+      continue;
+    setBit(t.data(), m);
+    bool closes = false;
+    for (int cell : model_.cellsOf(m))
+      closes = closes || cellClosed(t.data(), cell);
+    clearBit(t.data(), m);
+    if (closes)
+      return m;
+  }
+  return -1;
 }
 
 bool AssemblyGraph::canRemove(const Word* s, int c) const

@@ -53,8 +53,16 @@ Outcome validatePlan(const AssemblyGraph& graph, const Plan& plan)
         st.target.size() != next.size())
       return bad(i, "target state is not the source plus " + st.component_id);
     if (!graph.canAdd(s.data(), st.component))
+    {
+      std::vector<Word> t = s;
+      setBit(t.data(), st.component);
+      const int stuck = graph.stranded(t.data());
+      if (stuck >= 0 && graph.isValid(t.data()) && !graph.isInternal(t.data(), st.component))
+        return bad(i, "installing " + st.component_id + " leaves " + model.component(stuck).id +
+                          " enclosed: it could never be installed");
       return bad(i, "installing " + st.component_id +
                         " is not an allowed step (disconnected, or enclosed by a closed cell)");
+    }
     setBit(s.data(), st.component);
     if (!graph.isValid(s.data()))
       return bad(i,

@@ -1,7 +1,5 @@
 #include "asm_planner/search.h"
 
-#include "asm_planner/assignment.h"
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -17,13 +15,9 @@ namespace
 {
 using Clock = std::chrono::steady_clock;
 
-/// Most missing components for which the heuristic solves the assignment (O(m^3)).
-constexpr int ASSIGNMENT_LIMIT = 48;
 /// Parallel lazy evaluation: how many evaluated items at the top of the open list a batch may
 /// look past for more unevaluated edges.
 constexpr int BATCH_LOOKAHEAD = 8;
-/// Assignment cost of a component retrieved from its own approach pose: never chosen.
-constexpr double FORBIDDEN = 1e9;
 
 uint64_t mix(uint64_t x)
 {
@@ -111,87 +105,6 @@ void AssemblyPlanner::clear()
   nodes_.clear();
 }
 
-void AssemblyPlanner::prepareHeuristic()
-{
-  const int n = graph_.components();
-  const int k = graph_.model().approachCount();
-  predecessors_.assign(n, {});
-  for (int c = 0; c < n; ++c)
-  {
-    for (int p = 0; p < n * k; ++p)
-      if (p / k != c)
-        predecessors_[c].emplace_back(costs_.retrieveLowerBound(p, c), p);
-    std::sort(predecessors_[c].begin(), predecessors_[c].end());
-  }
-  nearest_.assign(static_cast<std::size_t>(n) * n, 0.0);
-  for (int from = 0; from < n; ++from)
-    for (int c = 0; c < n; ++c)
-    {
-      double best = std::numeric_limits<double>::infinity();
-      for (int a = 0; a < k; ++a)
-        best = std::min(best, costs_.retrieveLowerBound(from * k + a, c));
-      nearest_[static_cast<std::size_t>(from) * n + c] = best;
-    }
-}
-
-double AssemblyPlanner::heuristic(const Word* state, int position) const
-{
-  if (!options_.use_heuristic)
-    return 0.0;
-  const int n = graph_.components();
-  const int k = graph_.model().approachCount();
-  thread_local std::vector<int> missing;
-  missing.clear();
-  double h = 0.0;
-  for (int c = 0; c < n; ++c)
-  {
-    if (testBit(state, c))
-      continue;
-    missing.push_back(c);
-    h += position == ANY_POSITION ? costs_.lowerBound(c) : costs_.installLowerBound(c);
-  }
-  const int m = static_cast<int>(missing.size());
-  if (position == ANY_POSITION || m == 0)
-    return h;  // base graph: its edges cost their lower bounds, so this is exact
-  h += costs_.stateLowerBound(state);
-  if (m > ASSIGNMENT_LIMIT)
-  {
-    // Each missing component comes from the nearest place the robot can still stand.
-    for (int c : missing)
-    {
-      double retrieve = retrieveBound(position, c);
-      for (const auto& [bound, p] : predecessors_[c])
-      {
-        if (bound >= retrieve)
-          break;
-        if (!testBit(state, p / k))
-        {
-          retrieve = bound;
-          break;
-        }
-      }
-      h += retrieve;
-    }
-    return h;
-  }
-  // Tighter: every missing component is retrieved from a different place — where the robot
-  // stands now, or an approach pose of another missing component (each used once): an
-  // assignment. Rows: missing components and one free row; columns: the current position and
-  // the missing components.
-  const int size = m + 1;
-  thread_local std::vector<double> cost;
-  cost.assign(static_cast<std::size_t>(size) * size, 0.0);
-  for (int r = 0; r < m; ++r)
-  {
-    const int c = missing[r];
-    double* row = &cost[static_cast<std::size_t>(r) * size];
-    row[0] = retrieveBound(position, c);
-    for (int j = 0; j < m; ++j)
-      row[j + 1] = j == r ? FORBIDDEN : nearest_[static_cast<std::size_t>(missing[j]) * n + c];
-  }
-  return h + minCostAssignment(cost, size);
-}
-
 EdgeQuery AssemblyPlanner::query(const Word* source, int component, int approach,
                                  int position) const
 {
@@ -252,6 +165,8 @@ PlanResult AssemblyPlanner::searchWeighted(const Word* initial, int start_positi
     start_position = ANY_POSITION;
 
   clear();
+  expansions_.clear();
+  expansion_order_.clear();
   std::vector<Word> s(initial, initial + words), t(words, 0);
   SearchStats& stats = result.stats;
   const uint64_t positions = static_cast<uint64_t>(n) * k + 2;
@@ -286,9 +201,10 @@ PlanResult AssemblyPlanner::searchWeighted(const Word* initial, int start_positi
   stats.weight = weight;
 
   const uint32_t root_state = states_.intern(s.data());
-  nodes_.push_back(Node{root_state, start_position, StateTable::NONE, -1, 0, 0.0, true});
+  const double root_h = heuristic(s.data(), start_position);
+  nodes_.push_back(Node{root_state, start_position, StateTable::NONE, -1, 0, 0.0, root_h, true});
   best[key(root_state, start_position)] = 0;
-  push(0.0, heuristic(s.data(), start_position), 0, 0);
+  push(0.0, root_h, 0, 0);
   const int batch_size = lazy && costs_.parallelSafe() ? std::max(1, options_.threads) : 1;
   std::vector<QueueItem> batch, skipped;
   std::vector<std::vector<Word>> batch_states;
@@ -372,8 +288,7 @@ PlanResult AssemblyPlanner::searchWeighted(const Word* initial, int start_positi
         nodes_[idx].g = g;
         nodes_[idx].evaluated = true;
         best[child_key] = idx;
-        std::copy(states_.state(child.state), states_.state(child.state) + words, t.begin());
-        push(g, heuristic(t.data(), child.position), batch[b].tie, idx);
+        push(g, child.h, batch[b].tie, idx);
       }
       continue;
     }
@@ -394,6 +309,9 @@ PlanResult AssemblyPlanner::searchWeighted(const Word* initial, int start_positi
     }
     ++stats.expansions;
     graph_.addable(s.data(), addable);
+    // Many missing components: solve this node's retrieve assignment once; its children's
+    // heuristics follow from its optimal dual in O(m) each.
+    const Expansion* expansion = extended ? expand(item.node, s.data(), node.position) : nullptr;
     for (int c : addable)
     {
       // Base graph: one edge per component, costed symbolically (its lower bound: the base graph
@@ -433,14 +351,15 @@ PlanResult AssemblyPlanner::searchWeighted(const Word* initial, int start_positi
       for (const auto& [a, cost] : edges)
       {
         const int child_pos = extended ? c * k + a : ANY_POSITION;
-        const double h = heuristic(t.data(), child_pos);
+        const double h = expansion ? childHeuristic(*expansion, t.data(), c, child_pos)
+                                   : heuristic(t.data(), child_pos);
         const double g = node.g + cost;
         auto it = best.find(key(child_state, child_pos));
         if (it != best.end() && nodes_[it->second].g <= g)
           continue;  // an evaluated path is already as cheap as this one could be
         const bool evaluated = !lazy;
         const uint32_t idx = static_cast<uint32_t>(nodes_.size());
-        nodes_.push_back(Node{child_state, child_pos, item.node, c, a, g, evaluated});
+        nodes_.push_back(Node{child_state, child_pos, item.node, c, a, g, h, evaluated});
         if (evaluated)
           best[key(child_state, child_pos)] = idx;
         ++stats.generated;

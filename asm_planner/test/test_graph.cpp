@@ -320,10 +320,46 @@ TEST(Graph, RemovableAgreesWithBruteForce)
         std::vector<Word> t = s;
         setBit(t.data(), c);
         const bool reverse = g.isValid(t.data()) && g.canRemove(t.data(), c);
-        ASSERT_EQ(g.canAdd(s.data(), c), reverse) << "bits " << bits << " + " << c;
+        ASSERT_EQ(g.canAdd(s.data(), c), reverse && g.stranded(t.data()) < 0)
+            << "bits " << bits << " + " << c;
       }
     }
     EXPECT_EQ(checked, 463);  // every connected state, also those not reachable from the goal
+  }
+}
+
+TEST(Graph, StrandedIsExactlyTheDeadEndsOfTwoSquares)
+{
+  // Brute force: a valid state can be completed when some edge of the disassembly relation
+  // (c removable from s + c) leads to a state that can be completed.
+  AssemblyModel m(lattice(2, 1));
+  for (InternalRule rule : {InternalRule::UNREACHABLE, InternalRule::SHARED_BEAM_CLOSED_CELL})
+  {
+    AssemblyGraph g(m, rule);
+    const int n = g.components();
+    const uint32_t all = (1u << n) - 1;
+    std::vector<char> completable(all + 1, 0);
+    int dead = 0;
+    for (uint32_t bits = all + 1; bits-- > 0;)
+    {
+      std::vector<Word> s(g.words(), 0);
+      s[0] = bits;
+      if (!g.isValid(s.data()))
+        continue;
+      bool ok = bits == all;
+      for (int c = 0; c < n && !ok; ++c)
+      {
+        if (testBit(s.data(), c))
+          continue;
+        std::vector<Word> t = s;
+        setBit(t.data(), c);
+        ok = g.isValid(t.data()) && g.canRemove(t.data(), c) && completable[t[0]];
+      }
+      completable[bits] = ok;
+      dead += ok ? 0 : 1;
+      ASSERT_EQ(g.stranded(s.data()) < 0, ok) << "bits " << bits;
+    }
+    EXPECT_GT(dead, 0) << "two squares have dead ends under either rule";
   }
 }
 

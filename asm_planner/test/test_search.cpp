@@ -336,8 +336,9 @@ TEST_F(ValidatorTest, RejectsClosingBothCellsBeforeTheMiddleBeam)
   }
   const Outcome o = check(p);
   EXPECT_FALSE(o.ok());
-  EXPECT_NE(o.message.find("step 13"), std::string::npos) << o.message;
-  EXPECT_NE(o.message.find("enclosed"), std::string::npos) << o.message;
+  // Step 12 closes the second cell round the missing middle beam: a dead end.
+  EXPECT_NE(o.message.find("step 12"), std::string::npos) << o.message;
+  EXPECT_NE(o.message.find("leaves by1_0 enclosed"), std::string::npos) << o.message;
 }
 
 TEST(Search, WeightedNeverExceedsWTimesTheOptimumAndBoundsIt)

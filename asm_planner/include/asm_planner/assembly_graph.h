@@ -58,10 +58,15 @@ class AssemblyGraph
   bool isValid(const Word* s) const;
   /// Component c (installed in s) is enclosed by the rest of s under rule().
   bool isInternal(const Word* s, int c) const;
-  /// Edge s -> s + c exists (s must be valid): c missing, s + c valid, c not internal in s + c.
+  /// Edge s -> s + c exists (s must be valid): c missing, s + c valid, c not internal in s + c,
+  /// and s + c no dead end (no missing component of it is already internal, i.e. could never be
+  /// added), so every state the forward search reaches can still be completed.
   bool canAdd(const Word* s, int c) const;
   /// Edge s - c -> s exists (s must be valid): c installed, not internal, s - c valid.
   bool canRemove(const Word* s, int c) const;
+  /// A missing component of s that could never be added under rule() (already enclosed), or -1:
+  /// s is then a dead end, from which no sequence reaches the goal.
+  int stranded(const Word* s) const;
   /// Every c with canAdd(s, c), ascending.
   void addable(const Word* s, std::vector<int>& out) const;
   /// Every c with canRemove(s, c), ascending; one linear pass (articulation points).
@@ -78,6 +83,9 @@ class AssemblyGraph
   std::vector<std::vector<int>> regions_of_;
   /// Per beam: the two regions it separates (-1 for none).
   std::vector<std::array<int, 2>> sides_;
+  int strandedGiven(const Word* s, const std::vector<char>& reachable) const;
+  /// Per region (cells, then the outside): the beams with a side in it.
+  std::vector<std::vector<int>> region_beams_;
 
   const AssemblyModel& model_;
   InternalRule rule_;

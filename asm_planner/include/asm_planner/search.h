@@ -9,10 +9,13 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "asm_planner/assembly_graph.h"
+#include "asm_planner/assignment.h"
 #include "asm_planner/cost_models.h"
 #include "asm_planner/outcome.h"
 #include "asm_planner/plan.h"
@@ -115,7 +118,8 @@ class AssemblyPlanner
   /// Admissible, consistent heuristic. Extended graph: the missing components' install bounds
   /// plus their retrieve bounds, each retrieved from a different place the robot can still
   /// stand (where it is now, or an approach pose of another missing component): a minimum-cost
-  /// assignment, or for more than 48 missing components the nearest such place each. Base
+  /// assignment, or for more than 48 missing components a feasible dual of that assignment
+  /// (row then column minima). Base
   /// graph: the sum of the missing components' lower bounds.
   double heuristic(const Word* state, int position) const;
 
@@ -128,8 +132,27 @@ class AssemblyPlanner
     int32_t component;
     int32_t approach;
     double g;
+    double h;  ///< heuristic of (state, position)
     bool evaluated;
   };
+  /// An expanded node with many missing components: its missing list and the optimal dual of
+  /// its retrieve assignment, from which its children's heuristics follow.
+  struct Expansion
+  {
+    std::vector<int> missing;
+    AssignmentDuals duals;
+  };
+  /// Install bounds plus the state bound of the missing components (listed into `missing`).
+  double installPart(const Word* state, int position, std::vector<int>& missing) const;
+  /// The retrieve assignment's cost matrix ((m + 1) x (m + 1)) at `position`.
+  void retrieveMatrix(const std::vector<int>& missing, int position,
+                      std::vector<double>& cost) const;
+  /// Expanding a node whose children miss more components than the exact-assignment limit:
+  /// solves its assignment (warm-started from its parent's when cached) and caches it.
+  const Expansion* expand(uint32_t node_index, const Word* state, int position);
+  /// The heuristic of a child of an expanded node, from the node's optimal dual: O(m).
+  double childHeuristic(const Expansion& parent, const Word* child_state, int component,
+                        int child_position) const;
   /// One weighted A* run (SearchOptions::anytime repeats it).
   PlanResult searchWeighted(const Word* initial, int start_position, double time_limit,
                             const std::vector<ImpassableEdge>& impassable, double weight);
@@ -151,10 +174,10 @@ class AssemblyPlanner
 
   const AssemblyGraph& graph_;
   EdgeCostModel& costs_;
-  /// Per component: every robot position (of another component) sorted by retrieve bound.
-  std::vector<std::vector<std::pair<double, int>>> predecessors_;
   /// nearest_[from * n + c]: smallest retrieve bound to c from any approach pose of `from`.
   std::vector<double> nearest_;
+  std::unordered_map<uint32_t, Expansion> expansions_;
+  std::deque<uint32_t> expansion_order_;
   EdgeCostModel* optimistic_;
   SearchOptions options_;
   StateTable states_;

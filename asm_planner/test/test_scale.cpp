@@ -1,0 +1,147 @@
+// The pieces that let the search scale: the assignment solver and its warm start, and weighted
+// search on lattices past the exact-assignment limit (their guarantees, not their speed: speed
+// is benchmark_scale's).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+#include <random>
+
+#include "asm_planner/assignment.h"
+#include "asm_planner/lattice.h"
+#include "asm_planner/plan_validator.h"
+#include "asm_planner/search.h"
+
+using namespace asm_planner;
+
+namespace
+{
+double bruteForce(const std::vector<double>& cost, int n)
+{
+  std::vector<int> perm(n);
+  std::iota(perm.begin(), perm.end(), 0);
+  double best = 1e300;
+  do
+  {
+    double total = 0.0;
+    for (int i = 0; i < n; ++i)
+      total += cost[static_cast<std::size_t>(i) * n + perm[i]];
+    best = std::min(best, total);
+  } while (std::next_permutation(perm.begin(), perm.end()));
+  return best;
+}
+
+std::vector<double> randomMatrix(std::mt19937& gen, int n)
+{
+  std::uniform_real_distribution<double> u(0.0, 10.0);
+  std::vector<double> cost(static_cast<std::size_t>(n) * n);
+  for (double& c : cost)
+    c = u(gen);
+  return cost;
+}
+
+GoalSpec lattice(int w, int h)
+{
+  LatticeOptions o;
+  o.width = w;
+  o.height = h;
+  GoalSpec g;
+  EXPECT_TRUE(makeLatticeGoal(o, g).ok());
+  return g;
+}
+}  // namespace
+
+TEST(Assignment, MatchesBruteForce)
+{
+  std::mt19937 gen(3);
+  for (int n = 1; n <= 7; ++n)
+    for (int rep = 0; rep < 20; ++rep)
+    {
+      const std::vector<double> cost = randomMatrix(gen, n);
+      EXPECT_NEAR(minCostAssignment(cost, n), bruteForce(cost, n), 1e-9) << n;
+    }
+}
+
+TEST(Assignment, WarmStartAfterDroppingARowAndAColumnEqualsAFreshSolve)
+{
+  // The heuristic's step: solve n x n, drop row r and column c, give column 0 new costs, keep the
+  // rest of the optimal dual (column 0's potential lowered to stay feasible) and re-match.
+  std::mt19937 gen(11);
+  for (int rep = 0; rep < 200; ++rep)
+  {
+    const int n = 2 + rep % 9;
+    const std::vector<double> cost = randomMatrix(gen, n);
+    AssignmentDuals d;
+    d.reset(n);
+    const double full = completeAssignment(cost, n, d);
+    EXPECT_NEAR(full, d.value(), 1e-9) << "optimal dual value equals the optimum";
+    const int r = static_cast<int>(gen() % n), c = 1 + static_cast<int>(gen() % (n - 1));
+    const int m = n - 1;
+    std::vector<double> sub(static_cast<std::size_t>(m) * m);
+    AssignmentDuals w;
+    w.reset(m);
+    std::uniform_real_distribution<double> u(0.0, 10.0);
+    for (int i = 0, si = 0; i < n; ++i)
+    {
+      if (i == r)
+        continue;
+      w.u[si + 1] = d.u[i + 1];
+      for (int j = 0, sj = 0; j < n; ++j)
+      {
+        if (j == c)
+          continue;
+        sub[static_cast<std::size_t>(si) * m + sj] = sj == 0 ? u(gen) : cost[i * n + j];
+        ++sj;
+      }
+      ++si;
+    }
+    auto new_row = [&](int i) { return i - 1 > r ? i - 1 : i; };
+    for (int j = 2, sj = 2; j <= n; ++j)
+    {
+      if (j == c + 1)
+        continue;
+      w.v[sj] = d.v[j];
+      if (d.p[j] != r + 1)
+        w.p[sj] = new_row(d.p[j]);
+      ++sj;
+    }
+    double v0 = 1e300;
+    for (int i = 1; i <= m; ++i)
+      v0 = std::min(v0, sub[static_cast<std::size_t>(i - 1) * m] - w.u[i]);
+    w.v[1] = v0;
+    const double bound = w.value();
+    const double fresh = minCostAssignment(sub, m);
+    EXPECT_LE(bound, fresh + 1e-9) << "the kept dual bounds the smaller problem";
+    EXPECT_NEAR(completeAssignment(sub, m, w), fresh, 1e-9) << "rep " << rep;
+  }
+}
+
+TEST(Scale, WeightedSearchPastTheExactAssignmentLimitKeepsItsGuarantees)
+{
+  // 4 x 4 (65 components) and 6 x 6 (133): the heuristic comes from the parent's dual there.
+  for (int size : {4, 6})
+  {
+    AssemblyModel model(lattice(size, size));
+    AssemblyGraph graph(model);
+    GeometricProxyCost costs(model);
+    for (double weight : {1.1, 1.5, 3.0})
+    {
+      AssemblyPlanner planner(graph, costs);
+      SearchOptions o;
+      o.weight = weight;
+      o.time_limit = 120;
+      planner.setup(o);
+      const PlanResult r = planner.solve();
+      ASSERT_TRUE(r.outcome.ok()) << size << " w " << weight << ": " << r.outcome.message;
+      EXPECT_EQ(static_cast<int>(r.plan.steps.size()), model.size());
+      const Outcome valid = validatePlan(graph, r.plan);
+      EXPECT_TRUE(valid.ok()) << valid.message;
+      std::vector<Word> empty(graph.words(), 0);
+      const double root_h = planner.heuristic(empty.data(), START_POSITION);
+      EXPECT_LE(r.stats.cost_bound, r.plan.cost + 1e-6);
+      EXPECT_GE(r.stats.cost_bound, root_h - 1e-6) << "nothing open is below the root's bound";
+      EXPECT_LE(r.plan.cost, weight * r.stats.cost_bound + 1e-6)
+          << "weighted A*: the goal's g is at most w times every open g + h";
+    }
+  }
+}
