@@ -7,3 +7,6 @@ uint64 edges_reused            # edge evaluations answered from the planner's ca
 uint64 edges_impassable        # evaluated edges found impassable
 int32 iterations               # base graph: candidate sequences tried (1 otherwise)
 float64 planning_time          # wall time of the request (s)
+float64 weight                 # weighted A*: the plan costs at most weight x the optimum (1: optimal)
+float64 cost_bound             # proven lower bound on the optimal cost (0: unknown); = cost when optimal
+int32 runs                     # anytime search: weighted A* runs (1 otherwise)

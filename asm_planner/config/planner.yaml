@@ -16,6 +16,14 @@ graph: ""            # "", base, extended
 search: ""           # "", lazy, eager
 # When a component counts as internal: "" takes the goal's planner.internal_rule.
 internal_rule: ""    # "", unreachable, closed_cell, none
+# Weighted A*: plans cost at most `weight` times the optimum (1: optimal). The plan's statistics
+# report the proven lower bound (cost_bound). `anytime` repeats the search with smaller weights
+# down to 1 while the request's time limit lasts, keeping the best plan. `threads`: the lazy
+# motion search evaluates this many edges at once (a fixed number, so plans do not depend on the
+# machine).
+weight: 1.0
+anytime: false
+threads: 1
 # Seed of every random choice (tie-breaking, drive sampling): -1 takes the goal's planner.seed.
 seed: -1
 

@@ -107,6 +107,9 @@ class PlannerNode
   int max_plans_ = 100;
   int count_max_states_ = 5000000;
   GoalOverrides overrides_;  ///< ~seed and the ~weights/* that are set
+  double weight_ = 1.0;      ///< ~weight: weighted A* (1: optimal)
+  bool anytime_ = false;     ///< ~anytime: restart with smaller weights while time is left
+  int threads_ = 1;          ///< ~threads: lazy motion edges evaluated together
   bool publish_markers_ = true;
 
   std::map<std::string, std::shared_ptr<GoalSession>> sessions_;
@@ -130,6 +133,19 @@ bool PlannerNode::init()
   pnh_.param("max_plans", max_plans_, 100);
   pnh_.param("count_max_states", count_max_states_, 5000000);
   pnh_.param("publish_markers", publish_markers_, true);
+  pnh_.param("weight", weight_, 1.0);
+  pnh_.param("anytime", anytime_, false);
+  pnh_.param("threads", threads_, 1);
+  if (!std::isfinite(weight_) || weight_ < 1.0 || weight_ > MAX_WEIGHT)
+  {
+    ROS_FATAL("~weight must be a number between 1 and %g (got %g)", MAX_WEIGHT, weight_);
+    return false;
+  }
+  if (threads_ < 1 || threads_ > 64)
+  {
+    ROS_FATAL("~threads must be between 1 and 64 (got %d)", threads_);
+    return false;
+  }
   for (const char* w : {"manipulation_cost", "clearance_soft", "clearance_weight", "brace_cost",
                         "reposition_cost", "misalignment"})
   {
@@ -252,6 +268,9 @@ SearchOptions PlannerNode::searchOptions(const GoalSpec& goal, const std::string
   o.mode = m == "eager" ? SearchMode::EAGER : SearchMode::LAZY;
   o.seed = goal.planner.seed;
   o.time_limit = goal.planner.time_limit;
+  o.weight = weight_;
+  o.anytime = anytime_;
+  o.threads = threads_;
   return o;
 }
 

@@ -225,6 +225,9 @@ asm_msgs::PlanStatistics toStatisticsMsg(const SearchStats& stats)
   m.edges_impassable = stats.edges_impassable;
   m.iterations = stats.iterations;
   m.planning_time = stats.seconds;
+  m.weight = stats.weight;
+  m.cost_bound = stats.cost_bound;
+  m.runs = stats.runs;
   return m;
 }
 
