@@ -63,10 +63,21 @@ void SubTask::annotateFailure(Failure& failure, std::size_t child) const
   failure.subtask_progress = (static_cast<double>(child) + failure.progress) / n;
 }
 
+namespace
+{
+/// True when the step braces the component it installs (a beam that hangs once installed): the
+/// crane can hold it only once it is part of the structure, so the brace follows the install.
+bool bracesItself(const StepParams& step)
+{
+  return step.brace.needed && step.brace.component == step.component;
+}
+}  // namespace
+
 AssembleComponent::AssembleComponent(const StepParams& step, int index, TaskTemplate& tmpl,
                                      WorldState& world)
-    : TaskGroup("AssembleComponent",
-                tmpl.context().config->crane_parallel ? Mode::PARALLEL : Mode::SEQUENCE),
+    : TaskGroup("AssembleComponent", tmpl.context().config->crane_parallel || bracesItself(step)
+                                         ? Mode::PARALLEL
+                                         : Mode::SEQUENCE),
       step_(step),
       index_(index),
       template_(tmpl),
@@ -74,7 +85,14 @@ AssembleComponent::AssembleComponent(const StepParams& step, int index, TaskTemp
 {
   for (int k = 0; k < SUBTASK_COUNT; ++k)
     addChild(template_.buildSubTask(step_, index_, static_cast<SubTaskKind>(k)));
-  if (mode() == Mode::PARALLEL)
+  if (bracesItself(step_))
+  {
+    // Retrieve, install, then brace the installed (hanging) beam, then reposition.
+    addSerialConstraint(0, 3);
+    addSerialConstraint(3, 1);
+    addSerialConstraint(1, 2);
+  }
+  else if (mode() == Mode::PARALLEL)
   {
     // The robot retrieves while the crane braces and repositions; installing waits for both.
     addSerialConstraint(1, 2);

@@ -51,6 +51,7 @@ std::string ExecutiveConfig::describe() const
   for (FailureType t : operator_only)
     s << " " << failureTypeName(t);
   s << "\ncrane parallel: " << (crane_parallel ? "on" : "off") << "\n";
+  s << "align before grasp: " << (align_before_grasp ? "on" : "off") << "\n";
   return s.str();
 }
 

@@ -102,6 +102,7 @@ bool loadConfig(const ros::NodeHandle& pnh, ExecutiveConfig& config, std::string
   pnh.param("max_replans", config.max_replans, config.max_replans);
   pnh.param("operator_mode", config.operator_mode, config.operator_mode);
   pnh.param("crane_parallel", config.crane_parallel, config.crane_parallel);
+  pnh.param("align_before_grasp", config.align_before_grasp, config.align_before_grasp);
   if (config.retry_delay < 0.0)
   {
     error = "~retry_delay: must be >= 0";

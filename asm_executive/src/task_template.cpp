@@ -74,10 +74,13 @@ std::unique_ptr<Task> TaskTemplate::buildSubTask(const StepParams& step, int ind
       go.kind = BehaviourKind::GOTO;
       go.waypoints = step.retrieve_path;
       t->addChild(buildBehaviour(go));
-      BehaviourParams align = base;
-      align.kind = BehaviourKind::ALIGN;
-      align.markers = step.retrieve_markers;
-      t->addChild(buildBehaviour(align));
+      if (context_.config->align_before_grasp)
+      {
+        BehaviourParams align = base;
+        align.kind = BehaviourKind::ALIGN;
+        align.markers = step.retrieve_markers;
+        t->addChild(buildBehaviour(align));
+      }
       BehaviourParams grasp = base;
       grasp.kind = BehaviourKind::MANIPULATE;
       grasp.mode = ManipulateMode::GRASP;

@@ -1,6 +1,7 @@
 /// @file test_task_template.cpp
 /// The template: instantiation from a plan, nominal execution, world-state bookkeeping,
 /// snapshots, progress files and resuming.
+#include <algorithm>
 #include <cstdio>
 
 #include <gtest/gtest.h>
@@ -211,6 +212,46 @@ TEST_F(TemplateTest, CraneParallelBracesWhileRetrieving)
   runToEnd(ex, clock_);
   EXPECT_EQ(ex.status(), NodeStatus::SUCCEEDED);
   EXPECT_EQ(ex.world().installed, (std::set<int>{0, 1}));
+}
+
+TEST_F(TemplateTest, NoAlignBeforeGraspWhenDisabled)
+{
+  ExecutiveConfig config;
+  config.align_before_grasp = false;
+  Executive ex(config, factory_, planner_, nullptr, clock_);
+  ex.load(makePlan(2));
+  runToEnd(ex, clock_);
+  EXPECT_EQ(ex.status(), NodeStatus::SUCCEEDED);
+  EXPECT_EQ(factory_.count("RetrieveComponent/Align"), 0);
+  EXPECT_EQ(factory_.count("RetrieveComponent/Manipulate"), 2);
+  EXPECT_EQ(factory_.count("InstallComponent/Align"), 2);  // the install still aligns
+}
+
+TEST_F(TemplateTest, BraceOfTheInstalledBeamFollowsTheInstall)
+{
+  PlanData plan = makePlan(2);
+  plan.steps[1].brace.component = 1;  // step 2 braces the beam it installs
+  plan.steps[1].brace.component_id = "c1";
+  Executive ex(ExecutiveConfig(), factory_, planner_, nullptr, clock_);
+  ex.load(plan);
+  runToEnd(ex, clock_);
+  EXPECT_EQ(ex.status(), NodeStatus::SUCCEEDED);
+  const auto& started = factory_.started;
+  const auto at = [&](const std::string& prefix)
+  {
+    return std::find_if(started.begin(), started.end(),
+                        [&](const std::string& k)
+                        { return k.compare(0, prefix.size(), prefix) == 0; }) -
+           started.begin();
+  };
+  const auto install = at("InstallComponent/Manipulate/c1");
+  const auto brace = at("BraceStructure/Brace/c1");
+  const auto reposition = at("RepositionStructure/Reposition/c1");
+  ASSERT_LT(install, static_cast<long>(started.size()));
+  ASSERT_LT(brace, static_cast<long>(started.size()));
+  EXPECT_LT(install, brace);
+  EXPECT_LT(brace, reposition);
+  EXPECT_EQ(ex.world().braced, 1);
 }
 
 TEST_F(TemplateTest, SnapshotShowsTheTree)

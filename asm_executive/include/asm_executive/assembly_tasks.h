@@ -61,6 +61,10 @@ class SubTask : public SequenceTask
 };
 
 /// One plan step: RetrieveComponent, BraceStructure, RepositionStructure, InstallComponent.
+/// A step that braces its own component (a beam that hangs once installed) runs Retrieve,
+/// Install, Brace, Reposition in that order, because the crane can hold only what is part of the
+/// structure; other steps run in template order (or with `crane_parallel`, crane tasks beside
+/// Retrieve).
 /// Stamps the step index, component and carrying flag on failures. As a RepairTarget it rebuilds
 /// (with the repaired parameters) every sub-task that has not succeeded, and RetrieveComponent
 /// too when the component is no longer carried; sub-tasks that succeeded are not run again.

@@ -36,6 +36,11 @@ struct ExecutiveConfig
   /// When true, BraceStructure / RepositionStructure run concurrently with RetrieveComponent
   /// (serial constraints: Brace before Reposition, both and Retrieve before Install).
   bool crane_parallel = false;
+  /// When true, RetrieveComponent runs Align (the component's own markers) between its Goto and
+  /// the grasp. False: Goto then grasp; the grasp tolerates the drift, and InstallComponent's
+  /// Align corrects the odometry before the install. At a storage slot only one face of the
+  /// component looks at the camera, so the simulator (2 markers needed) refuses that Align.
+  bool align_before_grasp = true;
 
   /// The retry limits of `kind`.
   const RetryLimits& retryLimitsFor(BehaviourKind kind) const;
