@@ -39,6 +39,8 @@ struct SimNodeParams
   std::string lcm_url = DEFAULT_LCM_URL;
   std::string fault_channel = FAULT_CHANNEL;  ///< answers on fault_channel + "_STATUS"
   SimConfig config;                           ///< with the ~config/NAME overrides
+  int align_min_visible = 2;                  ///< Align: requested markers that must be seen
+  double state_sim_period = 0.0;  ///< > 0: also publish sim/state every this many simulated s
 };
 
 class SimNode;
@@ -109,6 +111,7 @@ class SimNode
   double last_io_ = -1.0, last_clock_ = -1.0, last_frames_ = -1.0, last_state_ = -1.0,
          last_markers_ = -1.0, last_feedback_ = -1.0;
   double busy_wall_ = 0.0, busy_sim_ = 0.0;
+  double last_state_sim_ = 0.0;  ///< simulated time of the last sim/state
 };
 
 namespace
@@ -282,7 +285,9 @@ bool SimNode::start()
                                    {
                                      releaseOthers(nullptr, BehaviourKind::ALIGN);
                                      noteAlignStart();
-                                     world_.startAlign(alignRequest(g));
+                                     AlignRequest r = alignRequest(g);
+                                     r.min_visible = params_.align_min_visible;
+                                     world_.startAlign(r);
                                      return true;
                                    });
   addServer<asm_msgs::ManipulateAction>(
@@ -472,10 +477,13 @@ void SimNode::afterStep(double now)
     current_->feedback();
     last_feedback_ = now;
   }
-  if (ended || now - last_state_ >= 0.1)
+  const bool sim_due =
+      params_.state_sim_period > 0.0 && world_.time() - last_state_sim_ >= params_.state_sim_period;
+  if (ended || sim_due || now - last_state_ >= 0.1)
   {
     state_pub_.publish(stateMsg(world_, stamp));
     last_state_ = now;
+    last_state_sim_ = world_.time();
   }
   if (ended || now - last_markers_ >= 0.5)
   {
@@ -531,6 +539,13 @@ int main(int argc, char** argv)
   pnh.param("idle_real_time_factor", p.idle_real_time_factor, 1.0);
   pnh.param<std::string>("lcm_url", p.lcm_url, asm_sim::DEFAULT_LCM_URL);
   pnh.param<std::string>("fault_channel", p.fault_channel, asm_sim::FAULT_CHANNEL);
+  pnh.param("align_min_visible", p.align_min_visible, 2);
+  pnh.param("state_sim_period", p.state_sim_period, 0.0);
+  if (p.align_min_visible < 1)
+  {
+    ROS_FATAL("sim: ~align_min_visible: %d must be >= 1", p.align_min_visible);
+    return 2;
+  }
   if (p.fault_channel.rfind("ASM_", 0) != 0)
   {
     ROS_FATAL("sim: ~fault_channel: '%s' does not start with ASM_", p.fault_channel.c_str());
