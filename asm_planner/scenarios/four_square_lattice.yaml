@@ -1,8 +1,9 @@
 # Four-square lattice: 9 nodes and 12 beams (21 components), the paper's scenario 3.
 # Made by asm_planner/tools/make_scenarios.sh from `lattice W H --margin 2`: the room fits
 # the structure with 2 m of floor around it (tight for a 1.0 x 0.8 m robot standing 1 m
-# from a component) and a storage area along the south wall whose rows each have a picking
-# aisle north of them; obstacles placed by hand; the crane spans the assembly area.
+# from a component) and a storage area along the south wall: columns of slots facing lanes
+# wide enough to back out and turn round with a beam; obstacles placed by hand; the crane
+# spans the assembly area.
 # Schema: asm_planner/README.md. Units: metres, radians.
 name: four_square_lattice
 structure:
@@ -31,40 +32,40 @@ structure:
     - {id: by0_1, nodes: [n0_1, n0_2]}
     - {id: by1_1, nodes: [n1_1, n1_2]}
     - {id: by2_1, nodes: [n2_1, n2_2]}
-placement: {x: 2.15, y: 12.65, yaw: 0}
+placement: {x: 2.15, y: 12.85, yaw: 0}
 environment:
-  bounds: {min: [0, 0], max: [8.3, 18.8]}
+  bounds: {min: [0, 0], max: [8.3, 19]}
   wall_thickness: 0.2
   wall_height: 2
   obstacles:
-    - {id: crate, center: [0.6, 18.2], size: [0.8, 0.6], yaw: 0, height: 0.8}
-    - {id: pillar, center: [8, 11.8], size: [0.3, 0.3], yaw: 0, height: 2}
-    - {id: pallet, center: [7.6, 18.3], size: [1, 0.6], yaw: 0, height: 0.3}
-    - {id: cabinet, center: [0.35, 11.7], size: [0.4, 1], yaw: 0, height: 1.8}
+    - {id: crate, center: [0.6, 18.4], size: [0.8, 0.6], yaw: 0, height: 0.8}
+    - {id: pillar, center: [8, 12], size: [0.3, 0.3], yaw: 0, height: 2}
+    - {id: pallet, center: [7.6, 18.5], size: [1, 0.6], yaw: 0, height: 0.3}
+    - {id: cabinet, center: [0.35, 11.9], size: [0.4, 1], yaw: 0, height: 1.8}
   storage:
-    area: {min: [0, 0], max: [8.3, 10.5]}
+    area: {min: [0, 0], max: [8.3, 10.7]}
     slots:
-      - {component: n0_0, pose: {x: 1, y: 9.45, yaw: 0}}
-      - {component: n1_0, pose: {x: 1.6, y: 9.45, yaw: 0}}
-      - {component: n2_0, pose: {x: 2.2, y: 9.45, yaw: 0}}
-      - {component: n0_1, pose: {x: 2.8, y: 9.45, yaw: 0}}
-      - {component: n1_1, pose: {x: 3.4, y: 9.45, yaw: 0}}
-      - {component: n2_1, pose: {x: 4, y: 9.45, yaw: 0}}
-      - {component: n0_2, pose: {x: 4.6, y: 9.45, yaw: 0}}
-      - {component: n1_2, pose: {x: 5.2, y: 9.45, yaw: 0}}
-      - {component: n2_2, pose: {x: 5.8, y: 9.45, yaw: 0}}
-      - {component: bx0_0, pose: {x: 1.7, y: 7.35, yaw: 0}}
-      - {component: bx1_0, pose: {x: 3.7, y: 7.35, yaw: 0}}
-      - {component: bx0_1, pose: {x: 5.7, y: 7.35, yaw: 0}}
-      - {component: bx1_1, pose: {x: 1.7, y: 5.25, yaw: 0}}
-      - {component: bx0_2, pose: {x: 3.7, y: 5.25, yaw: 0}}
-      - {component: bx1_2, pose: {x: 5.7, y: 5.25, yaw: 0}}
-      - {component: by0_0, pose: {x: 1.7, y: 3.15, yaw: 0}}
-      - {component: by1_0, pose: {x: 3.7, y: 3.15, yaw: 0}}
-      - {component: by2_0, pose: {x: 5.7, y: 3.15, yaw: 0}}
-      - {component: by0_1, pose: {x: 1.7, y: 1.05, yaw: 0}}
-      - {component: by1_1, pose: {x: 3.7, y: 1.05, yaw: 0}}
-      - {component: by2_1, pose: {x: 5.7, y: 1.05, yaw: 0}}
+      - {component: n0_0, pose: {x: 7.85, y: 0.65, yaw: 1.570796}}
+      - {component: n1_0, pose: {x: 7.85, y: 1.25, yaw: 1.570796}}
+      - {component: n2_0, pose: {x: 7.85, y: 1.85, yaw: 1.570796}}
+      - {component: n0_1, pose: {x: 7.85, y: 2.45, yaw: 1.570796}}
+      - {component: n1_1, pose: {x: 7.85, y: 3.05, yaw: 1.570796}}
+      - {component: n2_1, pose: {x: 7.85, y: 3.65, yaw: 1.570796}}
+      - {component: n0_2, pose: {x: 7.85, y: 4.25, yaw: 1.570796}}
+      - {component: n1_2, pose: {x: 7.85, y: 4.85, yaw: 1.570796}}
+      - {component: n2_2, pose: {x: 7.85, y: 5.45, yaw: 1.570796}}
+      - {component: bx0_0, pose: {x: 7.85, y: 6.75, yaw: 1.570796}}
+      - {component: bx1_0, pose: {x: 7.85, y: 8.75, yaw: 1.570796}}
+      - {component: bx0_1, pose: {x: 4.169965, y: 1.35, yaw: -1.570796}}
+      - {component: bx1_1, pose: {x: 4.169965, y: 3.35, yaw: -1.570796}}
+      - {component: bx0_2, pose: {x: 4.169965, y: 5.35, yaw: -1.570796}}
+      - {component: bx1_2, pose: {x: 4.169965, y: 7.35, yaw: -1.570796}}
+      - {component: by0_0, pose: {x: 4.169965, y: 9.35, yaw: -1.570796}}
+      - {component: by1_0, pose: {x: 3.569965, y: 1.35, yaw: 1.570796}}
+      - {component: by2_0, pose: {x: 3.569965, y: 3.35, yaw: 1.570796}}
+      - {component: by0_1, pose: {x: 3.569965, y: 5.35, yaw: 1.570796}}
+      - {component: by1_1, pose: {x: 3.569965, y: 7.35, yaw: 1.570796}}
+      - {component: by2_1, pose: {x: 3.569965, y: 9.35, yaw: 1.570796}}
 robots:
   manipulator:
     footprint: [1, 0.8]
@@ -72,9 +73,9 @@ robots:
     approach_standoff: 1
     approach_positions: 2
     max_speed: 0.5
-    start: {x: 4.15, y: 11.5, yaw: 0}
+    start: {x: 4.15, y: 11.7, yaw: 0}
   crane:
-    workspace: {min: [0.3, 10.8], max: [8, 18.5]}
+    workspace: {min: [0.3, 11], max: [8, 18.7]}
     max_reposition: 0.5
 planner:
   graph: extended

@@ -110,15 +110,6 @@ class SeededSimplifier : public og::PathSimplifier
   }
 };
 
-/// Number of interpolation steps so that no footprint point moves more than `step` between
-/// consecutive checked poses (translation plus radius times rotation bounds the displacement).
-int stepsFor(const Pose2D& a, const Pose2D& b, double radius, double step)
-{
-  const double d = std::hypot(b.x - a.x, b.y - a.y) +
-                   radius * std::fabs(std::remainder(b.yaw - a.yaw, 2.0 * M_PI));
-  return std::max(1, static_cast<int>(std::ceil(d / step - EPS)));
-}
-
 /// OMPL motion checks through DrivePlanner::motionFree, so that what the planner accepts is
 /// exactly what the planner's output is checked with.
 class WorldMotionValidator : public ob::MotionValidator
@@ -141,14 +132,14 @@ class WorldMotionValidator : public ob::MotionValidator
   {
     const Pose2D a = poseOf(s1);
     const Pose2D b = poseOf(s2);
-    const int n = stepsFor(a, b, planner_.world().footprintRadius(), planner_.options().resolution);
+    const int n = planner_.steps(a, b, planner_.options().resolution);
     for (int i = 1; i <= n; ++i)
     {
-      if (planner_.poseFree(DrivePlanner::interpolate(a, b, static_cast<double>(i) / n)))
+      if (planner_.poseFree(planner_.interpolate(a, b, static_cast<double>(i) / n)))
         continue;
       last_valid.second = static_cast<double>(i - 1) / n;
       if (last_valid.first)
-        setPose(last_valid.first, DrivePlanner::interpolate(a, b, last_valid.second));
+        setPose(last_valid.first, planner_.interpolate(a, b, last_valid.second));
       ++invalid_;
       return false;
     }
@@ -198,12 +189,71 @@ DrivePlanner::DrivePlanner(MotionWorld& world, const DriveOptions& options)
 
 DrivePlanner::~DrivePlanner() = default;
 
-Pose2D DrivePlanner::interpolate(const Pose2D& a, const Pose2D& b, double t)
+SegmentMotion segmentMotion(const Pose2D& a, const Pose2D& b, double max_reverse)
+{
+  SegmentMotion m;
+  const double dx = b.x - a.x;
+  const double dy = b.y - a.y;
+  m.length = std::hypot(dx, dy);
+  if (m.length < 1e-9)
+  {
+    m.length = 0.0;
+    m.heading = a.yaw;
+    m.turn_end = std::remainder(b.yaw - a.yaw, 2.0 * M_PI);
+    return m;
+  }
+  const double direction = std::atan2(dy, dx);
+  m.reverse = std::cos(a.yaw - direction) < 0.0 && std::cos(b.yaw - direction) < 0.0 &&
+              m.length <= max_reverse + 1e-9;
+  m.heading = m.reverse ? std::remainder(direction + M_PI, 2.0 * M_PI) : direction;
+  m.turn_start = std::remainder(m.heading - a.yaw, 2.0 * M_PI);
+  m.turn_end = std::remainder(b.yaw - m.heading, 2.0 * M_PI);
+  return m;
+}
+
+Pose2D DrivePlanner::interpolate(const Pose2D& a, const Pose2D& b, double t) const
 {
   if (t >= 1.0)
     return b;
-  return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y),
-          std::remainder(a.yaw + t * std::remainder(b.yaw - a.yaw, 2.0 * M_PI), 2.0 * M_PI)};
+  if (!options_.skid_steer)
+    return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y),
+            std::remainder(a.yaw + t * std::remainder(b.yaw - a.yaw, 2.0 * M_PI), 2.0 * M_PI)};
+  const SegmentMotion m = segmentMotion(a, b, options_.max_reverse);
+  const double r = std::max(world_.footprintRadius(), 1e-3);
+  const double t1 = std::fabs(m.turn_start) * r;
+  const double t2 = m.length;
+  const double t3 = std::fabs(m.turn_end) * r;
+  const double total = t1 + t2 + t3;
+  if (total <= 0.0)
+    return b;
+  double s = t * total;
+  if (s <= t1)
+    return {a.x, a.y, std::remainder(a.yaw + m.turn_start * (s / t1), 2.0 * M_PI)};
+  s -= t1;
+  if (s <= t2)
+  {
+    const double f = t2 > 0.0 ? s / t2 : 1.0;
+    return {a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), m.heading};
+  }
+  s -= t2;
+  return {b.x, b.y, std::remainder(m.heading + m.turn_end * (s / t3), 2.0 * M_PI)};
+}
+
+int DrivePlanner::steps(const Pose2D& a, const Pose2D& b, double step) const
+{
+  // Translation plus radius times rotation bounds every footprint point's displacement.
+  const double radius = world_.footprintRadius();
+  double d = std::hypot(b.x - a.x, b.y - a.y);
+  if (options_.skid_steer)
+  {
+    const SegmentMotion m = segmentMotion(a, b, options_.max_reverse);
+    d = m.length + radius * (std::fabs(m.turn_start) + std::fabs(m.turn_end));
+  }
+  else
+  {
+    d += radius * std::fabs(std::remainder(b.yaw - a.yaw, 2.0 * M_PI));
+  }
+  return std::max(1, static_cast<int>(std::ceil(d / step - EPS)));
 }
 
 double DrivePlanner::pathLength(const std::vector<Pose2D>& path)
@@ -226,7 +276,14 @@ bool DrivePlanner::motionFree(const Pose2D& a, const Pose2D& b) const
 {
   if (!poseFree(b))
     return false;
-  const int n = stepsFor(a, b, world_.footprintRadius(), options_.resolution);
+  if (options_.skid_steer)
+  {
+    // The poses where the turns meet the drive are the sweep's extremes: always checked.
+    const SegmentMotion m = segmentMotion(a, b, options_.max_reverse);
+    if (m.length > 0.0 && (!poseFree({a.x, a.y, m.heading}) || !poseFree({b.x, b.y, m.heading})))
+      return false;
+  }
+  const int n = steps(a, b, options_.resolution);
   // Coarse to fine (odd multiples of each power of two): collisions show up early.
   int top = 1;
   while (2 * top < n)
@@ -248,7 +305,7 @@ double DrivePlanner::pathClearance(const std::vector<Pose2D>& path, double cap) 
   {
     const Pose2D& a = path[k - 1];
     const Pose2D& b = path[k];
-    const int n = stepsFor(a, b, world_.footprintRadius(), options_.clearance_step);
+    const int n = steps(a, b, options_.clearance_step);
     for (int i = 1; i <= n && best > 0.0; ++i)
       best = world_.clearance(interpolate(a, b, static_cast<double>(i) / n), best);
   }
@@ -310,19 +367,68 @@ std::vector<Pose2D> DrivePlanner::sampledPath(const Pose2D& start, const Pose2D&
   return path;
 }
 
-void DrivePlanner::alignYaws(std::vector<Pose2D>& path) const
+bool DrivePlanner::canonicalYaws(std::vector<Pose2D>& path, std::string& why) const
 {
-  for (std::size_t i = 1; i + 1 < path.size(); ++i)
+  if (!options_.skid_steer)
   {
-    const double dx = path[i + 1].x - path[i].x;
-    const double dy = path[i + 1].y - path[i].y;
-    if (std::hypot(dx, dy) < 1e-6)
-      continue;
-    Pose2D p = path[i];
-    p.yaw = std::atan2(dy, dx);
-    if (poseFree(p) && motionFree(path[i - 1], p) && motionFree(p, path[i + 1]))
-      path[i] = p;
+    // Holonomic: face along the next segment where that stays free (the paper's drives).
+    for (std::size_t i = 1; i + 1 < path.size(); ++i)
+    {
+      const double dx = path[i + 1].x - path[i].x;
+      const double dy = path[i + 1].y - path[i].y;
+      if (std::hypot(dx, dy) < 1e-6)
+        continue;
+      Pose2D p = path[i];
+      p.yaw = std::atan2(dy, dx);
+      if (poseFree(p) && motionFree(path[i - 1], p) && motionFree(p, path[i + 1]))
+        path[i] = p;
+    }
+    return true;
   }
+  // Each interior waypoint takes the driving heading of the segment before or after it, so
+  // that the base turns there exactly as a Goto controller turns between two segments (the
+  // shorter way from one heading to the other), and every segment keeps its direction
+  // (forward / backwards: the rule depends on both waypoint yaws).
+  const std::size_t n = path.size();
+  std::vector<SegmentMotion> want(n);
+  for (std::size_t i = 1; i < n; ++i)
+    want[i] = segmentMotion(path[i - 1], path[i], options_.max_reverse);
+  auto keeps = [&](std::size_t k)
+  {
+    if (k < 1 || k >= n || want[k].length == 0.0)
+      return true;
+    return segmentMotion(path[k - 1], path[k], options_.max_reverse).reverse == want[k].reverse;
+  };
+  for (std::size_t i = 1; i + 1 < n; ++i)
+  {
+    if (want[i].length == 0.0 || want[i + 1].length == 0.0)
+      continue;
+    const double original = path[i].yaw;
+    bool done = false;
+    for (double yaw : {want[i + 1].heading, want[i].heading})
+    {
+      path[i].yaw = yaw;
+      if ((done = keeps(i) && keeps(i + 1)))
+        break;
+    }
+    if (!done)
+    {
+      path[i].yaw = original;
+      why = "the skid-steer base cannot keep the driving directions at waypoint " +
+            std::to_string(i) + " " + formatPose(path[i]);
+      return false;
+    }
+  }
+  for (std::size_t i = 1; i < path.size(); ++i)
+  {
+    if (!motionFree(path[i - 1], path[i]))
+    {
+      why = "the skid-steer base cannot drive waypoint " + std::to_string(i - 1) + " " +
+            formatPose(path[i - 1]) + " -> " + formatPose(path[i]) + " (turning in place collides)";
+      return false;
+    }
+  }
+  return true;
 }
 
 bool DrivePlanner::connected(const Pose2D& a, const Pose2D& b) const
@@ -514,27 +620,53 @@ DriveResult DrivePlanner::plan(const Pose2D& start, const Pose2D& goal, uint32_t
     return std::string(what) + " " + formatPose(p) + (by_carried ? ": the carried component" : "") +
            " collides with " + (hit >= 0 ? world_.objects()[hit].name : std::string("?"));
   };
+  // Skid-steer: leave the start by backing out straight and reach the goal by driving in
+  // straight, so that the turns happen away from what the robot docks at (and odometry drift
+  // along the way does not swing the carried component into it); plain drives when there is no
+  // room for that.
+  const double out = options_.skid_steer ? options_.dock_distance : 0.0;
+  const Pose2D backed{start.x - out * std::cos(start.yaw), start.y - out * std::sin(start.yaw),
+                      start.yaw};
+  const Pose2D before{goal.x - out * std::cos(goal.yaw), goal.y - out * std::sin(goal.yaw),
+                      goal.yaw};
+  const bool framed = out > 0.0 && poseFree(start) && poseFree(goal) &&
+                      distance(start, goal) > 2.0 * out && poseFree(backed) && poseFree(before) &&
+                      motionFree(start, backed) && motionFree(before, goal);
+  auto frame = [&](std::vector<Pose2D> core)
+  {
+    if (!framed || core.empty())
+      return core;
+    core.insert(core.begin(), start);
+    core.push_back(goal);
+    return core;
+  };
+  const Pose2D& from = framed ? backed : start;
+  const Pose2D& to = framed ? before : goal;
   if (!poseFree(start))
     r.reason = why("start pose", start);
   else if (!poseFree(goal))
     r.reason = why("goal pose", goal);
-  else if (!(r.path = candidatePath(start, goal, false)).empty())
+  else if (!(r.path = frame(candidatePath(from, to, false))).empty())
     r.found = true;
-  else if (!connected(start, goal))
+  else if (!connected(from, to))
     r.reason = "no free corridor for the robot's base connects them";
-  else if (!(r.path = candidatePath(start, goal, true)).empty())
+  else if (!(r.path = frame(candidatePath(from, to, true))).empty())
     r.found = true;
   else
   {
     std::string detail;
-    r.path = sampledPath(start, goal, seed, detail);
+    r.path = frame(sampledPath(from, to, seed, detail));
     r.found = r.sampled = !r.path.empty();
     if (!r.found)
       r.reason = detail;
   }
+  if (r.found && !canonicalYaws(r.path, r.reason))
+  {
+    r.found = false;
+    r.path.clear();
+  }
   if (r.found)
   {
-    alignYaws(r.path);
     r.length = std::max(pathLength(r.path), distance(start, goal));
     r.clearance = pathClearance(r.path, options_.clearance_cap);
   }

@@ -25,8 +25,10 @@ constexpr double MIN_STORAGE_DEPTH = 0.5;
 constexpr double MAX_STORAGE_DEPTH = 50.0;
 constexpr int MAX_OBSTACLES = 200;
 constexpr double SLOT_GAP = 0.3;             // free floor between stored components in a row
-constexpr double AISLE_CLEARANCE = 0.6;      // between a picking robot's back and the next row
-constexpr double WALL_CLEARANCE = 0.3;       // between a picking robot's side and a wall
+constexpr double LANE_CLEARANCE = 0.25;      // spare width of a storage lane (m)
+constexpr double BACK_GAP = 0.3;             // between two storage columns back to back (m)
+constexpr double WALL_CLEARANCE = 0.3;       // between a storage column and a wall (m)
+constexpr double STORAGE_EDGE = 0.35;        // between the south wall and the first slot (m)
 constexpr double STRUCTURE_CLEARANCE = 1.5;  // obstacle-free floor around the structure
 constexpr double STORAGE_CLEARANCE = 1.0;    // obstacle-free floor around the storage area
 constexpr double START_CLEARANCE = 0.5;      // obstacle-free floor around the robot start
@@ -92,38 +94,86 @@ Outcome checkOptions(const LatticeOptions& o, double node_size)
 /// Lays the slots out in rows from the north edge of the storage strip: node rows first, then
 /// beam rows (beams along x). Each row has an aisle north of it where the robot stands to pick
 /// (the pick pose lies approach_standoff north of a slot of yaw 0). Returns the strip depth.
-double layOutSlots(GoalSpec& goal, double room_width, double beam_length)
+/// Storage in columns along y, so that the robot can take a component out and turn with it:
+/// a skid-steer base carrying a beam 2 m wide turns only in the open. The columns come in pairs
+/// facing each other across a lane; each component lies along y and is picked from the lane
+/// side (slot yaw +90 deg: picked from the west; -90 deg: from the east). The lane fits the robot
+/// standing at a pick pose, backing out by approach_standoff and turning round with the widest
+/// component held ahead; at its north end it opens onto the floor around the structure.
+/// Returns the storage depth (y); widens `room_width` when not even one column fits.
+double layOutSlots(GoalSpec& goal, double& room_width, double beam_length)
 {
   const StructureSpec& st = goal.structure;
-  const double row_pitch =
-      goal.manipulator.approach_standoff + 0.5 * goal.manipulator.footprint[0] + AISLE_CLEARANCE;
-  const double node_pitch = st.node_size[0] + SLOT_GAP;
-  const double beam_pitch = beam_length + SLOT_GAP;
-  // Keep the picking robot (its width across the aisle) off the side walls.
-  const double side = 0.5 * goal.manipulator.footprint[1] + WALL_CLEARANCE;
-  const double usable = std::max(room_width - 2.0 * side, beam_pitch);
-  const int nodes_per_row = std::max(1, static_cast<int>(std::floor(usable / node_pitch)));
-  const int beams_per_row = std::max(1, static_cast<int>(std::floor(usable / beam_pitch)));
-  const int node_rows = (static_cast<int>(st.nodes.size()) + nodes_per_row - 1) / nodes_per_row;
-  const int beam_rows = (static_cast<int>(st.beams.size()) + beams_per_row - 1) / beams_per_row;
+  const ManipulatorSpec& m = goal.manipulator;
+  const double d = m.approach_standoff;
+  const double carry_radius = std::hypot(d + 0.5 * std::max(st.beam_section[0], st.node_size[0]),
+                                         0.5 * std::max(beam_length, st.node_size[1]));
+  const double turn_radius =
+      std::max(carry_radius, std::hypot(0.5 * m.footprint[0], 0.5 * m.footprint[1]));
+  const double lane = 2.0 * d + turn_radius + LANE_CLEARANCE;
+  const double half = 0.5 * std::max(st.beam_section[0], st.node_size[0]);
+  // Column x positions, east to west: A (picked from the west), then B across the lane
+  // (picked from the east), then the next pair back to back with B.
+  std::vector<std::pair<double, double>> columns;  // x, slot yaw
+  room_width = std::max(room_width, lane + 2.0 * WALL_CLEARANCE + 2.0 * half);
+  for (double xa = room_width - WALL_CLEARANCE - half;; xa -= lane + BACK_GAP + 2.0 * half)
+  {
+    if (xa - 2.0 * d - turn_radius < 0.0)
+      break;
+    columns.emplace_back(xa, 0.5 * M_PI);
+    const double xb = xa - lane;
+    if (xb - half < WALL_CLEARANCE)
+      break;
+    columns.emplace_back(xb, -0.5 * M_PI);
+  }
+  std::vector<std::pair<std::string, double>> items;  // id, length along the column
+  for (const NodeSpec& n : st.nodes)
+    items.emplace_back(n.id, st.node_size[1] + SLOT_GAP);
+  for (const BeamSpec& b : st.beams)
+    items.emplace_back(b.id, beam_length + SLOT_GAP);
+  double total = 0.0;
+  double longest = 0.0;
+  for (const auto& item : items)
+  {
+    total += item.second;
+    longest = std::max(longest, item.second);
+  }
+  // The shortest column depth that holds everything, filling columns in order.
+  const int count = static_cast<int>(columns.size());
+  double depth = std::ceil(std::max(longest, total / count) * 10.0 - 1e-9) / 10.0;
+  for (;; depth += 0.1)
+  {
+    int column = 0;
+    double used = 0.0;
+    for (const auto& item : items)
+    {
+      if (used + item.second > depth + 1e-9)
+      {
+        ++column;
+        used = 0.0;
+      }
+      used += item.second;
+    }
+    if (column < count)
+      break;
+  }
   auto& slots = goal.environment.storage.slots;
   slots.clear();
-  // Row centres are measured down from the strip's north edge (y = depth), set once known.
-  for (std::size_t k = 0; k < st.nodes.size(); ++k)
+  int column = 0;
+  double used = 0.0;
+  for (const auto& [id, length] : items)
   {
-    const int row = static_cast<int>(k) / nodes_per_row;
-    const int col = static_cast<int>(k) % nodes_per_row;
-    slots.push_back(
-        {st.nodes[k].id, {tidy(side + node_pitch * (col + 0.5)), -row_pitch * (row + 0.5), 0.0}});
+    if (used + length > depth + 1e-9)
+    {
+      ++column;
+      used = 0.0;
+    }
+    slots.push_back({id,
+                     {tidy(columns[column].first), tidy(STORAGE_EDGE + used + 0.5 * length),
+                      tidy(columns[column].second)}});
+    used += length;
   }
-  for (std::size_t k = 0; k < st.beams.size(); ++k)
-  {
-    const int row = node_rows + static_cast<int>(k) / beams_per_row;
-    const int col = static_cast<int>(k) % beams_per_row;
-    slots.push_back(
-        {st.beams[k].id, {tidy(side + beam_pitch * (col + 0.5)), -row_pitch * (row + 0.5), 0.0}});
-  }
-  return row_pitch * (node_rows + beam_rows);
+  return tidy(depth + 2.0 * STORAGE_EDGE);
 }
 
 }  // namespace
@@ -162,10 +212,9 @@ Outcome makeLatticeGoal(const LatticeOptions& options, GoalSpec& goal)
   // margin, structure footprint, margin.
   const double foot_w = w * s + st.node_size[0];
   const double foot_h = h * s + st.node_size[1];
-  const double room_w = tidy(foot_w + 2.0 * options.margin);
+  double room_w = tidy(foot_w + 2.0 * options.margin);
   const double depth = tidy(std::max(options.storage_depth, layOutSlots(g, room_w, s - ns)));
-  for (StorageSlotSpec& slot : g.environment.storage.slots)
-    slot.pose.y = tidy(slot.pose.y + depth);
+  room_w = tidy(room_w);
   const double room_h = tidy(depth + 2.0 * options.margin + foot_h);
   g.environment.bounds = {{{0.0, 0.0}}, {{room_w, room_h}}};
   g.environment.storage.area = {{{0.0, 0.0}}, {{room_w, depth}}};

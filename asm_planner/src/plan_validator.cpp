@@ -80,7 +80,8 @@ Outcome validatePlan(const AssemblyGraph& graph, const Plan& plan)
   return Outcome::success("plan valid");
 }
 
-Outcome validatePlanPaths(const AssemblyModel& model, const Plan& plan, double resolution)
+Outcome validatePlanPaths(const AssemblyModel& model, const Plan& plan, double resolution,
+                          bool skid_steer, double max_reverse)
 {
   using geometry::OrientedBox;
   const GoalSpec& goal = model.goal();
@@ -105,53 +106,74 @@ Outcome validatePlanPaths(const AssemblyModel& model, const Plan& plan, double r
     {
       const Pose2D& a = path[i];
       const Pose2D& b = path.size() == 1 ? path[i] : path[i + 1];
-      const double turn = std::remainder(b.yaw - a.yaw, 2.0 * M_PI);
-      const double len =
-          std::hypot(b.x - a.x, b.y - a.y) + std::abs(turn) * std::hypot(half.x, half.y);
-      const int steps = std::max(1, static_cast<int>(std::ceil(len / resolution)));
-      for (int k = 0; k <= steps; ++k)
+      // The motion as phases: (start pose, turn, drive) pieces, each sampled densely.
+      const double radius = std::hypot(half.x, half.y) + goal.manipulator.approach_standoff;
+      std::vector<std::pair<Pose2D, Pose2D>> phases;
+      const double dist = std::hypot(b.x - a.x, b.y - a.y);
+      if (!skid_steer || dist < 1e-9)
       {
-        const double t = static_cast<double>(k) / steps;
-        const Pose2D p{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.yaw + t * turn};
-        const OrientedBox robot{{p.x, p.y}, half, p.yaw};
-        auto where = [&]()
+        phases.emplace_back(a, b);
+      }
+      else
+      {
+        const double dir = std::atan2(b.y - a.y, b.x - a.x);
+        const bool back =
+            std::cos(a.yaw - dir) < 0 && std::cos(b.yaw - dir) < 0 && dist <= max_reverse + 1e-9;
+        const double heading = back ? dir + M_PI : dir;
+        phases.emplace_back(a, Pose2D{a.x, a.y, heading});
+        phases.emplace_back(Pose2D{a.x, a.y, heading}, Pose2D{b.x, b.y, heading});
+        phases.emplace_back(Pose2D{b.x, b.y, heading}, b);
+      }
+      for (const auto& [from, to] : phases)
+      {
+        const double turn = std::remainder(to.yaw - from.yaw, 2.0 * M_PI);
+        const double len = std::hypot(to.x - from.x, to.y - from.y) + std::abs(turn) * radius;
+        const int steps = std::max(1, static_cast<int>(std::ceil(len / resolution)));
+        for (int k = 0; k <= steps; ++k)
         {
-          char buf[96];
-          std::snprintf(buf, sizeof(buf), " at (%.2f, %.2f)", p.x, p.y);
-          return what + buf;
-        };
-        if (!geometry::inside(robot, goal.environment.bounds))
-          return Outcome::failure(StatusCode::INVALID_REQUEST, where() + " leaves the room");
-        for (const auto& [name, box] : fixed)
-          if (geometry::overlap(robot, box))
-            return Outcome::failure(StatusCode::INVALID_REQUEST, where() + " hits " + name);
-        for (int c : installed)
-          if (geometry::overlap(robot, box_of(c)))
+          const double t = static_cast<double>(k) / steps;
+          const Pose2D p{from.x + t * (to.x - from.x), from.y + t * (to.y - from.y),
+                         from.yaw + t * turn};
+          const OrientedBox robot{{p.x, p.y}, half, p.yaw};
+          auto where = [&]()
+          {
+            char buf[96];
+            std::snprintf(buf, sizeof(buf), " at (%.2f, %.2f)", p.x, p.y);
+            return what + buf;
+          };
+          if (!geometry::inside(robot, goal.environment.bounds))
+            return Outcome::failure(StatusCode::INVALID_REQUEST, where() + " leaves the room");
+          for (const auto& [name, box] : fixed)
+            if (geometry::overlap(robot, box))
+              return Outcome::failure(StatusCode::INVALID_REQUEST, where() + " hits " + name);
+          for (int c : installed)
+            if (geometry::overlap(robot, box_of(c)))
+              return Outcome::failure(StatusCode::INVALID_REQUEST,
+                                      where() + " hits installed " + model.component(c).id);
+          if (carried < 0)
+            continue;
+          const Component& cc = model.component(carried);
+          const double sd = goal.manipulator.approach_standoff;
+          const double rel = cc.yaw - cc.approaches[approach].yaw;
+          const OrientedBox held{
+              {p.x + sd * std::cos(p.yaw), p.y + sd * std::sin(p.yaw)},
+              {std::max(cc.size[0] / 2 - 0.01, 0.0), std::max(cc.size[1] / 2 - 0.01, 0.0)},
+              p.yaw + rel};
+          if (!geometry::inside(held, goal.environment.bounds))
             return Outcome::failure(StatusCode::INVALID_REQUEST,
-                                    where() + " hits installed " + model.component(c).id);
-        if (carried < 0)
-          continue;
-        const Component& cc = model.component(carried);
-        const double sd = goal.manipulator.approach_standoff;
-        const double rel = cc.yaw - cc.approaches[approach].yaw;
-        const OrientedBox held{
-            {p.x + sd * std::cos(p.yaw), p.y + sd * std::sin(p.yaw)},
-            {std::max(cc.size[0] / 2 - 0.01, 0.0), std::max(cc.size[1] / 2 - 0.01, 0.0)},
-            p.yaw + rel};
-        if (!geometry::inside(held, goal.environment.bounds))
-          return Outcome::failure(StatusCode::INVALID_REQUEST,
-                                  where() + ": the carried " + cc.id + " leaves the room");
-        for (const auto& [name, box] : fixed)
-          if (geometry::overlap(held, box))
-            return Outcome::failure(StatusCode::INVALID_REQUEST,
-                                    where() + ": the carried " + cc.id + " hits " + name);
-        const std::vector<int>& joins = model.neighbours(carried);
-        for (int c : installed)
-          if (std::find(joins.begin(), joins.end(), c) == joins.end() &&
-              geometry::overlap(held, box_of(c)))
-            return Outcome::failure(
-                StatusCode::INVALID_REQUEST,
-                where() + ": the carried " + cc.id + " hits installed " + model.component(c).id);
+                                    where() + ": the carried " + cc.id + " leaves the room");
+          for (const auto& [name, box] : fixed)
+            if (geometry::overlap(held, box))
+              return Outcome::failure(StatusCode::INVALID_REQUEST,
+                                      where() + ": the carried " + cc.id + " hits " + name);
+          const std::vector<int>& joins = model.neighbours(carried);
+          for (int c : installed)
+            if (std::find(joins.begin(), joins.end(), c) == joins.end() &&
+                geometry::overlap(held, box_of(c)))
+              return Outcome::failure(
+                  StatusCode::INVALID_REQUEST,
+                  where() + ": the carried " + cc.id + " hits installed " + model.component(c).id);
+        }
       }
     }
     return Outcome::success();

@@ -1,8 +1,9 @@
 /// @file drive_planner.h
-/// Holonomic SE(2) drives of the robot base through a MotionWorld: the first free path of a
-/// fixed candidate list (the direct segment, backing out / approaching straight, turning in
-/// place), else OMPL RRTConnect with path simplification, seeded per query so that a drive is a
-/// deterministic function of (world, scene, start, goal, seed). See README.motion.md.
+/// SE(2) drives of the robot base through a MotionWorld (skid-steer or holonomic motions): the
+/// first free path of a fixed candidate list (the direct segment, backing out / approaching
+/// straight, turning in place), else OMPL RRTConnect with path simplification, seeded per query so
+/// that a drive is a deterministic function of (world, scene, start, goal, seed). See
+/// README.motion.md.
 #pragma once
 
 #include <cstdint>
@@ -23,7 +24,32 @@ struct DriveOptions
   double clearance_step = 0.1;     ///< spacing of the clearance samples along a path (m)
   double clearance_cap = 1.0;      ///< clearances are reported up to this value (m)
   double grid_resolution = 0.1;    ///< cell size of the connectivity pre-check (m; <= 0: off)
+  /// Skid-steer motions (the default): the base turns in place and drives along its heading,
+  /// as the ATRV-2 (and asm_sim's Goto controller) does; false: the paper's holonomic motions.
+  bool skid_steer = true;
+  /// Skid-steer: the longest segment driven backwards (longer: turn round first), as asm_sim.
+  double max_reverse = 1.5;
+  /// Skid-steer: drives start by backing out this far straight and end by driving in this far
+  /// straight along the goal's yaw, when there is room (m; 0: off).
+  double dock_distance = 0.6;
 };
+
+/// How the base moves along one waypoint segment a -> b under the skid-steer model (the
+/// contract of a Goto's waypoints, shared with asm_sim): it turns in place from a.yaw to
+/// `heading`, drives straight to b (backwards when `reverse`), then turns in place to b.yaw.
+/// A segment is driven backwards when both waypoint yaws face away from it and it is at most
+/// `max_reverse` long. A zero-length segment only turns.
+struct SegmentMotion
+{
+  double heading = 0.0;     ///< yaw while driving (rad)
+  bool reverse = false;     ///< driven backwards
+  double turn_start = 0.0;  ///< signed turn at a (rad, the shorter way)
+  double length = 0.0;      ///< straight drive (m)
+  double turn_end = 0.0;    ///< signed turn at b (rad, the shorter way)
+};
+
+/// The skid-steer motion of the segment a -> b.
+SegmentMotion segmentMotion(const Pose2D& a, const Pose2D& b, double max_reverse);
 
 /// A planned drive.
 struct DriveResult
@@ -70,8 +96,12 @@ class DrivePlanner
   /// min(cap, smallest base clearance at samples every `clearance_step` along the path).
   double pathClearance(const std::vector<Pose2D>& path, double cap) const;
 
-  /// The pose at fraction t in [0, 1] of the motion a -> b.
-  static Pose2D interpolate(const Pose2D& a, const Pose2D& b, double t);
+  /// The pose at fraction t in [0, 1] of the motion a -> b (skid-steer: turn, drive, turn, by
+  /// arc length with one radian counted as `radius` metres; holonomic: linear, yaw along the
+  /// shorter arc).
+  Pose2D interpolate(const Pose2D& a, const Pose2D& b, double t) const;
+  /// Poses checked along the motion a -> b so that no footprint point moves more than `step`.
+  int steps(const Pose2D& a, const Pose2D& b, double step) const;
   /// Sum of the planar segment lengths.
   static double pathLength(const std::vector<Pose2D>& path);
 
@@ -82,7 +112,10 @@ class DrivePlanner
   std::vector<Pose2D> candidatePath(const Pose2D& start, const Pose2D& goal, bool detours) const;
   std::vector<Pose2D> sampledPath(const Pose2D& start, const Pose2D& goal, uint32_t seed,
                                   std::string& reason);
-  void alignYaws(std::vector<Pose2D>& path) const;
+  /// Skid-steer: gives every interior waypoint the heading of the segment after it (so that the
+  /// base turns there exactly as a Goto controller turns between segments), keeping each
+  /// segment's direction; false when the path is then no longer free (its reason in `why`).
+  bool canonicalYaws(std::vector<Pose2D>& path, std::string& why) const;
 
   MotionWorld& world_;
   DriveOptions options_;

@@ -16,10 +16,15 @@ namespace asm_planner
 Outcome validatePlan(const AssemblyGraph& graph, const Plan& plan);
 
 /// Checks every Goto path of the plan (retrieve and install drives, setup tasks) with planar
-/// boxes, independently of the motion planner's FCL world: the robot footprint, at poses
-/// interpolated every `resolution` metres along each segment (yaw along the shorter arc), must
-/// stay inside the room and off every obstacle and every component installed in the step's
-/// source state. INVALID_REQUEST naming the step, the drive and the point otherwise.
-Outcome validatePlanPaths(const AssemblyModel& model, const Plan& plan, double resolution = 0.05);
+/// boxes, independently of the motion planner's FCL world: the robot footprint (with the carried
+/// component on install drives), at poses every `resolution` metres of motion, must stay inside
+/// the room and off every obstacle and every component installed in the step's source state.
+/// Skid-steer (the Goto contract, see SegmentMotion in drive_planner.h): along each segment the
+/// base turns in place onto the segment (backwards when both waypoint yaws face away from it and
+/// it is at most `max_reverse` long), drives straight, and turns in place to the next waypoint's
+/// yaw; holonomic: position and yaw interpolated together. INVALID_REQUEST naming the step, the
+/// drive and the point otherwise.
+Outcome validatePlanPaths(const AssemblyModel& model, const Plan& plan, double resolution = 0.05,
+                          bool skid_steer = true, double max_reverse = 1.5);
 
 }  // namespace asm_planner
