@@ -1,6 +1,10 @@
 #!/usr/bin/env bash
-# The main job of asm. For now: plans the four-square lattice and prints the plan and the graph
-# figures. Usage: ./launch_scripts/demo.sh [--scenario NAME | --goal FILE] [plan options...]
+# The main job of asm: sets up, plans the goal (plan figures, results/plan.svg), then runs the
+# whole loop headless (simulator, planner node, executive) with a fault schedule that exercises
+# every automatic recovery level, printing a progress line per step and a summary, and writes
+# results/run.svg (the run's top view), results/timeline.svg, results/run.json and results/run.bag.
+# Usage: ./launch_scripts/demo.sh [--scenario NAME | --goal FILE] [--faults FILE|none] [--rviz]
+#        [--seed N] [plan options...]
 set -euo pipefail
 export PATH="/usr/bin:/bin:/usr/sbin:/sbin:${PATH}"
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -9,16 +13,42 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 set +u
 source "$root/build/devel/setup.bash"
 set -u
+export ROS_HOSTNAME=localhost
 
 goal="$root/asm_planner/scenarios/four_square_lattice.yaml"
+faults="$root/launch_scripts/faults/default.yaml"
+run_args=()
 extra=()
 while [ $# -gt 0 ]; do
   case "$1" in
-    --scenario) goal="$root/asm_planner/scenarios/$2.yaml"; shift 2 ;;
-    --goal) goal="$2"; shift 2 ;;
+    --scenario)
+      goal="$root/asm_planner/scenarios/${2:?--scenario needs a name}.yaml"
+      [ -f "$goal" ] || { echo "demo: no scenario '$2' ($goal); the scenarios are:" \
+        "$(cd "$root/asm_planner/scenarios" && ls ./*.yaml | sed 's|^\./||; s|\.yaml$||' | tr '\n' ' ')" >&2; exit 2; }
+      shift 2 ;;
+    --goal) goal="${2:?--goal needs a file}"; shift 2 ;;
+    --faults) faults="${2:?--faults needs a file or none}"; shift 2 ;;
+    --rviz) run_args+=(--rviz); shift ;;
+    --seed) run_args+=(--seed "${2:?--seed needs a number}"); shift 2 ;;
     *) extra+=("$1"); shift ;;
   esac
 done
+[ -f "$goal" ] || { echo "demo: no such goal file: $goal" >&2; exit 2; }
+if [ "$faults" != "none" ] && [ ! -f "$faults" ]; then
+  echo "demo: no such fault schedule: $faults" >&2
+  exit 2
+fi
 mkdir -p "$root/results"
 echo "demo: planning $(basename "$goal")"
-rosrun asm_planner plan "$goal" --count --out "$root/results/plan.yaml" --svg "$root/results/plan.svg" "${extra[@]}"
+rosrun asm_planner plan "$goal" --count --cost motion --weight 1.5 --out "$root/results/plan.yaml" \
+  --svg "$root/results/plan.svg" "${extra[@]}" || echo "demo: the plan CLI failed (see above)"
+
+echo "demo: running the whole loop on $(basename "$goal"), faults: $faults"
+set +e
+rosrun asm_test run_assembly --goal "$goal" --faults "$faults" \
+  --log "$root/results/run.json" --svg-dir "$root/results" --bag "$root/results/run.bag" \
+  --launch-log "$root/results/launch.log" "${run_args[@]}"
+status=$?
+set -e
+echo "demo: results in $root/results (plan.svg, run.svg, timeline.svg, run.json, run.bag)"
+exit $status

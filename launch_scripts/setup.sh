@@ -13,7 +13,7 @@ packages=(build-essential cmake ros-base-dev python3-rostest librostest-dev rosb
   libbullet-dev libeigen3-dev liblcm-dev liblcm-bin libstd-srvs-dev libgtest-dev libyaml-cpp-dev
   libvisualization-msgs-dev python3-yaml clang-format
   libgeometry-msgs-dev python3-visualization-msgs libactionlib-msgs-dev python3-actionlib-msgs
-  libros-rosgraph-msgs-dev python3-rosgraph-msgs)
+  libros-rosgraph-msgs-dev python3-rosgraph-msgs python3-rosbag python3-rospkg python3-rosnode)
 
 missing=()
 for p in "${packages[@]}"; do

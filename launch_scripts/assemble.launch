@@ -1,0 +1,66 @@
+<!-- The whole loop: planner_node + executive + simulator (+ rviz), on simulated time.
+       roslaunch launch_scripts/assemble.launch                                   # four_square_lattice
+       roslaunch launch_scripts/assemble.launch scenario:=single_square faults:=$PWD/launch_scripts/faults/default.yaml
+       roslaunch launch_scripts/assemble.launch goal_file:=/path/goal.yaml rviz:=true
+     The launch starts the nodes; the assembly starts with a goal on /executive/assemble, e.g.
+       rostopic pub -1 /executive/assemble/goal asm_msgs/AssembleStructureActionGoal "{goal: {time_limit: 60}}"
+     or with `rosrun asm_test run_assembly` (which starts this launch itself, watches the run and
+     checks the result). Faults: `faults` (a schedule, asm_sim/README.md "Fault schedules") is sent
+     once the simulator is up; by hand: rosrun asm_sim inject_fault TYPE ... -->
+<launch>
+  <arg name="scenario" default="four_square_lattice" doc="a goal file of asm_planner/scenarios, without .yaml"/>
+  <arg name="goal_file" default="$(find asm_planner)/scenarios/$(arg scenario).yaml" doc="overrides scenario"/>
+  <arg name="faults" default="" doc="fault schedule YAML sent when the simulator is up ('': none)"/>
+  <arg name="rviz" default="false" doc="also start rviz with launch_scripts/asm.rviz"/>
+  <arg name="seed" default="0" doc="simulator seed (slip, placement noise)"/>
+  <arg name="real_time_factor" default="0" doc="simulator pacing while a behaviour runs (0: as fast as possible)"/>
+  <arg name="cost_model" default="motion" doc="planner edge cost: motion (OMPL drives the robot can follow) or proxy"/>
+  <arg name="weight" default="1.5" doc="planner weighted A* (1: optimal; the optimal motion search on four squares takes minutes)"/>
+  <arg name="threads" default="1" doc="planner: edges evaluated at once"/>
+  <arg name="lcm_url" default="udpm://239.255.76.67:7667?ttl=0"/>
+  <arg name="fault_channel" default="ASM_FAULT" doc="LCM fault channel (unique per run when several runs share a host)"/>
+  <arg name="progress_file" default="" doc="executive progress file ('': none)"/>
+  <arg name="respawn" default="false" doc="respawn the executive and the planner when they die"/>
+  <arg name="operator" default="true" doc="level 4 through the executive's operator topics (false: fail instead)"/>
+  <arg name="sim_config" default="$(dirname)/config/sim_default.yaml" doc="simulator overrides (~config/NAME: value)"/>
+  <arg name="executive_config" default="$(dirname)/config/executive_sim.yaml" doc="executive overrides for the simulator"/>
+
+  <param name="/use_sim_time" value="true"/>
+
+  <node pkg="asm_sim" type="sim_node" name="sim" output="log" required="true">
+    <param name="goal_file" value="$(arg goal_file)"/>
+    <rosparam command="load" file="$(arg sim_config)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="real_time_factor" value="$(arg real_time_factor)"/>
+    <param name="lcm_url" value="$(arg lcm_url)"/>
+    <param name="fault_channel" value="$(arg fault_channel)"/>
+    <!-- One square fiducial gives the full pose: a carried component shows the camera one face,
+         and the first component of a plan has no installed neighbour to see. -->
+    <param name="align_min_visible" value="1"/>
+    <!-- The run record's trace of the robot: a state every 0.2 simulated s, however fast. -->
+    <param name="state_sim_period" value="0.2"/>
+  </node>
+
+  <node pkg="asm_planner" type="planner_node" name="planner_node" output="log" respawn="$(arg respawn)">
+    <rosparam command="load" file="$(find asm_planner)/config/planner.yaml"/>
+    <param name="goal_file" value="$(arg goal_file)"/>
+    <param name="cost_model" value="$(arg cost_model)"/>
+    <param name="weight" value="$(arg weight)"/>
+    <param name="threads" value="$(arg threads)"/>
+  </node>
+
+  <node pkg="asm_executive" type="executive_node" name="executive" output="log" respawn="$(arg respawn)">
+    <rosparam command="load" file="$(find asm_executive)/config/executive.yaml"/>
+    <rosparam command="load" file="$(arg executive_config)"/>
+    <param name="progress_file" value="$(arg progress_file)"/>
+    <param name="operator" value="$(arg operator)"/>
+  </node>
+
+  <node if="$(eval faults != '')" pkg="asm_test" type="send_faults" name="send_faults" output="screen">
+    <param name="schedule" value="$(arg faults)"/>
+    <param name="channel" value="$(arg fault_channel)"/>
+    <param name="url" value="$(arg lcm_url)"/>
+  </node>
+
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/asm.rviz"/>
+</launch>

@@ -1,0 +1,11 @@
+# executive_node overrides for running against asm_sim (loaded by assemble.launch after
+# asm_executive/config/executive.yaml). Each value says why the simulator needs it.
+
+# At a storage slot only the component's own face looks at the camera: the simulator's Align
+# (2 markers needed) cannot succeed there. The grasp tolerates the drift (0.3 m / 0.35 rad), and
+# InstallComponent's Align corrects the odometry before the install.
+align_before_grasp: true
+# The simulator's time (s) is the executive's time: a planner call of several wall seconds is
+# short in sim time only when the sim idles at real time (idle_real_time_factor 1), so these stay.
+planner_timeout: 10.0
+plan_time_limit: 60.0

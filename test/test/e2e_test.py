@@ -1,0 +1,105 @@
+#!/usr/bin/env python3
+"""End-to-end rostest: the launch file (test/*.test) starts assemble.launch (simulator, planner,
+executive, faults); this node sends one AssembleStructure goal, drives the run (optionally
+killing nodes mid-run, answering an operator request) and checks the real outcome.
+
+Parameters (private): goal_file; expect_level (contingency | repair | replan | operator_requests | any | none:
+that level, and no later one unless `allow_higher`, must have happened); restart_executive_after,
+kill_planner_after (components installed before the kill); operator_retry (answer operator
+requests with RETRY after CLEAR_ESTOP); timeout (wall s); log (write the run record there)."""
+import json
+import subprocess
+import sys
+import threading
+import time
+import unittest
+
+import rospy
+
+import asm_msgs.msg as am
+from asm_test import goal as goalcheck
+from asm_test import runner
+
+LEVEL_ORDER = ['contingency', 'repair', 'replan', 'operator_requests']
+
+
+class EndToEnd(unittest.TestCase):
+    """One run of the whole loop."""
+
+    def test_run(self):
+        goal = goalcheck.load_goal(rospy.get_param('~goal_file'))
+        expect = rospy.get_param('~expect_level', 'none')
+        allow_higher = rospy.get_param('~allow_higher', False)
+        timeout = rospy.get_param('~timeout', 120.0)
+        operator_retry = rospy.get_param('~operator_retry', False)
+        monitor = runner.RunMonitor(progress=sys.stdout)
+        monitor.wait_for_system(timeout=60.0)
+        if operator_retry:
+            threading.Thread(target=self._answer_operator, args=(monitor,), daemon=True).start()
+        rec = runner.drive(
+            monitor, goal, timeout=timeout, time_limit=60.0,
+            restart_executive_after=rospy.get_param('~restart_executive_after', None),
+            kill_planner_after=rospy.get_param('~kill_planner_after', None),
+            stop_on_operator=not operator_retry)
+        log = rospy.get_param('~log', '')
+        if log:
+            with open(log, 'w') as f:
+                json.dump(rec, f)
+        summary = '\n'.join(runner_summary(rec))
+        self.assertFalse(rec['timed_out'], 'no result within %.0f s (a hang):\n%s'
+                         % (timeout, summary))
+        self.assertIsNone(rec['stopped'], summary)
+        self.assertEqual(rec['result']['name'], 'SUCCESS', summary)
+        self.assertTrue(rec['structure_ok'], summary)
+        self.assertEqual(rec['lost'], [], summary)
+        self.assertEqual(rec['running_at_end'], [], summary)
+        rc = rec['recoveries']
+        if expect == 'any':
+            pass
+        elif expect == 'none':
+            self.assertEqual(sum(rc[k] for k in LEVEL_ORDER), 0, summary)
+        else:
+            self.assertGreater(rc[expect], 0, 'expected level %s:\n%s' % (expect, summary))
+            if not allow_higher:
+                for k in LEVEL_ORDER[LEVEL_ORDER.index(expect) + 1:]:
+                    self.assertEqual(rc[k], 0, 'level %s beyond %s:\n%s' % (k, expect, summary))
+        for f in rec['faults']:
+            self.assertTrue(f['fired'], 'fault %d %s never fired:\n%s' % (f['id'], f['type'],
+                                                                         summary))
+        for e in rec['events']:
+            self.assertTrue(e['ok'], '%s failed' % e['event'])
+
+    def _answer_operator(self, monitor):
+        """Operator: clears the estop over LCM, then answers RETRY."""
+        pub = rospy.Publisher('/executive/operator_decision', am.OperatorDecision,
+                              queue_size=1, latch=True)
+        answered = 0
+        while not rospy.is_shutdown():
+            if len(monitor.operator_requests) > answered:
+                answered += 1
+                subprocess.call(['rosrun', 'asm_sim', 'inject_fault', 'CLEAR_ESTOP', '--channel',
+                                 rospy.get_param('~fault_channel', 'ASM_FAULT'),
+                                 '--wait-status'])
+                pub.publish(am.OperatorDecision(request_id=0,
+                                                decision=am.OperatorDecision.RETRY))
+            time.sleep(0.2)
+
+
+def runner_summary(rec):
+    """The summary lines plus the failed behaviours (what a failing test prints)."""
+    from asm_test.monitor import summary_lines
+    lines = summary_lines(rec)
+    failed = [b for b in rec['behaviours'] if b['code'] not in ('SUCCESS', None)]
+    for b in failed[:12]:
+        lines.append('  failed %s %s %s at %s: %s' % (
+            b['kind'], b.get('operation', ''), b.get('component', ''), b.get('pose_start'),
+            b['message'][:160]))
+    if rec.get('stopped'):
+        lines.append('stopped: ' + rec['stopped'])
+    return lines
+
+
+if __name__ == '__main__':
+    import rostest
+    rospy.init_node('e2e_test')
+    rostest.rosrun('asm_test', 'e2e_' + rospy.get_param('~case', 'run'), EndToEnd)
