@@ -40,7 +40,7 @@ class EndToEnd(unittest.TestCase):
             monitor, goal, timeout=timeout, time_limit=60.0,
             restart_executive_after=rospy.get_param('~restart_executive_after', None),
             kill_planner_after=rospy.get_param('~kill_planner_after', None),
-            stop_on_operator=not operator_retry)
+            operator_allowance=1 if operator_retry else 0)
         log = rospy.get_param('~log', '')
         if log:
             with open(log, 'w') as f:
@@ -70,12 +70,13 @@ class EndToEnd(unittest.TestCase):
             self.assertTrue(e['ok'], '%s failed' % e['event'])
 
     def _answer_operator(self, monitor):
-        """Operator: clears the estop over LCM, then answers RETRY."""
+        """Operator: clears the estop over LCM, then answers the first request RETRY (a second
+        request ends the run: see runner.drive's operator_allowance)."""
         pub = rospy.Publisher('/executive/operator_decision', am.OperatorDecision,
                               queue_size=1, latch=True)
         answered = 0
         while not rospy.is_shutdown():
-            if len(monitor.operator_requests) > answered:
+            if answered == 0 and monitor.operator_requests:
                 answered += 1
                 subprocess.call(['rosrun', 'asm_sim', 'inject_fault', 'CLEAR_ESTOP', '--channel',
                                  rospy.get_param('~fault_channel', 'ASM_FAULT'),

@@ -51,13 +51,14 @@ def _node_up(name):
 
 
 def drive(monitor, goal, timeout=300.0, time_limit=60.0, restart_executive_after=None,
-          kill_planner_after=None, stop_on_operator=True):
+          kill_planner_after=None, stop_on_operator=True, operator_allowance=0):
     """Runs one assembly with `monitor` (a RunMonitor whose system is up) and returns its record.
 
     `restart_executive_after=K`: once K components are installed, kill the executive (it must be
     respawned by its launch file) and send the goal again (the executive resumes from its
     progress file). `kill_planner_after=K`: once K are installed, kill planner_node (respawned).
-    `stop_on_operator`: an operator request ends the run (cancelled; recorded as such)."""
+    `stop_on_operator`: an operator request beyond the first `operator_allowance` (answered by
+    someone else) ends the run (cancelled; recorded as such)."""
     wall0 = time.monotonic()
     deadline = wall0 + timeout
     monitor.send(time_limit=time_limit, ignore_progress=True)
@@ -67,15 +68,15 @@ def drive(monitor, goal, timeout=300.0, time_limit=60.0, restart_executive_after
     stopped = None
     while time.monotonic() < deadline and not rospy.is_shutdown():
         def until():
-            if stop_on_operator and monitor.operator_requests:
+            if stop_on_operator and len(monitor.operator_requests) > operator_allowance:
                 return True
             n = monitor.installed_count()
             return any(k is not None and n >= k for k in pending.values())
         result = monitor.wait(deadline - time.monotonic(), until)
         if result is not None:
             break
-        if stop_on_operator and monitor.operator_requests:
-            stopped = 'operator request: ' + monitor.operator_requests[0]['reason']
+        if stop_on_operator and len(monitor.operator_requests) > operator_allowance:
+            stopped = 'operator request: ' + monitor.operator_requests[-1]['reason']
             monitor.client.cancel_all_goals()
             result = monitor.wait(10.0)
             break
