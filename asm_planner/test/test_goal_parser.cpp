@@ -445,27 +445,39 @@ TEST(Lattice, StorageGrowsWhenTheSlotsNeedIt)
   GoalSpec big;
   ASSERT_TRUE(makeLatticeGoal(latticeOptions(1, 1), small).ok());
   ASSERT_TRUE(makeLatticeGoal(latticeOptions(10, 10), big).ok());
-  // 1x1: one row of 4 nodes, two rows of beams (3 fit across the room), 2.1 m per row.
-  EXPECT_NEAR(small.environment.storage.area.max[1], 6.3, 1e-9);
+  // 1x1 (8.3 m wide room): three columns; 4 nodes and 4 beams fill 4.0 m of column.
+  EXPECT_NEAR(small.environment.storage.area.max[1], 4.7, 1e-9);
   EXPECT_GT(big.environment.storage.area.max[1], small.environment.storage.area.max[1]);
-  // Every row has its picking aisle: the pick pose (approach_standoff north of the slot) of
-  // each slot keeps the robot clear of every other stored component and inside the room.
+  // Every slot can be emptied by a skid-steer base: at the pick pose backed out by
+  // approach_standoff, the robot turns round with the component (a disc of the carried beam's
+  // reach) clear of every other stored component and inside the room, and the lane north of it
+  // (as wide as the carried beam) holds no slot.
   for (const GoalSpec* g : {&small, &big})
   {
     const auto& slots = g->environment.storage.slots;
-    const double standoff = g->manipulator.approach_standoff;
+    const double d = g->manipulator.approach_standoff;
+    const double beam = 2.0 - g->structure.node_size[0];
+    const double reach = std::hypot(d + 0.05, 0.5 * beam);
+    auto half = [&](const std::string& id) { return id[0] == 'n' ? 0.15 : 0.5 * beam; };
     for (const auto& a : slots)
     {
-      const double pick_y = a.pose.y + standoff;
-      EXPECT_LT(pick_y + 0.5 * g->manipulator.footprint[0], g->environment.bounds.max[1]);
-      EXPECT_GE(a.pose.x - 0.5 * g->manipulator.footprint[1], g->environment.bounds.min[0] + 0.25);
+      const double ux = -std::sin(a.pose.yaw), uy = std::cos(a.pose.yaw);  // slot +y: the lane
+      const double bx = a.pose.x + 2.0 * d * ux, by = a.pose.y + 2.0 * d * uy;
+      EXPECT_GE(bx - reach, g->environment.bounds.min[0]) << a.component;
+      EXPECT_LE(bx + reach, g->environment.bounds.max[0]) << a.component;
       for (const auto& b : slots)
       {
-        if (&a == &b || std::abs(b.pose.y - a.pose.y) < 1e-9)
+        if (&a == &b)
           continue;
-        // Rows other than its own lie outside the robot's footprint band at the pick pose.
-        EXPECT_GT(std::abs(b.pose.y - pick_y), 0.5 * g->manipulator.footprint[0] + 0.15)
-            << a.component << " picked over " << b.component;
+        // Slot boxes lie along y: half width 0.05 (beams) / 0.15 (nodes) across, half length along.
+        const double hx = b.component[0] == 'n' ? 0.15 : 0.05;
+        const double hy = half(b.component);
+        const double ex = std::max(0.0, std::fabs(b.pose.x - bx) - hx);
+        const double ey = std::max(0.0, std::fabs(b.pose.y - by) - hy);
+        EXPECT_GT(std::hypot(ex, ey), reach) << a.component << " turning near " << b.component;
+        if (b.pose.y > by)
+          EXPECT_GT(std::fabs(b.pose.x - bx) - hx, 0.5 * beam)
+              << a.component << "'s lane is blocked by " << b.component;
       }
     }
   }

@@ -90,20 +90,28 @@ ObstacleSpec box(const std::string& id, double x, double y, double sx, double sy
 /// Independent dense re-check of a path: every 5 mm of footprint motion.
 bool pathFreeDense(MotionWorld& world, const std::vector<Pose2D>& path)
 {
+  // The skid-steer Goto contract (SegmentMotion): turn onto the segment, drive, turn.
   const double r = world.footprintRadius();
   for (std::size_t i = 1; i < path.size(); ++i)
   {
+    const SegmentMotion m = segmentMotion(path[i - 1], path[i], DriveOptions().max_reverse);
     const Pose2D& a = path[i - 1];
     const Pose2D& b = path[i];
-    const double dyaw = std::remainder(b.yaw - a.yaw, 2 * M_PI);
-    const int n =
-        1 + static_cast<int>((std::hypot(b.x - a.x, b.y - a.y) + r * std::fabs(dyaw)) / 0.005);
-    for (int k = 0; k <= n; ++k)
+    const Pose2D phases[4] = {a, {a.x, a.y, a.yaw + m.turn_start}, {b.x, b.y, m.heading}, b};
+    for (int ph = 0; ph < 3; ++ph)
     {
-      const double t = static_cast<double>(k) / n;
-      const Pose2D p{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.yaw + t * dyaw};
-      if (!world.robotFree(p))
-        return false;
+      const Pose2D& p0 = phases[ph];
+      const Pose2D& p1 = phases[ph + 1];
+      const double dyaw = std::remainder(p1.yaw - p0.yaw, 2 * M_PI);
+      const int n = 1 + static_cast<int>(
+                            (std::hypot(p1.x - p0.x, p1.y - p0.y) + r * std::fabs(dyaw)) / 0.005);
+      for (int k = 0; k <= n; ++k)
+      {
+        const double t = static_cast<double>(k) / n;
+        const Pose2D p{p0.x + t * (p1.x - p0.x), p0.y + t * (p1.y - p0.y), p0.yaw + t * dyaw};
+        if (!world.robotFree(p))
+          return false;
+      }
     }
   }
   return true;
@@ -135,7 +143,7 @@ void expectSame(const EdgeCost& a, const EdgeCost& b)
 TEST(MotionWorld, WallsObstaclesStorageAndStructure)
 {
   GoalSpec g = lattice(1, 1);
-  g.environment.obstacles.push_back(box("crate", 3.0, 8.0, 0.6, 0.6));
+  g.environment.obstacles.push_back(box("crate", 3.0, 6.3, 0.6, 0.6));  // storage / structure
   const AssemblyModel m(g);
   MotionWorld world(m);
   const Rect& room = g.environment.bounds;
@@ -147,7 +155,7 @@ TEST(MotionWorld, WallsObstaclesStorageAndStructure)
   ASSERT_GE(wall, 0);
   EXPECT_EQ(world.objects()[wall].name, "wall west");
   EXPECT_FALSE(by_carried);
-  const int crate = world.robotCollision({3.0, 8.0, 0.3});
+  const int crate = world.robotCollision({3.0, 6.3, 0.3});
   ASSERT_GE(crate, 0);
   EXPECT_EQ(world.objects()[crate].name, "obstacle crate");
   // Clearance to the west wall: the box's west face is 0.3 m from it.
@@ -180,7 +188,7 @@ TEST(MotionWorld, WallsObstaclesStorageAndStructure)
   // The carried component sits approach_standoff ahead and collides on its own.
   const CarriedComponent carried{beam.index, MotionWorld::carriedYaw(m, beam.index, 0)};
   world.setScene({nullptr, beam.index, carried});
-  const Pose2D facing_crate{3.0 - g.manipulator.approach_standoff, 8.0, 0.0};
+  const Pose2D facing_crate{3.0 - g.manipulator.approach_standoff, 6.3, 0.0};
   const int carried_hit = world.robotCollision(facing_crate, &by_carried);
   ASSERT_GE(carried_hit, 0);
   EXPECT_EQ(world.objects()[carried_hit].name, "obstacle crate");
