@@ -43,4 +43,5 @@ max_replans: 3                # level 3 attempts per assembly
 operator_mode: false          # true: every failure past level 1 goes straight to the operator
 operator_only: [ESTOP, PREEMPTED, UNAVAILABLE]   # types that skip repair and re-plan
 crane_parallel: false         # crane sub-tasks concurrent with RetrieveComponent
+dock_align: true              # drives stop at the run-in point, Align, then dock (corrects drift first)
 align_before_grasp: true      # RetrieveComponent: Align on the component's markers before the grasp (false: Goto, grasp)

@@ -52,6 +52,7 @@ std::string ExecutiveConfig::describe() const
     s << " " << failureTypeName(t);
   s << "\ncrane parallel: " << (crane_parallel ? "on" : "off") << "\n";
   s << "align before grasp: " << (align_before_grasp ? "on" : "off") << "\n";
+  s << "align before docking: " << (dock_align ? "on" : "off") << "\n";
   return s.str();
 }
 

@@ -103,6 +103,7 @@ bool loadConfig(const ros::NodeHandle& pnh, ExecutiveConfig& config, std::string
   pnh.param("operator_mode", config.operator_mode, config.operator_mode);
   pnh.param("crane_parallel", config.crane_parallel, config.crane_parallel);
   pnh.param("align_before_grasp", config.align_before_grasp, config.align_before_grasp);
+  pnh.param("dock_align", config.dock_align, true);
   if (config.retry_delay < 0.0)
   {
     error = "~retry_delay: must be >= 0";

@@ -73,7 +73,7 @@ std::unique_ptr<Task> TaskTemplate::buildSubTask(const StepParams& step, int ind
       BehaviourParams go = base;
       go.kind = BehaviourKind::GOTO;
       go.waypoints = step.retrieve_path;
-      t->addChild(buildBehaviour(go));
+      addDrive(*t, go, step.retrieve_markers);
       if (context_.config->align_before_grasp)
       {
         BehaviourParams align = base;
@@ -130,7 +130,7 @@ std::unique_ptr<Task> TaskTemplate::buildSubTask(const StepParams& step, int ind
       go.kind = BehaviourKind::GOTO;
       go.waypoints = step.install_path;
       go.carrying = true;
-      t->addChild(buildBehaviour(go));
+      addDrive(*t, go, step.install_markers);
       BehaviourParams align = base;
       align.kind = BehaviourKind::ALIGN;
       align.markers = step.install_markers;
@@ -151,6 +151,27 @@ std::unique_ptr<Task> TaskTemplate::buildSubTask(const StepParams& step, int ind
     }
   }
   return t;
+}
+
+void TaskTemplate::addDrive(SubTask& task, const BehaviourParams& go,
+                            const std::vector<int>& markers)
+{
+  if (!context_.config->dock_align || go.waypoints.size() < 3 || markers.empty())
+  {
+    task.addChild(buildBehaviour(go));
+    return;
+  }
+  BehaviourParams approach = go;
+  approach.waypoints.pop_back();
+  task.addChild(buildBehaviour(approach));
+  BehaviourParams align = go;
+  align.kind = BehaviourKind::ALIGN;
+  align.waypoints.clear();
+  align.markers = markers;
+  task.addChild(buildBehaviour(align));
+  BehaviourParams dock = go;
+  dock.waypoints = {go.waypoints.back()};
+  task.addChild(buildBehaviour(dock));
 }
 
 std::unique_ptr<Task> TaskTemplate::buildSetupTask(const SetupTaskParams& setup)

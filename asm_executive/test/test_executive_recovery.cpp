@@ -30,9 +30,16 @@ class RecoveryTest : public ::testing::Test
     operator_.events = &events_;
     plan_ = makePlan(3);
   }
-  std::unique_ptr<Executive> make(const ExecutiveConfig& config = ExecutiveConfig(),
+  /// Recovery is tested on plain drives (one Goto per drive); docking has its own test.
+  static ExecutiveConfig plainDrives(ExecutiveConfig config = ExecutiveConfig())
+  {
+    config.dock_align = false;
+    return config;
+  }
+  std::unique_ptr<Executive> make(const ExecutiveConfig& given = ExecutiveConfig(),
                                   bool with_operator = true)
   {
+    const ExecutiveConfig config = plainDrives(given);
     auto ex = std::make_unique<Executive>(config, factory_, planner_,
                                           with_operator ? &operator_ : nullptr, clock_);
     ex->load(plan_);

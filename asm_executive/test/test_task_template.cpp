@@ -227,6 +227,53 @@ TEST_F(TemplateTest, NoAlignBeforeGraspWhenDisabled)
   EXPECT_EQ(factory_.count("InstallComponent/Align"), 2);  // the install still aligns
 }
 
+TEST_F(TemplateTest, DockAlignCorrectsDriftBeforeTheLastSegment)
+{
+  // The install drive has three waypoints: Goto to the run-in point, Align on the install
+  // markers, Goto the last segment alone; the two-waypoint retrieve drive stays one Goto.
+  ExecutiveConfig on;
+  on.dock_align = true;
+  Executive ex(on, factory_, planner_, nullptr, clock_);
+  const PlanData plan = makePlan(2);
+  ASSERT_EQ(plan.steps[1].install_path.size(), 3u);
+  ASSERT_EQ(plan.steps[1].retrieve_path.size(), 2u);
+  ex.load(plan);
+  runToEnd(ex, clock_);
+  EXPECT_EQ(ex.status(), NodeStatus::SUCCEEDED);
+  std::vector<std::string> install;
+  std::vector<BehaviourParams> gotos;
+  for (std::size_t i = 0; i < factory_.started.size(); ++i)
+  {
+    const std::string& k = factory_.started[i];
+    if (k.rfind("InstallComponent/", 0) == 0 && k.find("/c1") != std::string::npos)
+    {
+      install.push_back(k.substr(0, k.find("/c1")));
+      if (factory_.params[i].kind == BehaviourKind::GOTO)
+        gotos.push_back(factory_.params[i]);
+    }
+  }
+  EXPECT_EQ(install, (std::vector<std::string>{"InstallComponent/Goto", "InstallComponent/Align",
+                                               "InstallComponent/Goto", "InstallComponent/Align",
+                                               "InstallComponent/Manipulate"}));
+  ASSERT_EQ(gotos.size(), 2u);
+  EXPECT_EQ(gotos[0].waypoints.size(), 2u);
+  ASSERT_EQ(gotos[1].waypoints.size(), 1u);
+  EXPECT_EQ(gotos[1].waypoints[0].x, plan.steps[1].install_path.back().x);
+  EXPECT_EQ(gotos[1].waypoints[0].y, plan.steps[1].install_path.back().y);
+  EXPECT_EQ(factory_.count("RetrieveComponent/Goto/c1"), 1);
+
+  // Off: one Goto per drive.
+  factory_.started.clear();
+  factory_.params.clear();
+  ExecutiveConfig off;
+  off.dock_align = false;
+  Executive plain(off, factory_, planner_, nullptr, clock_);
+  plain.load(plan);
+  runToEnd(plain, clock_);
+  EXPECT_EQ(plain.status(), NodeStatus::SUCCEEDED);
+  EXPECT_EQ(factory_.count("InstallComponent/Goto/c1"), 1);
+}
+
 TEST_F(TemplateTest, BraceOfTheInstalledBeamFollowsTheInstall)
 {
   PlanData plan = makePlan(2);

@@ -41,6 +41,12 @@ struct ExecutiveConfig
   /// Align corrects the odometry before the install. At a storage slot only one face of the
   /// component looks at the camera, so the simulator (2 markers needed) refuses that Align.
   bool align_before_grasp = true;
+  /// Drives of three or more waypoints stop one waypoint short (the planner's run-in point),
+  /// Align there on the step's markers, then drive the last segment from the corrected pose:
+  /// odometry drift is corrected before the robot docks at a slot or at the structure.
+  /// Off in the core's defaults (one Goto per drive); executive_node turns it on
+  /// (config/executive.yaml).
+  bool dock_align = false;
 
   /// The retry limits of `kind`.
   const RetryLimits& retryLimitsFor(BehaviourKind kind) const;

@@ -53,6 +53,9 @@ class TaskTemplate
   std::unique_ptr<Task> buildSubTask(const StepParams& step, int index, SubTaskKind kind);
   /// One setup task.
   std::unique_ptr<Task> buildSetupTask(const SetupTaskParams& setup);
+  /// Adds a drive to `task`: one Goto, or with ExecutiveConfig::dock_align (three or more
+  /// waypoints and markers to see) Goto to the run-in point, Align on `markers`, Goto to the end.
+  void addDrive(SubTask& task, const BehaviourParams& go, const std::vector<int>& markers);
   /// One behaviour task with its contingency handlers.
   std::unique_ptr<Task> buildBehaviour(const BehaviourParams& params,
                                        BehaviourTask::Effect on_success = {});
