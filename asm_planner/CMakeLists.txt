@@ -68,6 +68,8 @@ add_executable(lattice src/lattice_main.cpp)
 target_link_libraries(lattice asm_planner_cli)
 add_executable(benchmark_graph tools/benchmark_graph.cpp)
 target_link_libraries(benchmark_graph asm_planner_core)
+add_executable(benchmark_scale tools/benchmark_scale.cpp)
+target_link_libraries(benchmark_scale asm_planner_core)
 add_executable(benchmark_planning tools/benchmark_planning.cpp)
 target_link_libraries(benchmark_planning asm_planner_core)
 target_compile_definitions(benchmark_planning PRIVATE
