@@ -82,9 +82,31 @@ const BehaviourState& SimWorld::startGoto(const GotoRequest& request)
   Goto& g = *goto_;
   g.request = request;
   g.path.push_back(odom_);
-  for (const auto& w : request.waypoints)
-    if (std::hypot(w.x - g.path.back().x, w.y - g.path.back().y) > 1e-6 || g.path.size() == 1)
-      g.path.push_back(w);
+  // Rejoin the path where the robot stands: follow it from the end of the waypoint segment
+  // nearest to the odometry pose when that is within rejoin_distance (a retry after a stop
+  // mid-path, or a start a few centimetres off the first waypoint), rather than driving back to
+  // the first waypoint along a segment no planner checked.
+  const auto& w = request.waypoints;
+  std::size_t first = 0;
+  double nearest = config_.rejoin_distance;
+  for (std::size_t k = 0; k + 1 < w.size(); ++k)
+  {
+    const double dx = w[k + 1].x - w[k].x, dy = w[k + 1].y - w[k].y;
+    const double len2 = dx * dx + dy * dy;
+    const double t =
+        len2 > 0.0
+            ? std::clamp(((odom_.x - w[k].x) * dx + (odom_.y - w[k].y) * dy) / len2, 0.0, 1.0)
+            : 0.0;
+    const double d = std::hypot(w[k].x + t * dx - odom_.x, w[k].y + t * dy - odom_.y);
+    if (d < nearest - 1e-9)
+    {
+      nearest = d;
+      first = k + 1;
+    }
+  }
+  for (std::size_t i = first; i < w.size(); ++i)
+    if (std::hypot(w[i].x - g.path.back().x, w[i].y - g.path.back().y) > 1e-6 || g.path.size() == 1)
+      g.path.push_back(w[i]);
   g.path.back().yaw = request.waypoints.back().yaw;
   g.cumulative.push_back(0.0);
   for (size_t i = 1; i < g.path.size(); ++i)

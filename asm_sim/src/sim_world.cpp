@@ -207,8 +207,14 @@ std::vector<int> SimWorld::robotContacts(const Pose2D& pose) const
     const BodyPose cp{pose.x + d * std::cos(pose.yaw), pose.y + d * std::sin(pose.yaw),
                       components_[carried_].pose.z, pose.yaw + carried_yaw_};
     const double m = 2 * asm_planner::CARRY_MARGIN;
-    for (int b :
-         collision_->overlaps({{c.size[0] - m, c.size[1] - m, c.size[2] - m}}, cp, mask, ignore))
+    // As in the planner, the carried component may touch the installed components it is about
+    // to be connected to (docking against them is how it is installed).
+    std::vector<int> carried_ignore = ignore;
+    for (int n : model_->neighbours(carried_))
+      if (components_[n].location == ComponentLocation::INSTALLED)
+        carried_ignore.push_back(components_[n].body);
+    for (int b : collision_->overlaps({{c.size[0] - m, c.size[1] - m, c.size[2] - m}}, cp, mask,
+                                      carried_ignore))
       hits.push_back(b);
   }
   std::sort(hits.begin(), hits.end());

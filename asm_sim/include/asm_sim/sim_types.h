@@ -162,6 +162,7 @@ struct SimConfig
   double corner_angle = 1.0;      ///< sharper path corners are driven to, then turned on (rad)
   double heading_gain = 2.0;      ///< turn-in-place and final-yaw gain (1/s)
   double stop_margin = 0.1;       ///< extra distance of the collision look-ahead (m)
+  double rejoin_distance = 0.5;   ///< Goto: follow from the nearest waypoint segment this close (m)
   double max_backup = 0.5;        ///< a blocked Goto may back up this far to get clear (m)
   double blocked_wait = 1.0;      ///< stands this long before reporting BLOCKED (s)
   double stall_time = 3.0;        ///< no progress for this long: STALLED (s)
