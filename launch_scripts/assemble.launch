@@ -17,6 +17,7 @@
   <arg name="cost_model" default="motion" doc="planner edge cost: motion (OMPL drives the robot can follow) or proxy"/>
   <arg name="weight" default="1.5" doc="planner weighted A* (1: optimal; the optimal motion search on four squares takes minutes)"/>
   <arg name="threads" default="1" doc="planner: edges evaluated at once"/>
+  <arg name="clearance_weight" default="5" doc="planner: cost per metre of drive clearance below 0.5 m (roomier drives execute more reliably)"/>
   <arg name="lcm_url" default="udpm://239.255.76.67:7667?ttl=0"/>
   <arg name="fault_channel" default="ASM_FAULT" doc="LCM fault channel (unique per run when several runs share a host)"/>
   <arg name="progress_file" default="" doc="executive progress file ('': none)"/>
@@ -47,6 +48,7 @@
     <param name="cost_model" value="$(arg cost_model)"/>
     <param name="weight" value="$(arg weight)"/>
     <param name="threads" value="$(arg threads)"/>
+    <param name="weights/clearance_weight" value="$(arg clearance_weight)"/>
   </node>
 
   <node pkg="asm_executive" type="executive_node" name="executive" output="log" respawn="$(arg respawn)">
