@@ -69,6 +69,12 @@ ResultCode teleportInstall(SimWorld& sim, int c)
   return run(sim);
 }
 
+Pose2D fromStart(const SimWorld& sim, double dx, double dy, double yaw)
+{
+  const Pose2D& s = sim.model().goal().manipulator.start;
+  return {s.x + dx, s.y + dy, yaw};
+}
+
 double maxDeviation(const std::vector<Pose2D>& points, const std::vector<Pose2D>& polyline)
 {
   double worst = 0.0;

@@ -22,6 +22,9 @@ ResultCode run(SimWorld& sim, double max_time = 120.0);
 ResultCode teleportInstall(SimWorld& sim, int c);
 /// The install request of component `c` (structure frame, as a plan step carries it).
 ManipulateRequest placeRequest(const SimWorld& sim, int c);
+/// The pose `dx`, `dy` (world axes) from the goal's robot start, with yaw `yaw`. The motion
+/// tests drive on the free floor round the start, so they follow the scenario's layout.
+Pose2D fromStart(const SimWorld& sim, double dx, double dy, double yaw);
 /// Largest distance of the points from the polyline.
 double maxDeviation(const std::vector<Pose2D>& points, const std::vector<Pose2D>& polyline);
 }  // namespace test

@@ -21,19 +21,31 @@ Fault fault(FaultType type, FaultTrigger trigger = FaultTrigger::NEXT_BEHAVIOUR,
   return f;
 }
 
-GotoRequest eastward()
+/// The west end of an empty corridor, facing east: across the room through the middle of the
+/// structure's footprint (nothing is installed yet), 1.5 m from the west wall.
+Pose2D corridorStart(const SimWorld& sim)
+{
+  const auto& m = sim.model();
+  double y = 0.0;
+  for (int i = 0; i < m.nodeCount(); ++i)
+    y += m.component(i).center[1] / m.nodeCount();
+  return {m.goal().environment.bounds.min[0] + 1.5, y, 0.0};
+}
+
+/// Along the corridor to 0.9 m from the east wall.
+GotoRequest eastward(const SimWorld& sim)
 {
   GotoRequest r;
-  r.waypoints = {{5.4, 9.5, 0.0}};
+  r.waypoints = {{sim.model().goal().environment.bounds.max[0] - 0.9, corridorStart(sim).y, 0.0}};
   return r;
 }
 
-/// A world with the robot at (1.5, 9.5) facing east, along an empty corridor.
+/// A world with the robot at the corridor's west end.
 struct FaultTest : ::testing::Test
 {
   FaultTest() : sim(loadScenario("single_square"), test::idealConfig(), 3)
   {
-    sim.resetRobot({1.5, 9.5, 0.0});
+    sim.resetRobot(corridorStart(sim));
   }
   SimWorld sim;
 };
@@ -43,7 +55,7 @@ TEST_F(FaultTest, TransientObstacleBlocksThenGoesAway)
 {
   const int bodies = sim.collision().bodyCount();
   sim.injectFault(fault(FaultType::TRANSIENT_OBSTACLE));
-  sim.startGoto(eastward());
+  sim.startGoto(eastward(sim));
   EXPECT_TRUE(sim.faults()[0].fired);
   EXPECT_EQ(sim.collision().bodyCount(), bodies + 1);
   EXPECT_EQ(test::run(sim), ResultCode::BLOCKED) << sim.behaviour().message;
@@ -52,7 +64,7 @@ TEST_F(FaultTest, TransientObstacleBlocksThenGoesAway)
     sim.step(0.02);
   EXPECT_EQ(sim.collision().bodyCount(), bodies);  // gone after its 3 s
   EXPECT_TRUE(sim.faults()[0].expired);
-  sim.startGoto(eastward());
+  sim.startGoto(eastward(sim));
   EXPECT_EQ(test::run(sim), ResultCode::SUCCESS) << sim.behaviour().message;
 }
 
@@ -61,13 +73,13 @@ TEST_F(FaultTest, PermanentObstacleStays)
   Fault f = fault(FaultType::PERMANENT_OBSTACLE);
   f.params["distance"] = 1.5;
   sim.injectFault(f);
-  sim.startGoto(eastward());
+  sim.startGoto(eastward(sim));
   EXPECT_EQ(test::run(sim), ResultCode::BLOCKED);
   for (int i = 0; i < 500; ++i)
     sim.step(0.02);
-  sim.startGoto(eastward());
+  sim.startGoto(eastward(sim));
   EXPECT_EQ(test::run(sim), ResultCode::BLOCKED);
-  EXPECT_LT(sim.truePose().x, 1.5 + 1.5);
+  EXPECT_LT(sim.truePose().x, corridorStart(sim).x + 1.5);
 }
 
 TEST_F(FaultTest, WheelStallStalls)
@@ -75,11 +87,11 @@ TEST_F(FaultTest, WheelStallStalls)
   Fault f = fault(FaultType::WHEEL_STALL, FaultTrigger::AT_STEP);
   f.at_step = 20;
   sim.injectFault(f);
-  sim.startGoto(eastward());
+  sim.startGoto(eastward(sim));
   for (int i = 0; i < 20; ++i)
     sim.step(0.05);
   const double x = sim.truePose().x;
-  EXPECT_GT(x, 1.5);
+  EXPECT_GT(x, corridorStart(sim).x);
   EXPECT_EQ(test::run(sim), ResultCode::STALLED) << sim.behaviour().message;
   EXPECT_NEAR(sim.truePose().x, x, 1e-9);  // the wheels do not turn
 }
@@ -134,17 +146,18 @@ TEST_F(FaultTest, DropInTransitPutsItOnTheFloor)
   g.component = c;
   sim.startManipulate(g);
   ASSERT_EQ(test::run(sim), ResultCode::SUCCESS);
-  sim.resetRobot({1.5, 9.5, 0.0});
+  sim.resetRobot(corridorStart(sim));
   Fault f = fault(FaultType::DROP_IN_TRANSIT);
   f.params["delay"] = 1.0;
   sim.injectFault(f);
-  sim.startGoto(eastward());
+  sim.startGoto(eastward(sim));
   EXPECT_EQ(test::run(sim), ResultCode::DROPPED);
   EXPECT_EQ(sim.carried(), -1);
   EXPECT_EQ(sim.component(c).location, ComponentLocation::DROPPED);
   const BodyPose p = sim.collision().pose(sim.component(c).body);
   EXPECT_NEAR(p.z, sim.model().component(c).size[2] / 2, 0.01);
-  EXPECT_GT(p.x, 2.5);  // it fell where it was carried, ahead of the base
+  // it fell where it was carried, ahead of the base
+  EXPECT_GT(p.x, corridorStart(sim).x + sim.model().goal().manipulator.approach_standoff);
   EXPECT_EQ(sim.collision().group(sim.component(c).body), GROUP_COMPONENT);
 }
 
@@ -180,18 +193,18 @@ TEST_F(FaultTest, EstopStopsEverything)
   Fault f = fault(FaultType::ESTOP, FaultTrigger::AFTER_TIME);
   f.after = 1.0;
   sim.injectFault(f);
-  sim.startGoto(eastward());
+  sim.startGoto(eastward(sim));
   EXPECT_EQ(test::run(sim), ResultCode::ESTOP);
   EXPECT_NEAR(sim.time(), 1.0, 0.03);
   EXPECT_DOUBLE_EQ(sim.velocity().first, 0.0);
   const double x = sim.truePose().x;
-  sim.startGoto(eastward());
+  sim.startGoto(eastward(sim));
   EXPECT_EQ(sim.behaviour().code, ResultCode::ESTOP);
   sim.step(1.0);
   EXPECT_DOUBLE_EQ(sim.truePose().x, x);
   EXPECT_TRUE(sim.estopActive());
   sim.clearEstop();
-  sim.startGoto(eastward());
+  sim.startGoto(eastward(sim));
   EXPECT_EQ(test::run(sim), ResultCode::SUCCESS);
 }
 

@@ -12,13 +12,30 @@
 using namespace asm_sim;
 using asm_sim::test::loadScenario;
 
+namespace
+{
+/// A base pose beside the north-east corner of the structure, out of the way of the crane moving
+/// it (0.85 m east and 1.05 m north of the corner node's centre, facing east).
+Pose2D clearOfTheStructure(const SimWorld& sim)
+{
+  const auto& m = sim.model();
+  double x = -1e9, y = -1e9;
+  for (int i = 0; i < m.nodeCount(); ++i)
+  {
+    x = std::max(x, m.component(i).center[0]);
+    y = std::max(y, m.component(i).center[1]);
+  }
+  return {x + 0.85, y + 1.05, 0.0};
+}
+}  // namespace
+
 TEST(SimManipulation, GraspNeedsReachAndThePickPose)
 {
   SimWorld sim(loadScenario("single_square"), test::idealConfig(), 1);
   const int c = sim.model().indexOf("n0_0");
   ManipulateRequest g;
   g.component = c;
-  sim.resetRobot({3.15, 7.3, 0.0});  // far away
+  sim.resetRobot(sim.model().goal().manipulator.start);  // far away from the storage
   sim.startManipulate(g);
   EXPECT_EQ(sim.behaviour().code, ResultCode::GRASP_FAILED);
   EXPECT_NE(sim.behaviour().message.find("beyond reach"), std::string::npos);
@@ -115,7 +132,7 @@ TEST(SimCrane, BracesRepositionsAndReleases)
   const int n0 = sim.model().indexOf("n0_0"), n1 = sim.model().indexOf("n1_0");
   ASSERT_EQ(test::teleportInstall(sim, n0), ResultCode::SUCCESS);
   ASSERT_EQ(test::teleportInstall(sim, n1), ResultCode::SUCCESS);
-  sim.resetRobot({5.0, 11.5, 0.0});
+  sim.resetRobot(clearOfTheStructure(sim));
   sim.startBrace({n0, false});
   ASSERT_EQ(test::run(sim), ResultCode::SUCCESS) << sim.behaviour().message;
   EXPECT_EQ(sim.braced(), n0);
@@ -138,13 +155,22 @@ TEST(SimCrane, BracesRepositionsAndReleases)
 TEST(SimCrane, FailsOutsideItsWorkspaceAndLimit)
 {
   auto goal = loadScenario("single_square");
-  goal.crane.workspace.min = {{0.3, 8.3}};   // the south row (y = 8.45) is near the edge
-  goal.crane.workspace.max = {{3.0, 12.3}};  // the east nodes (x = 4.15) are outside
+  {
+    // A workspace round the west node n0_0 only: the south row of nodes (n0_0, n1_0) lies
+    // 0.15 m inside its south edge, and n1_0, east of n0_0, is outside.
+    const asm_planner::AssemblyModel m(goal);
+    const auto& c0 = m.component(m.indexOf("n0_0")).center;
+    const auto& c1 = m.component(m.indexOf("n1_0")).center;
+    ASSERT_GT(c1[0], c0[0] + 0.5);
+    ASSERT_NEAR(c1[1], c0[1], 1e-9);
+    goal.crane.workspace.min = {{c0[0] - 1.85, c0[1] - 0.15}};
+    goal.crane.workspace.max = {{(c0[0] + c1[0]) / 2 - 0.15, c0[1] + 3.85}};
+  }
   SimWorld sim(goal, test::idealConfig(), 1);
   const int n0 = sim.model().indexOf("n0_0"), n1 = sim.model().indexOf("n1_0");
   ASSERT_EQ(test::teleportInstall(sim, n0), ResultCode::SUCCESS);
   ASSERT_EQ(test::teleportInstall(sim, n1), ResultCode::SUCCESS);
-  sim.resetRobot({5.0, 11.5, 0.0});
+  sim.resetRobot(clearOfTheStructure(sim));
   sim.startReposition({0.1, 0.0});
   EXPECT_EQ(sim.behaviour().code, ResultCode::BRACE_FAILED);  // nothing braced
   sim.startBrace({n1, false});

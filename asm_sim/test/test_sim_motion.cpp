@@ -3,11 +3,13 @@
 /// carrying, determinism.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "sim_fixture.h"
 
 using namespace asm_sim;
+using asm_sim::test::fromStart;
 using asm_sim::test::loadScenario;
 
 namespace
@@ -29,17 +31,23 @@ std::vector<Pose2D> drive(SimWorld& sim, const GotoRequest& req, double max_time
 TEST(SimMotion, DrivesToWaypointAndCutsTheCorner)
 {
   SimWorld sim(loadScenario("single_square"), test::idealConfig(), 1);
-  ASSERT_NEAR(sim.truePose().x, 3.15, 1e-9);
+  // The drives of these tests start at the goal's robot start, facing east (+x).
+  const Pose2D start = sim.model().goal().manipulator.start;
+  ASSERT_NEAR(sim.truePose().x, start.x, 1e-9);
+  ASSERT_NEAR(sim.truePose().y, start.y, 1e-9);
+  ASSERT_NEAR(std::remainder(start.yaw, 2 * M_PI), 0.0, 1e-9);
   GotoRequest req;
-  req.waypoints = {{4.5, 7.3, 0.0}, {5.5, 8.3, M_PI / 4}, {5.5, 10.0, M_PI / 2}};
+  req.waypoints = {fromStart(sim, 1.35, 0.0, 0.0), fromStart(sim, 2.35, 1.0, M_PI / 4),
+                   fromStart(sim, 2.35, 2.7, M_PI / 2)};
+  const Pose2D goal = req.waypoints.back();
   const auto trace = drive(sim, req);
   ASSERT_EQ(sim.behaviour().status, BehaviourStatus::SUCCEEDED) << sim.behaviour().message;
-  EXPECT_NEAR(sim.truePose().x, 5.5, 0.05);
-  EXPECT_NEAR(sim.truePose().y, 10.0, 0.05);
+  EXPECT_NEAR(sim.truePose().x, goal.x, 0.05);
+  EXPECT_NEAR(sim.truePose().y, goal.y, 0.05);
   EXPECT_NEAR(sim.truePose().yaw, M_PI / 2, 0.06);
   EXPECT_DOUBLE_EQ(sim.behaviour().progress, 1.0);
   // A skid-steer base cannot take the holonomic corners: pure pursuit rounds them.
-  std::vector<Pose2D> polyline{{3.15, 7.3, 0.0}};
+  std::vector<Pose2D> polyline{start};
   polyline.insert(polyline.end(), req.waypoints.begin(), req.waypoints.end());
   const double deviation = test::maxDeviation(trace, polyline);
   EXPECT_GT(deviation, 0.03);
@@ -52,11 +60,12 @@ TEST(SimMotion, StopsAndTurnsAtSharpCorners)
 {
   SimWorld sim(loadScenario("single_square"), test::idealConfig(), 1);
   GotoRequest req;
-  req.waypoints = {{5.0, 7.3, 0.0}, {5.0, 10.0, M_PI / 2}};
+  req.waypoints = {fromStart(sim, 1.85, 0.0, 0.0), fromStart(sim, 1.85, 2.7, M_PI / 2)};
   const auto trace = drive(sim, req);
   ASSERT_EQ(sim.behaviour().status, BehaviourStatus::SUCCEEDED) << sim.behaviour().message;
-  EXPECT_NEAR(sim.truePose().y, 10.0, 0.05);
-  const std::vector<Pose2D> polyline{{3.15, 7.3, 0.0}, {5.0, 7.3, 0.0}, {5.0, 10.0, 0.0}};
+  EXPECT_NEAR(sim.truePose().y, req.waypoints.back().y, 0.05);
+  const std::vector<Pose2D> polyline{sim.model().goal().manipulator.start, req.waypoints[0],
+                                     req.waypoints[1]};
   const double deviation = test::maxDeviation(trace, polyline);
   EXPECT_GT(deviation, 0.0);
   EXPECT_LT(deviation, 0.1);
@@ -66,11 +75,12 @@ TEST(SimMotion, SlipMakesOdometryDrift)
 {
   SimWorld sim(loadScenario("single_square"), SimConfig(), 5);
   GotoRequest req;
-  req.waypoints = {{5.0, 7.3, 0.0}, {5.0, 11.0, M_PI / 2}, {1.5, 11.0, M_PI}};
+  req.waypoints = {fromStart(sim, 1.85, 0.0, 0.0), fromStart(sim, 1.85, 3.7, M_PI / 2),
+                   fromStart(sim, -1.65, 3.7, M_PI)};
   drive(sim, req);
   ASSERT_EQ(sim.behaviour().status, BehaviourStatus::SUCCEEDED) << sim.behaviour().message;
-  EXPECT_NEAR(sim.odomPose().x, 1.5, 0.05);
-  EXPECT_NEAR(sim.odomPose().y, 11.0, 0.05);
+  EXPECT_NEAR(sim.odomPose().x, req.waypoints.back().x, 0.05);
+  EXPECT_NEAR(sim.odomPose().y, req.waypoints.back().y, 0.05);
   const double drift =
       std::hypot(sim.odomPose().x - sim.truePose().x, sim.odomPose().y - sim.truePose().y);
   EXPECT_GT(drift, 0.005);
@@ -79,32 +89,47 @@ TEST(SimMotion, SlipMakesOdometryDrift)
 
 TEST(SimMotion, ReversesOnBackOutSegments)
 {
-  SimWorld sim(loadScenario("single_square"), test::idealConfig(), 1);
-  GotoRequest req;
-  req.waypoints = {{1.5, 7.3, 0.0}};  // behind the robot, facing the same way: back up
-  drive(sim, req);
-  ASSERT_EQ(sim.behaviour().status, BehaviourStatus::SUCCEEDED) << sim.behaviour().message;
-  EXPECT_NEAR(sim.truePose().x, 1.5, 0.05);
-  EXPECT_NEAR(std::remainder(sim.truePose().yaw, 2 * M_PI), 0.0, 0.06);
+  const SimConfig cfg = test::idealConfig();
+  // Behind the robot, facing the same way: it backs up when the segment is short enough and
+  // turns round (and back at the goal) when it is longer than max_reverse.
+  for (const double back : {0.8 * cfg.max_reverse, cfg.max_reverse + 0.15})
+  {
+    SimWorld sim(loadScenario("single_square"), cfg, 1);
+    GotoRequest req;
+    req.waypoints = {fromStart(sim, -back, 0.0, 0.0)};
+    const auto trace = drive(sim, req);
+    ASSERT_EQ(sim.behaviour().status, BehaviourStatus::SUCCEEDED) << sim.behaviour().message;
+    EXPECT_NEAR(sim.truePose().x, req.waypoints[0].x, 0.05);
+    EXPECT_NEAR(std::remainder(sim.truePose().yaw, 2 * M_PI), 0.0, 0.06);
+    double turned = 0.0;
+    for (const auto& p : trace)
+      turned = std::max(turned, std::fabs(std::remainder(p.yaw, 2 * M_PI)));
+    if (back <= cfg.max_reverse)
+      EXPECT_LT(turned, 0.06) << "backed " << back << " m";
+    else
+      EXPECT_GT(turned, M_PI / 2) << "drove " << back << " m";
+  }
 }
 
 TEST(SimMotion, StopsBeforeAnObstacleAndReportsBlocked)
 {
   SimWorld sim(loadScenario("single_square"), test::idealConfig(), 1);
-  sim.resetRobot({2.0, 8.5, 0.0});
+  sim.resetRobot(fromStart(sim, -1.15, 1.2, 0.0));
   asm_planner::ObstacleSpec box;
   box.id = "box";
-  box.center = {{4.6, 8.5}};
+  const Pose2D at = fromStart(sim, 1.45, 1.2, 0.0);
+  box.center = {{at.x, at.y}};
   box.size = {{0.4, 0.4}};
   sim.addObstacle(box);
   GotoRequest req;
-  req.waypoints = {{5.6, 8.5, 0.0}};
+  req.waypoints = {fromStart(sim, 2.45, 1.2, 0.0)};
   drive(sim, req);
   EXPECT_EQ(sim.behaviour().code, ResultCode::BLOCKED) << sim.behaviour().message;
   EXPECT_NE(sim.behaviour().message.find("obstacle box"), std::string::npos);
-  const double front = sim.truePose().x + 0.5;
-  EXPECT_LT(front, 4.4);        // stopped before the box ...
-  EXPECT_GT(front, 4.4 - 0.4);  // ... close to it
+  const double front = sim.truePose().x + sim.model().goal().manipulator.footprint[0] / 2;
+  const double face = at.x - box.size[0] / 2;
+  EXPECT_LT(front, face);        // stopped before the box ...
+  EXPECT_GT(front, face - 0.4);  // ... close to it
   EXPECT_TRUE(sim.robotContacts(sim.truePose()).empty());
   EXPECT_DOUBLE_EQ(sim.velocity().first, 0.0);
 }
@@ -112,9 +137,11 @@ TEST(SimMotion, StopsBeforeAnObstacleAndReportsBlocked)
 TEST(SimMotion, CarriedComponentCollidesAsPartOfTheRobot)
 {
   auto goal = loadScenario("single_square");
+  const Pose2D& start = goal.manipulator.start;
+  const double standoff = goal.manipulator.approach_standoff;
   asm_planner::ObstacleSpec post;
   post.id = "post";
-  post.center = {{4.6, 8.7}};  // beside the base's path, in the carried beam's
+  post.center = {{start.x + 1.45, start.y + 1.4}};  // beside the base's path, in the carried beam's
   post.size = {{0.3, 0.3}};
   goal.environment.obstacles.push_back(post);
   for (bool carrying : {false, true})
@@ -130,14 +157,16 @@ TEST(SimMotion, CarriedComponentCollidesAsPartOfTheRobot)
       ASSERT_EQ(test::run(sim), ResultCode::SUCCESS) << sim.behaviour().message;
       EXPECT_EQ(sim.component(beam).location, ComponentLocation::CARRIED);
     }
-    sim.resetRobot({2.5, 8.0, 0.0});
+    const Pose2D from = fromStart(sim, -0.65, 0.7, 0.0);
+    sim.resetRobot(from);
     if (carrying)  // the beam is held across, one standoff ahead of the base
     {
-      EXPECT_NEAR(sim.component(beam).pose.x, 3.5, 1e-6);
+      EXPECT_NEAR(sim.component(beam).pose.x, from.x + standoff, 1e-6);
+      EXPECT_NEAR(sim.component(beam).pose.y, from.y, 1e-6);
       EXPECT_NEAR(std::fabs(std::remainder(sim.component(beam).pose.yaw, M_PI)), M_PI / 2, 1e-6);
     }
     GotoRequest req;
-    req.waypoints = {{4.9, 8.0, 0.0}};
+    req.waypoints = {fromStart(sim, 1.75, 0.7, 0.0)};
     drive(sim, req);
     if (carrying)
     {
@@ -155,7 +184,8 @@ TEST(SimMotion, SameSeedSameTrajectory)
   {
     SimWorld sim(loadScenario("single_square"), SimConfig(), seed);
     GotoRequest req;
-    req.waypoints = {{5.0, 7.3, 0.0}, {5.0, 11.0, M_PI / 2}, {1.5, 11.0, M_PI}};
+    req.waypoints = {fromStart(sim, 1.85, 0.0, 0.0), fromStart(sim, 1.85, 3.7, M_PI / 2),
+                     fromStart(sim, -1.65, 3.7, M_PI)};
     std::vector<Pose2D> trace = drive(sim, req);
     trace.push_back(sim.odomPose());
     return trace;
@@ -182,19 +212,19 @@ TEST(SimMotion, TimeStepIsInjected)
   EXPECT_NEAR(sim.time(), 0.35, 1e-12);
   EXPECT_EQ(sim.stepCount(), 2);
   GotoRequest req;
-  req.waypoints = {{4.15, 7.3, 0.0}};
+  req.waypoints = {fromStart(sim, 1.0, 0.0, 0.0)};
   sim.startGoto(req);
   sim.step(0.5);
   EXPECT_TRUE(sim.behaviour().running());
   EXPECT_GT(sim.behaviour().progress, 0.0);
-  EXPECT_GT(sim.truePose().x, 3.15);
+  EXPECT_GT(sim.truePose().x, sim.model().goal().manipulator.start.x);
 }
 
 TEST(SimMotion, PreemptStopsTheBase)
 {
   SimWorld sim(loadScenario("single_square"), test::idealConfig(), 1);
   GotoRequest req;
-  req.waypoints = {{5.0, 7.3, 0.0}};
+  req.waypoints = {fromStart(sim, 1.85, 0.0, 0.0)};
   sim.startGoto(req);
   sim.step(2.0);
   sim.preempt();

@@ -16,6 +16,7 @@ import time
 import unittest
 
 import actionlib
+import yaml
 import rospy
 import rostest
 import tf2_ros
@@ -28,18 +29,63 @@ from geometry_msgs.msg import Pose2D
 
 PKG = 'asm_sim'
 NODES = ['n0_0', 'n1_0', 'n0_1', 'n1_1']
-# single_square: robot start (3.15, 7.3, 0); n1_0's slot (1.6, 5.25, 0) -> pick pose 1 m north
-# facing it; n1_0 installs at structure (2, 0) = world (4.15, 8.45); approach 1 at 1 m on the
-# south-west diagonal, facing it.
-VIEW_POSE = (1.9, 7.3, -math.pi / 2)  # sees the +y markers of the four stored nodes
-PICK_N1_0 = (1.6, 6.25, -math.pi / 2)
-BACK_OUT = (1.6, 7.0, -math.pi / 2)
-APPROACH_N1_0 = (4.15 - math.sqrt(0.5), 8.45 - math.sqrt(0.5), math.pi / 4)
-FREE = (4.5, 7.3, 0.0)
 
 
 def pose(p):
     return Pose2D(x=p[0], y=p[1], theta=p[2])
+
+
+def ahead(p, d):
+    """The pose `d` m ahead of `p` (behind when d < 0), with the same yaw."""
+    return (p[0] + d * math.cos(p[2]), p[1] + d * math.sin(p[2]), p[2])
+
+
+class Layout:
+    """The poses the cases drive to, from the goal file sim_node runs (~goal_file), with the
+    conventions of asm_planner::AssemblyModel: the pick pose stands `approach_standoff` from the
+    slot along the slot's +y axis, facing it; node approach k stands `approach_standoff` from the
+    node at bearing yaw + pi/4 + 2 pi k / K, facing it."""
+
+    def __init__(self, goal_file):
+        with open(goal_file) as f:
+            g = yaml.safe_load(f)
+        m = g['robots']['manipulator']
+        s = m['start']
+        self.start = (s['x'], s['y'], s.get('yaw', 0.0))
+        standoff = m.get('approach_standoff', 1.0)
+        k_count = m.get('approach_positions', 2)
+        pl = g['placement']
+        self.placement = (pl['x'], pl['y'], pl.get('yaw', 0.0))
+        self.local = {n['id']: n['position'] for n in g['structure']['nodes']}
+        self.pick = {}
+        for slot in g['environment']['storage']['slots']:
+            p = slot['pose']
+            side = p.get('yaw', 0.0) + math.pi / 2
+            self.pick[slot['component']] = (p['x'] + standoff * math.cos(side),
+                                            p['y'] + standoff * math.sin(side),
+                                            math.remainder(side + math.pi, 2 * math.pi))
+        c, s_ = math.cos(self.placement[2]), math.sin(self.placement[2])
+        self.center = {i: (self.placement[0] + c * q[0] - s_ * q[1],
+                           self.placement[1] + s_ * q[0] + c * q[1]) for i, q in self.local.items()}
+        self.approaches = {}
+        for i, (x, y) in self.center.items():
+            self.approaches[i] = []
+            for k in range(k_count):
+                th = self.placement[2] + math.pi / 4 + 2 * math.pi * k / k_count
+                self.approaches[i].append((x + standoff * math.cos(th), y + standoff * math.sin(th),
+                                           math.remainder(th + math.pi, 2 * math.pi)))
+        # Facing the stored nodes from 1.05 m behind their mean pick pose: sees their +y markers
+        # (the faces towards the pick side).
+        picks = [self.pick[n] for n in NODES]
+        mean = (sum(p[0] for p in picks) / len(picks), sum(p[1] for p in picks) / len(picks),
+                picks[0][2])
+        self.view = ahead(mean, -1.05)
+        self.pick_n1_0 = self.pick['n1_0']
+        self.back_out = ahead(self.pick_n1_0, -0.75)  # backing out of the slot's lane
+        self.approach_n1_0 = self.approaches['n1_0'][1]
+        self.free = ahead(self.start, 1.35)  # straight ahead of the start, on free floor
+        # a long drive on free floor (cancelled / preempted before it ends)
+        self.far = (self.start[0] - 1.65, self.start[1] + 3.7, math.pi / 2)
 
 
 class SimNodeTest(unittest.TestCase):
@@ -64,6 +110,7 @@ class SimNodeTest(unittest.TestCase):
         if cls.state is None:
             raise RuntimeError('no /sim/state')
         cls.index = {c.id: c.index for c in cls.state.components}
+        cls.at = Layout(rospy.get_param('/sim/goal_file'))
 
     @classmethod
     def on_state(cls, msg):
@@ -131,17 +178,19 @@ class SimNodeTest(unittest.TestCase):
         if rospy.get_param('~case') != 'actions':
             return
         self.assertGreater(rospy.get_time(), 0.0, '/clock is not published')
-        self.goto([VIEW_POSE])
+        at = self.at
+        self.goto([at.view])
         self.align(BehaviourOutcome.SUCCESS)
-        self.goto([PICK_N1_0])
+        self.goto([at.pick_n1_0])
         self.manipulate('n1_0', ManipulateGoal.GRASP, BehaviourOutcome.SUCCESS)
         self.assertEqual(self.state.carried, 'n1_0')
         self.assertEqual(self.component('n1_0').location, SimComponentState.CARRIED)
-        self.goto([BACK_OUT, APPROACH_N1_0], carrying=True, cid='n1_0')
+        self.goto([at.back_out, at.approach_n1_0], carrying=True, cid='n1_0')
         g = ManipulateGoal(component_id='n1_0', component=self.index['n1_0'],
                            operation=ManipulateGoal.INSTALL)
-        g.install_pose.position.x, g.install_pose.position.y = 2.0, 0.0
-        g.install_pose.position.z = 0.5
+        local = at.local['n1_0']  # the install pose in the structure frame
+        g.install_pose.position.x, g.install_pose.position.y = local[0], local[1]
+        g.install_pose.position.z = local[2]
         g.install_pose.orientation.w = 1.0
         self.run_goal('manipulate', g, BehaviourOutcome.SUCCESS)
         self.assertEqual(self.component('n1_0').location, SimComponentState.INSTALLED)
@@ -152,9 +201,10 @@ class SimNodeTest(unittest.TestCase):
         self.assertEqual(self.state.braced, 'n1_0')
         r = self.run_goal('reposition', RepositionGoal(component_id='n1_0', dx=0.2, dy=0.0),
                           BehaviourOutcome.SUCCESS)
-        self.assertAlmostEqual(self.state.structure.x, 2.35, places=6)
-        self.assertAlmostEqual(r.final_pose.x, 4.35, places=6)  # the hook: the braced node
-        self.assertAlmostEqual(self.component('n1_0').pose.position.x, 4.35, places=6)
+        self.assertAlmostEqual(self.state.structure.x, at.placement[0] + 0.2, places=6)
+        hook_x = at.center['n1_0'][0] + 0.2
+        self.assertAlmostEqual(r.final_pose.x, hook_x, places=6)  # the hook: the braced node
+        self.assertAlmostEqual(self.component('n1_0').pose.position.x, hook_x, places=6)
         self.run_goal('brace', BraceGoal(component_id='n1_0', component=self.index['n1_0'],
                                          release=True), BehaviourOutcome.SUCCESS)
         self.assertEqual(self.state.braced, '')
@@ -171,10 +221,11 @@ class SimNodeTest(unittest.TestCase):
         for child in ('base_link', 'sim/base_link', 'sim/structure', 'odom'):
             t = buf.lookup_transform('world', child, rospy.Time(0), rospy.Duration(10.0))
             if child == 'sim/structure':
-                self.assertAlmostEqual(t.transform.translation.x, 2.35, places=6)
+                self.assertAlmostEqual(t.transform.translation.x, at.placement[0] + 0.2,
+                                       places=6)
         # cancel: a long Goto ends PREEMPTED
         c = self.clients['goto']
-        c.send_goal(GotoGoal(waypoints=[pose((1.5, 11.0, math.pi / 2))]))
+        c.send_goal(GotoGoal(waypoints=[pose(at.far)]))
         end = time.time() + 10
         while c.get_state() != GoalStatus.ACTIVE and time.time() < end:
             time.sleep(0.01)
@@ -183,7 +234,7 @@ class SimNodeTest(unittest.TestCase):
         self.assertEqual(c.get_state(), GoalStatus.PREEMPTED)
         self.assertEqual(c.get_result().outcome.code, BehaviourOutcome.PREEMPTED)
         # another behaviour preempts the running one: that Goto ends ABORTED with PREEMPTED
-        c.send_goal(GotoGoal(waypoints=[pose((1.5, 11.0, math.pi / 2))]))
+        c.send_goal(GotoGoal(waypoints=[pose(at.far)]))
         end = time.time() + 10
         while c.get_state() != GoalStatus.ACTIVE and time.time() < end:
             time.sleep(0.01)
@@ -197,33 +248,34 @@ class SimNodeTest(unittest.TestCase):
     def test_faults(self):
         if rospy.get_param('~case') != 'faults':
             return
+        at = self.at
         # TRANSIENT_OBSTACLE: BLOCKED with the obstacle reported, then gone: the Goto succeeds.
         self.inject('TRANSIENT_OBSTACLE', '--next', 'goto', '--duration', '3', '--wait-status')
-        r = self.goto([FREE], expect=BehaviourOutcome.BLOCKED)
+        r = self.goto([at.free], expect=BehaviourOutcome.BLOCKED)
         self.assertEqual(len(r.obstacles), 1, r)
         self.assertTrue(r.obstacles[0].id.startswith('fault'), r.obstacles[0].id)
         end = time.time() + 30
         while time.time() < end and not (self.faults and self.faults.faults[0].expired):
             time.sleep(0.05)
         self.assertTrue(self.faults.faults[0].expired, self.faults)
-        self.goto([FREE])
+        self.goto([at.free])
         # GRASP_FAILURE on the next manipulate
         self.inject('GRASP_FAILURE', '--next', 'manipulate', '--target', 'n1_0', '--wait-status')
-        self.goto([VIEW_POSE])
-        self.goto([PICK_N1_0])
+        self.goto([at.view])
+        self.goto([at.pick_n1_0])
         self.manipulate('n1_0', ManipulateGoal.GRASP, BehaviourOutcome.GRASP_FAILED)
         # MARKERS_OCCLUDED on the next Align
-        self.goto([VIEW_POSE])
+        self.goto([at.view])
         self.inject('MARKERS_OCCLUDED', '--next', 'align', '--duration', '5', '--wait-status')
         self.align(BehaviourOutcome.MARKERS_NOT_VISIBLE)
         # ESTOP now: every behaviour fails until CLEAR_ESTOP
         self.inject('ESTOP', '--wait-status')
         self.wait_state()
         self.assertTrue(self.state.estop)
-        self.goto([FREE], expect=BehaviourOutcome.ESTOP)
+        self.goto([at.free], expect=BehaviourOutcome.ESTOP)
         self.run_goal('align', AlignGoal(markers=[1, 5]), BehaviourOutcome.ESTOP)
         self.inject('CLEAR_ESTOP', '--wait-status')
-        self.goto([FREE])
+        self.goto([at.free])
         # bad faults are refused by the node (exit 1), bad arguments by inject_fault (exit 2)
         p = self.inject('GRASP_FAILURE', '--target', 'nope', '--wait-status', expect_rc=1)
         self.assertIn("target: no component 'nope'", p.stderr)
