@@ -49,6 +49,7 @@
     <param name="weight" value="$(arg weight)"/>
     <param name="threads" value="$(arg threads)"/>
     <param name="weights/clearance_weight" value="$(arg clearance_weight)"/>
+    <param name="drive_margin" value="true"/>
   </node>
 
   <node pkg="asm_executive" type="executive_node" name="executive" output="log" respawn="$(arg respawn)">

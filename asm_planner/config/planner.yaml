@@ -24,6 +24,9 @@ internal_rule: ""    # "", unreachable, closed_cell, none
 weight: 1.0
 anytime: false
 threads: 1
+# Motion: drives keep 8 cm of clearance round the robot and the carried component between their
+# docking segments (for a base that does not track paths exactly; fewer feasible drives).
+drive_margin: false
 # Seed of every random choice (tie-breaking, drive sampling): -1 takes the goal's planner.seed.
 seed: -1
 

@@ -367,7 +367,7 @@ std::vector<Pose2D> DrivePlanner::sampledPath(const Pose2D& start, const Pose2D&
   return path;
 }
 
-bool DrivePlanner::canonicalYaws(std::vector<Pose2D>& path, std::string& why) const
+bool DrivePlanner::canonicalYaws(std::vector<Pose2D>& path, std::string& why, bool wide_core) const
 {
   if (!options_.skid_steer)
   {
@@ -421,7 +421,11 @@ bool DrivePlanner::canonicalYaws(std::vector<Pose2D>& path, std::string& why) co
   }
   for (std::size_t i = 1; i < path.size(); ++i)
   {
-    if (!motionFree(path[i - 1], path[i]))
+    // The docking segments (first and last) at true size, the rest with the drive margin.
+    world_.setWide(wide_core && i > 1 && i + 1 < path.size());
+    const bool free = motionFree(path[i - 1], path[i]);
+    world_.setWide(false);
+    if (!free)
     {
       why = "the skid-steer base cannot drive waypoint " + std::to_string(i - 1) + " " +
             formatPose(path[i - 1]) + " -> " + formatPose(path[i]) + " (turning in place collides)";
@@ -642,6 +646,11 @@ DriveResult DrivePlanner::plan(const Pose2D& start, const Pose2D& goal, uint32_t
   };
   const Pose2D& from = framed ? backed : start;
   const Pose2D& to = framed ? before : goal;
+  // Between the docking segments the robot keeps DRIVE_MARGIN of clearance, when it has it at
+  // both ends of that stretch.
+  world_.setWide(true);
+  const bool wide = framed && options_.drive_margin && poseFree(backed) && poseFree(before);
+  world_.setWide(wide);
   if (!poseFree(start))
     r.reason = why("start pose", start);
   else if (!poseFree(goal))
@@ -660,7 +669,8 @@ DriveResult DrivePlanner::plan(const Pose2D& start, const Pose2D& goal, uint32_t
     if (!r.found)
       r.reason = detail;
   }
-  if (r.found && !canonicalYaws(r.path, r.reason))
+  world_.setWide(false);
+  if (r.found && !canonicalYaws(r.path, r.reason, wide))
   {
     r.found = false;
     r.path.clear();

@@ -118,7 +118,9 @@ struct MotionWorld::Impl
   std::shared_ptr<fcl::Boxd> probe_shape;  // the robot box grown by a clearance cap
   std::unique_ptr<Object> probe;
   std::vector<std::unique_ptr<Object>> carried;  // per component, shrunk by CARRY_MARGIN
-  std::vector<char> registered;                  // per object: in `manager`
+  std::unique_ptr<Object> robot_wide;            // robot and carried grown by DRIVE_MARGIN
+  std::vector<std::unique_ptr<Object>> carried_wide;
+  std::vector<char> registered;  // per object: in `manager`
 };
 
 MotionWorld::MotionWorld(const AssemblyModel& model) : model_(model), impl_(new Impl)
@@ -157,12 +159,14 @@ MotionWorld::MotionWorld(const AssemblyModel& model) : model_(model), impl_(new 
   const ManipulatorSpec& m = goal.manipulator;
   const WorldBox robot{0.0, 0.0, 0.0, m.footprint[0], m.footprint[1], ROBOT_HEIGHT};
   impl_->robot = queryObject(shapeOf(robot));
+  impl_->robot_wide = queryObject(shapeOf(robot, -DRIVE_MARGIN));
   impl_->probe_shape = shapeOf(robot);
   impl_->probe = queryObject(impl_->probe_shape);
   for (const Component& c : model.components())
   {
     const WorldBox b{0.0, 0.0, 0.0, c.size[0], c.size[1], topOf(c)};
     impl_->carried.push_back(queryObject(shapeOf(b, CARRY_MARGIN)));
+    impl_->carried_wide.push_back(queryObject(shapeOf(b, -DRIVE_MARGIN)));
   }
   setScene(WorldScene{});
 }
@@ -264,10 +268,12 @@ int MotionWorld::robotHit(const Pose2D& pose, bool carried, bool first_only) con
 {
   if (!carried)
   {
-    place(*impl_->robot, robotBox(pose));
-    return collide(impl_->manager, *impl_->robot, active_.data(), first_only);
+    Object& r = wide_ ? *impl_->robot_wide : *impl_->robot;
+    place(r, robotBox(pose));
+    return collide(impl_->manager, r, active_.data(), first_only);
   }
-  Object& o = *impl_->carried[scene_.carried.component];
+  Object& o = wide_ ? *impl_->carried_wide[scene_.carried.component]
+                    : *impl_->carried[scene_.carried.component];
   place(o, carriedBox(pose, scene_.carried));
   return collide(impl_->manager, o, carried_active_.data(), first_only);
 }

@@ -133,6 +133,7 @@ bool PlannerNode::init()
   pnh_.param("max_plans", max_plans_, 100);
   pnh_.param("count_max_states", count_max_states_, 5000000);
   pnh_.param("publish_markers", publish_markers_, true);
+  pnh_.param("drive_margin", overrides_.drive_margin, false);
   pnh_.param("weight", weight_, 1.0);
   pnh_.param("anytime", anytime_, false);
   pnh_.param("threads", threads_, 1);

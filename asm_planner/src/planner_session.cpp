@@ -66,6 +66,7 @@ std::shared_ptr<GoalSession> makeSession(const GoalSpec& goal, const std::string
     weight("brace_cost", mo.brace_cost);
     weight("reposition_cost", mo.reposition_cost);
     weight("misalignment", mo.misalignment);
+    mo.drive.drive_margin = overrides.drive_margin;
     s->motion = std::make_unique<MotionEdgeEvaluator>(*s->model, mo);
     s->motion_bound = std::make_unique<MotionBoundCost>(*s->motion);
   }

@@ -1,6 +1,7 @@
 // Planning benchmark: motion-evaluated search, lazy against eager (the paper's way), side by
 // side on the scenarios; evaluations, times, ratios, the share of the graph's edges evaluated and
-// the median edge evaluation. usage: benchmark_planning [--time-limit S] [--skip-four]
+// the median edge evaluation, and the weighted lazy search with its proven bound.
+// usage: benchmark_planning [--time-limit S] [--weight W] [--skip-four]
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -20,7 +21,8 @@ struct Run
   double median_ms = 0.0;
 };
 
-Run plan(const GoalSpec& goal, SearchMode mode, GraphKind graph, double time_limit)
+Run plan(const GoalSpec& goal, SearchMode mode, GraphKind graph, double time_limit,
+         double weight = 1.0)
 {
   AssemblyModel model(goal);
   AssemblyGraph g(model);
@@ -31,6 +33,7 @@ Run plan(const GoalSpec& goal, SearchMode mode, GraphKind graph, double time_lim
   o.mode = mode;
   o.graph = graph;
   o.time_limit = time_limit;
+  o.weight = weight;
   planner.setup(o);
   Run r;
   r.result = planner.solve();
@@ -42,24 +45,33 @@ Run plan(const GoalSpec& goal, SearchMode mode, GraphKind graph, double time_lim
 int main(int argc, char** argv)
 {
   double time_limit = 600.0;
+  double weight = 1.5;
   bool four = true;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
     if (a == "--time-limit" && i + 1 < argc)
       time_limit = std::atof(argv[++i]);
+    else if (a == "--weight" && i + 1 < argc)
+      weight = std::atof(argv[++i]);
     else if (a == "--skip-four")
       four = false;
     else
     {
-      std::fprintf(stderr, "usage: benchmark_planning [--time-limit S] [--skip-four]\n");
+      std::fprintf(stderr,
+                   "usage: benchmark_planning [--time-limit S] [--weight W] [--skip-four]\n");
       return 2;
     }
   }
+  if (!(weight >= 1.0 && weight <= MAX_WEIGHT) || !(time_limit > 0.0))
+  {
+    std::fprintf(stderr, "benchmark_planning: --weight takes 1..100, --time-limit > 0\n");
+    return 2;
+  }
   std::printf(
       "| scenario | search | status | cost | expansions | edges evaluated | of extended edges | "
-      "time s | median eval ms | eager/lazy evaluations | eager/lazy time |\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|\n");
+      "time s | median eval ms | eager/lazy evaluations | eager/lazy time | proven bound |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::fflush(stdout);
   struct Case
   {
@@ -85,18 +97,22 @@ int main(int argc, char** argv)
     auto row = [&](const char* mode, const Run& r, const std::string& ratios)
     {
       const SearchStats& s = r.result.stats;
-      std::printf("| %s | %s | %s | %.2f | %llu | %llu | %.2f%% | %.2f | %.3f | %s |\n", c.name,
-                  mode, statusName(r.result.outcome.code),
+      std::printf("| %s | %s | %s | %.2f | %llu | %llu | %.2f%% | %.2f | %.3f | %s | %.2f |\n",
+                  c.name, mode, statusName(r.result.outcome.code),
                   r.result.outcome.ok() ? r.result.plan.cost : 0.0,
                   static_cast<unsigned long long>(s.expansions),
                   static_cast<unsigned long long>(s.edges_evaluated),
                   100.0 * s.edges_evaluated / static_cast<double>(counts.ext_edges), s.seconds,
-                  r.median_ms, ratios.c_str());
+                  r.median_ms, ratios.c_str(), s.cost_bound);
       std::fflush(stdout);
     };
+    char weighted_name[48];
+    std::snprintf(weighted_name, sizeof weighted_name, "lazy, weight %g", weight);
     if (!c.eager)
     {
       row("lazy", lazy, "- | -");
+      row(weighted_name,
+          plan(parsed.goal, SearchMode::LAZY, GraphKind::EXTENDED, time_limit, weight), "- | -");
       const Run base = plan(parsed.goal, SearchMode::LAZY, GraphKind::BASE, time_limit);
       row("base (iterations)", base,
           std::to_string(base.result.stats.iterations) + " iterations | -");
@@ -110,6 +126,8 @@ int main(int argc, char** argv)
                   eager.result.stats.seconds / std::max(1e-9, lazy.result.stats.seconds));
     row("lazy", lazy, ratios);
     row("eager", eager, "1 | 1");
+    row(weighted_name, plan(parsed.goal, SearchMode::LAZY, GraphKind::EXTENDED, time_limit, weight),
+        "- | -");
   }
   return 0;
 }

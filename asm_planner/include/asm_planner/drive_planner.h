@@ -32,6 +32,11 @@ struct DriveOptions
   /// Skid-steer: drives start by backing out this far straight and end by driving in this far
   /// straight along the goal's yaw, when there is room (m; 0: off).
   double dock_distance = 0.6;
+  /// Skid-steer: between the docking segments drives keep DRIVE_MARGIN (motion_world.h) of
+  /// clearance round the robot and the carried component, where both ends of that stretch have it.
+  /// Off by default (the tightest feasible drives); planner_node's ~drive_margin turns it on for
+  /// execution in the simulator, whose Goto controller cuts corners.
+  bool drive_margin = false;
 };
 
 /// How the base moves along one waypoint segment a -> b under the skid-steer model (the
@@ -115,7 +120,7 @@ class DrivePlanner
   /// Skid-steer: gives every interior waypoint the heading of the segment after it (so that the
   /// base turns there exactly as a Goto controller turns between segments), keeping each
   /// segment's direction; false when the path is then no longer free (its reason in `why`).
-  bool canonicalYaws(std::vector<Pose2D>& path, std::string& why) const;
+  bool canonicalYaws(std::vector<Pose2D>& path, std::string& why, bool wide_core = false) const;
 
   MotionWorld& world_;
   DriveOptions options_;

@@ -20,6 +20,10 @@ constexpr double ROBOT_HEIGHT = 0.6;
 /// The carried component's box is shrunk by this much on each side (m), so that it may touch
 /// the components it is installed against.
 constexpr double CARRY_MARGIN = 0.01;
+/// With MotionWorld::setWide(true) the robot and the carried component are grown by this much on
+/// each side (m): the clearance drives keep between docking, for a controller that does not
+/// track a path exactly (the carried component still may touch the components it joins).
+constexpr double DRIVE_MARGIN = 0.08;
 
 /// A box standing on the floor: centre (x, y), rotated by `yaw`, `length` along yaw, `width`
 /// across, from z = 0 to z = `height`.
@@ -94,6 +98,11 @@ class MotionWorld
   void setScene(const WorldScene& scene);
   const WorldScene& scene() const { return scene_; }
 
+  /// Grows the robot and the carried component by DRIVE_MARGIN in every robot query (drives
+  /// between docking segments) or back to their true size.
+  void setWide(bool wide) { wide_ = wide; }
+  bool wide() const { return wide_; }
+
   /// True when object `i` counts as an obstacle for the robot base in the current scene.
   bool counts(int i) const { return active_[i] != 0; }
 
@@ -137,6 +146,7 @@ class MotionWorld
   WorldScene scene_;
   std::vector<char> active_;          ///< per object: counts for the robot base
   std::vector<char> carried_active_;  ///< per object: counts for the carried component
+  bool wide_ = false;
   std::unique_ptr<Impl> impl_;
 };
 
