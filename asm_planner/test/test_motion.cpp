@@ -9,6 +9,7 @@
 #include "asm_planner/lattice.h"
 #include "asm_planner/motion_cost.h"
 #include "asm_planner/search.h"
+#include "lattice_goal.h"
 
 using namespace asm_planner;
 
@@ -58,11 +59,7 @@ void spreadStorage(GoalSpec& g)
 
 GoalSpec lattice(int w, int h)
 {
-  LatticeOptions o;
-  o.width = w;
-  o.height = h;
-  GoalSpec g;
-  EXPECT_TRUE(makeLatticeGoal(o, g).ok());
+  GoalSpec g = test::latticeGoal(w, h);
   spreadStorage(g);
   return g;
 }

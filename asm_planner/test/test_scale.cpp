@@ -11,6 +11,7 @@
 #include "asm_planner/lattice.h"
 #include "asm_planner/plan_validator.h"
 #include "asm_planner/search.h"
+#include "lattice_goal.h"
 
 using namespace asm_planner;
 
@@ -42,12 +43,7 @@ std::vector<double> randomMatrix(std::mt19937& gen, int n)
 
 GoalSpec lattice(int w, int h)
 {
-  LatticeOptions o;
-  o.width = w;
-  o.height = h;
-  GoalSpec g;
-  EXPECT_TRUE(makeLatticeGoal(o, g).ok());
-  return g;
+  return test::latticeGoal(w, h);
 }
 }  // namespace
 

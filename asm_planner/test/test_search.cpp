@@ -9,6 +9,7 @@
 #include "asm_planner/lattice.h"
 #include "asm_planner/plan_validator.h"
 #include "asm_planner/search.h"
+#include "lattice_goal.h"
 
 using namespace asm_planner;
 
@@ -16,12 +17,7 @@ namespace
 {
 GoalSpec lattice(int w, int h)
 {
-  LatticeOptions o;
-  o.width = w;
-  o.height = h;
-  GoalSpec g;
-  EXPECT_TRUE(makeLatticeGoal(o, g).ok());
-  return g;
+  return test::latticeGoal(w, h);
 }
 
 GoalSpec scenario(const std::string& name)
