@@ -1,5 +1,7 @@
 #include "asm_planner/drive_planner.h"
 
+#include "drive_internal.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -40,13 +42,6 @@ void setPose(ob::State* s, const Pose2D& p)
   auto* se2 = s->as<SE2>();
   se2->setXY(p.x, p.y);
   se2->setYaw(std::remainder(p.yaw, 2.0 * M_PI));
-}
-
-std::string formatPose(const Pose2D& p)
-{
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "(%.2f, %.2f)", p.x, p.y);
-  return buf;
 }
 
 /// Uniform SE(2) sampler with its own seeded generator (OMPL's default samplers draw their seed
@@ -153,6 +148,8 @@ class WorldMotionValidator : public ob::MotionValidator
 
 }  // namespace
 
+using drive_detail::formatPose;
+
 struct DrivePlanner::Impl
 {
   std::shared_ptr<ob::SE2StateSpace> space;
@@ -188,73 +185,6 @@ DrivePlanner::DrivePlanner(MotionWorld& world, const DriveOptions& options)
 }
 
 DrivePlanner::~DrivePlanner() = default;
-
-SegmentMotion segmentMotion(const Pose2D& a, const Pose2D& b, double max_reverse)
-{
-  SegmentMotion m;
-  const double dx = b.x - a.x;
-  const double dy = b.y - a.y;
-  m.length = std::hypot(dx, dy);
-  if (m.length < 1e-9)
-  {
-    m.length = 0.0;
-    m.heading = a.yaw;
-    m.turn_end = std::remainder(b.yaw - a.yaw, 2.0 * M_PI);
-    return m;
-  }
-  const double direction = std::atan2(dy, dx);
-  m.reverse = std::cos(a.yaw - direction) < 0.0 && std::cos(b.yaw - direction) < 0.0 &&
-              m.length <= max_reverse + 1e-9;
-  m.heading = m.reverse ? std::remainder(direction + M_PI, 2.0 * M_PI) : direction;
-  m.turn_start = std::remainder(m.heading - a.yaw, 2.0 * M_PI);
-  m.turn_end = std::remainder(b.yaw - m.heading, 2.0 * M_PI);
-  return m;
-}
-
-Pose2D DrivePlanner::interpolate(const Pose2D& a, const Pose2D& b, double t) const
-{
-  if (t >= 1.0)
-    return b;
-  if (!options_.skid_steer)
-    return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y),
-            std::remainder(a.yaw + t * std::remainder(b.yaw - a.yaw, 2.0 * M_PI), 2.0 * M_PI)};
-  const SegmentMotion m = segmentMotion(a, b, options_.max_reverse);
-  const double r = std::max(world_.footprintRadius(), 1e-3);
-  const double t1 = std::fabs(m.turn_start) * r;
-  const double t2 = m.length;
-  const double t3 = std::fabs(m.turn_end) * r;
-  const double total = t1 + t2 + t3;
-  if (total <= 0.0)
-    return b;
-  double s = t * total;
-  if (s <= t1)
-    return {a.x, a.y, std::remainder(a.yaw + m.turn_start * (s / t1), 2.0 * M_PI)};
-  s -= t1;
-  if (s <= t2)
-  {
-    const double f = t2 > 0.0 ? s / t2 : 1.0;
-    return {a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), m.heading};
-  }
-  s -= t2;
-  return {b.x, b.y, std::remainder(m.heading + m.turn_end * (s / t3), 2.0 * M_PI)};
-}
-
-int DrivePlanner::steps(const Pose2D& a, const Pose2D& b, double step) const
-{
-  // Translation plus radius times rotation bounds every footprint point's displacement.
-  const double radius = world_.footprintRadius();
-  double d = std::hypot(b.x - a.x, b.y - a.y);
-  if (options_.skid_steer)
-  {
-    const SegmentMotion m = segmentMotion(a, b, options_.max_reverse);
-    d = m.length + radius * (std::fabs(m.turn_start) + std::fabs(m.turn_end));
-  }
-  else
-  {
-    d += radius * std::fabs(std::remainder(b.yaw - a.yaw, 2.0 * M_PI));
-  }
-  return std::max(1, static_cast<int>(std::ceil(d / step - EPS)));
-}
 
 double DrivePlanner::pathLength(const std::vector<Pose2D>& path)
 {
@@ -365,74 +295,6 @@ std::vector<Pose2D> DrivePlanner::sampledPath(const Pose2D& start, const Pose2D&
     }
   }
   return path;
-}
-
-bool DrivePlanner::canonicalYaws(std::vector<Pose2D>& path, std::string& why, bool wide_core) const
-{
-  if (!options_.skid_steer)
-  {
-    // Holonomic: face along the next segment where that stays free (the paper's drives).
-    for (std::size_t i = 1; i + 1 < path.size(); ++i)
-    {
-      const double dx = path[i + 1].x - path[i].x;
-      const double dy = path[i + 1].y - path[i].y;
-      if (std::hypot(dx, dy) < 1e-6)
-        continue;
-      Pose2D p = path[i];
-      p.yaw = std::atan2(dy, dx);
-      if (poseFree(p) && motionFree(path[i - 1], p) && motionFree(p, path[i + 1]))
-        path[i] = p;
-    }
-    return true;
-  }
-  // Each interior waypoint takes the driving heading of the segment before or after it, so
-  // that the base turns there exactly as a Goto controller turns between two segments (the
-  // shorter way from one heading to the other), and every segment keeps its direction
-  // (forward / backwards: the rule depends on both waypoint yaws).
-  const std::size_t n = path.size();
-  std::vector<SegmentMotion> want(n);
-  for (std::size_t i = 1; i < n; ++i)
-    want[i] = segmentMotion(path[i - 1], path[i], options_.max_reverse);
-  auto keeps = [&](std::size_t k)
-  {
-    if (k < 1 || k >= n || want[k].length == 0.0)
-      return true;
-    return segmentMotion(path[k - 1], path[k], options_.max_reverse).reverse == want[k].reverse;
-  };
-  for (std::size_t i = 1; i + 1 < n; ++i)
-  {
-    if (want[i].length == 0.0 || want[i + 1].length == 0.0)
-      continue;
-    const double original = path[i].yaw;
-    bool done = false;
-    for (double yaw : {want[i + 1].heading, want[i].heading})
-    {
-      path[i].yaw = yaw;
-      if ((done = keeps(i) && keeps(i + 1)))
-        break;
-    }
-    if (!done)
-    {
-      path[i].yaw = original;
-      why = "the skid-steer base cannot keep the driving directions at waypoint " +
-            std::to_string(i) + " " + formatPose(path[i]);
-      return false;
-    }
-  }
-  for (std::size_t i = 1; i < path.size(); ++i)
-  {
-    // The docking segments (first and last) at true size, the rest with the drive margin.
-    world_.setWide(wide_core && i > 1 && i + 1 < path.size());
-    const bool free = motionFree(path[i - 1], path[i]);
-    world_.setWide(false);
-    if (!free)
-    {
-      why = "the skid-steer base cannot drive waypoint " + std::to_string(i - 1) + " " +
-            formatPose(path[i - 1]) + " -> " + formatPose(path[i]) + " (turning in place collides)";
-      return false;
-    }
-  }
-  return true;
 }
 
 bool DrivePlanner::connected(const Pose2D& a, const Pose2D& b) const
