@@ -76,10 +76,7 @@ std::unique_ptr<Task> TaskTemplate::buildSubTask(const StepParams& step, int ind
       addDrive(*t, go, step.retrieve_markers);
       if (context_.config->align_before_grasp)
       {
-        BehaviourParams align = base;
-        align.kind = BehaviourKind::ALIGN;
-        align.markers = step.retrieve_markers;
-        t->addChild(buildBehaviour(align));
+        addAlign(*t, base, step.retrieve_markers);
       }
       BehaviourParams grasp = base;
       grasp.kind = BehaviourKind::MANIPULATE;
@@ -131,10 +128,7 @@ std::unique_ptr<Task> TaskTemplate::buildSubTask(const StepParams& step, int ind
       go.waypoints = step.install_path;
       go.carrying = true;
       addDrive(*t, go, step.install_markers);
-      BehaviourParams align = base;
-      align.kind = BehaviourKind::ALIGN;
-      align.markers = step.install_markers;
-      t->addChild(buildBehaviour(align));
+      addAlign(*t, base, step.install_markers);
       BehaviourParams put = base;
       put.kind = BehaviourKind::MANIPULATE;
       put.mode = ManipulateMode::INSTALL;
@@ -164,14 +158,20 @@ void TaskTemplate::addDrive(SubTask& task, const BehaviourParams& go,
   BehaviourParams approach = go;
   approach.waypoints.pop_back();
   task.addChild(buildBehaviour(approach));
-  BehaviourParams align = go;
+  addAlign(task, go, markers);
+  BehaviourParams dock = go;
+  dock.waypoints = {go.waypoints.back()};
+  task.addChild(buildBehaviour(dock));
+}
+
+void TaskTemplate::addAlign(SubTask& task, const BehaviourParams& base,
+                            const std::vector<int>& markers)
+{
+  BehaviourParams align = base;
   align.kind = BehaviourKind::ALIGN;
   align.waypoints.clear();
   align.markers = markers;
   task.addChild(buildBehaviour(align));
-  BehaviourParams dock = go;
-  dock.waypoints = {go.waypoints.back()};
-  task.addChild(buildBehaviour(dock));
 }
 
 std::unique_ptr<Task> TaskTemplate::buildSetupTask(const SetupTaskParams& setup)

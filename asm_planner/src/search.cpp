@@ -221,8 +221,8 @@ PlanResult AssemblyPlanner::searchWeighted(const Word* initial, int start_positi
     Node node = nodes_[item.node];
     if ((++pops & 63) == 0 && since(t0) > time_limit)
     {
-      open_seq[item.seq] = 1;  // not processed: still bounds the optimum
-      stats.cost_bound = std::min(lower_bound(), item.f);
+      open_seq[item.seq] = 1;  // not processed: its g + h still bounds the optimum
+      stats.cost_bound = lower_bound();
       if (!std::isfinite(stats.cost_bound))
         stats.cost_bound = 0.0;
       result.outcome = Outcome::failure(

@@ -149,12 +149,9 @@ const AssemblyPlanner::Expansion* AssemblyPlanner::expand(uint32_t node_index, c
 double AssemblyPlanner::childHeuristic(const Expansion& parent, const Word* child_state,
                                        int component, int child_position) const
 {
+  // expand() hands out parents only when their children miss more than ASSIGNMENT_LIMIT.
   thread_local std::vector<int> missing;
   const double h = installPart(child_state, child_position, missing);
-  if (missing.empty())
-    return h;
-  if (static_cast<int>(missing.size()) <= ASSIGNMENT_LIMIT)
-    return heuristic(child_state, child_position);
   // The parent's optimal dual without the installed component's row and column, and a new
   // potential for column 0 (the robot now stands at child_position): feasible for the child's
   // assignment, so its value bounds the child's optimum from below.

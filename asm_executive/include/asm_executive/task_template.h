@@ -56,6 +56,8 @@ class TaskTemplate
   /// Adds a drive to `task`: one Goto, or with ExecutiveConfig::dock_align (three or more
   /// waypoints and markers to see) Goto to the run-in point, Align on `markers`, Goto to the end.
   void addDrive(SubTask& task, const BehaviourParams& go, const std::vector<int>& markers);
+  /// Adds an Align on `markers` to `task` (the other parameters from `base`).
+  void addAlign(SubTask& task, const BehaviourParams& base, const std::vector<int>& markers);
   /// One behaviour task with its contingency handlers.
   std::unique_ptr<Task> buildBehaviour(const BehaviourParams& params,
                                        BehaviourTask::Effect on_success = {});
