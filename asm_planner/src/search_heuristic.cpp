@@ -12,7 +12,8 @@ namespace asm_planner
 {
 namespace
 {
-/// Most missing components for which every generated node gets its own exact assignment.
+/// Most missing components for which every generated node gets its exact assignment (beyond:
+/// the parent's dual, a lower bound of it).
 constexpr int ASSIGNMENT_LIMIT = 48;
 /// Assignment cost of a component retrieved from its own approach pose: never chosen.
 constexpr double FORBIDDEN = 1e9;
@@ -87,6 +88,39 @@ double AssemblyPlanner::heuristic(const Word* state, int position) const
   return h + minCostAssignment(cost, static_cast<int>(missing.size()) + 1);
 }
 
+void AssemblyPlanner::inheritDuals(const Expansion& parent, int component,
+                                   const std::vector<double>& cost, AssignmentDuals& duals) const
+{
+  // The parent's optimal dual without the row and column of the component just installed,
+  // column 0 re-priced (the robot moved) and the at most two rows left single unmatched:
+  // feasible and tight where matched, so completeAssignment() re-matches in O(m^2) per row.
+  const int pm = static_cast<int>(parent.missing.size());
+  const int size = pm;  // the child has pm - 1 missing components, plus the free row
+  const int removed = static_cast<int>(
+      std::find(parent.missing.begin(), parent.missing.end(), component) - parent.missing.begin());
+  // Parent 1-based rows: 1..pm components, pm + 1 free; columns: 1 position, 2..pm + 1.
+  auto row_of = [&](int parent_row)
+  { return parent_row - 1 > removed ? parent_row - 1 : parent_row; };
+  duals.reset(size);
+  for (int i = 1; i <= pm + 1; ++i)
+    if (i != removed + 1)
+      duals.u[row_of(i)] = parent.duals.u[i];
+  for (int j = 2; j <= pm + 1; ++j)
+  {
+    if (j == removed + 2)
+      continue;
+    const int nj = j - 2 > removed ? j - 1 : j;
+    duals.v[nj] = parent.duals.v[j];
+    const int r = parent.duals.p[j];
+    if (r != removed + 1)
+      duals.p[nj] = row_of(r);
+  }
+  double v0 = std::numeric_limits<double>::infinity();
+  for (int i = 1; i <= size; ++i)
+    v0 = std::min(v0, cost[static_cast<std::size_t>(i - 1) * size] - duals.u[i]);
+  duals.v[1] = v0;
+}
+
 const AssemblyPlanner::Expansion* AssemblyPlanner::expand(uint32_t node_index, const Word* state,
                                                           int position)
 {
@@ -94,49 +128,18 @@ const AssemblyPlanner::Expansion* AssemblyPlanner::expand(uint32_t node_index, c
     return nullptr;
   Expansion e;
   installPart(state, position, e.missing);
-  const int m = static_cast<int>(e.missing.size());
-  if (m - 1 <= ASSIGNMENT_LIMIT)
-    return nullptr;  // the children get exact assignments of their own
+  if (e.missing.empty())
+    return nullptr;
   thread_local std::vector<double> cost;
   retrieveMatrix(e.missing, position, cost);
-  const int size = m + 1;
-  // Warm start from the parent's optimal dual: drop the row and column of the component just
-  // installed, free column 0 (the robot moved) and re-match the at most two rows left single.
+  const int size = static_cast<int>(e.missing.size()) + 1;
   const Node& node = nodes_[node_index];
   auto parent = node.parent == StateTable::NONE ? expansions_.end() : expansions_.find(node.parent);
-  e.duals.reset(size);
   if (parent != expansions_.end() && parent->second.missing.size() == e.missing.size() + 1)
-  {
-    const Expansion& pe = parent->second;
-    const int pm = static_cast<int>(pe.missing.size());
-    const int removed = static_cast<int>(
-        std::find(pe.missing.begin(), pe.missing.end(), node.component) - pe.missing.begin());
-    // Parent 1-based rows: 1..pm components, pm + 1 free; columns: 1 position, 2..pm + 1.
-    auto row_of = [&](int parent_row)
-    { return parent_row - 1 > removed ? parent_row - 1 : parent_row; };
-    for (int i = 1; i <= pm + 1; ++i)
-      if (i != removed + 1)
-        e.duals.u[row_of(i)] = pe.duals.u[i];
-    for (int j = 2; j <= pm + 1; ++j)
-    {
-      if (j == removed + 2)
-        continue;
-      const int nj = j - 2 > removed ? j - 1 : j;
-      e.duals.v[nj] = pe.duals.v[j];
-      const int r = pe.duals.p[j];
-      if (r != removed + 1)
-        e.duals.p[nj] = row_of(r);
-    }
-    double v0 = std::numeric_limits<double>::infinity();
-    for (int i = 1; i <= size; ++i)
-      v0 = std::min(v0, cost[static_cast<std::size_t>(i - 1) * size] - e.duals.u[i]);
-    e.duals.v[1] = v0;
-    completeAssignment(cost, size, e.duals);
-  }
+    inheritDuals(parent->second, node.component, cost, e.duals);
   else
-  {
-    completeAssignment(cost, size, e.duals);
-  }
+    e.duals.reset(size);
+  completeAssignment(cost, size, e.duals);
   if (expansion_order_.size() >= EXPANSION_CACHE)
   {
     expansions_.erase(expansion_order_.front());
@@ -149,9 +152,19 @@ const AssemblyPlanner::Expansion* AssemblyPlanner::expand(uint32_t node_index, c
 double AssemblyPlanner::childHeuristic(const Expansion& parent, const Word* child_state,
                                        int component, int child_position) const
 {
-  // expand() hands out parents only when their children miss more than ASSIGNMENT_LIMIT.
   thread_local std::vector<int> missing;
   const double h = installPart(child_state, child_position, missing);
+  if (missing.empty())
+    return h;
+  if (static_cast<int>(missing.size()) <= ASSIGNMENT_LIMIT)
+  {
+    // Few missing: the child's exact assignment, warm-started from the parent's optimal dual.
+    thread_local std::vector<double> cost;
+    thread_local AssignmentDuals duals;
+    retrieveMatrix(missing, child_position, cost);
+    inheritDuals(parent, component, cost, duals);
+    return h + completeAssignment(cost, static_cast<int>(missing.size()) + 1, duals);
+  }
   // The parent's optimal dual without the installed component's row and column, and a new
   // potential for column 0 (the robot now stands at child_position): feasible for the child's
   // assignment, so its value bounds the child's optimum from below.

@@ -147,10 +147,14 @@ class AssemblyPlanner
   /// The retrieve assignment's cost matrix ((m + 1) x (m + 1)) at `position`.
   void retrieveMatrix(const std::vector<int>& missing, int position,
                       std::vector<double>& cost) const;
-  /// Expanding a node whose children miss more components than the exact-assignment limit:
-  /// solves its assignment (warm-started from its parent's when cached) and caches it.
+  /// Expanding a node (extended graph): solves its retrieve assignment (warm-started from its
+  /// parent's when cached) and caches it for its children.
   const Expansion* expand(uint32_t node_index, const Word* state, int position);
-  /// The heuristic of a child of an expanded node, from the node's optimal dual: O(m).
+  /// Warm start of a child's assignment (matrix `cost`) from its parent's optimal dual.
+  void inheritDuals(const Expansion& parent, int component, const std::vector<double>& cost,
+                    AssignmentDuals& duals) const;
+  /// The heuristic of a child of an expanded node: its exact assignment warm-started from the
+  /// node's optimal dual (O(m^2)), or beyond the exact limit that dual itself (O(m)).
   double childHeuristic(const Expansion& parent, const Word* child_state, int component,
                         int child_position) const;
   /// One weighted A* run (SearchOptions::anytime repeats it).
