@@ -28,6 +28,7 @@ unit_status=$?
 read -r unit_passed unit_failed < <(/usr/bin/python3 "$root/launch_scripts/count_results.py" build/test_results)
 if [ "$unit_status" -ne 0 ]; then
   grep -v '^Skipping' build/test_results.txt | head -n 60
+  /usr/bin/python3 "$root/launch_scripts/count_results.py" --failures build/test_results | head -n 150
   grep -E -A12 '\[  FAILED  \]|Failure' build/run_tests.log | head -n 80
 fi
 echo "test: unit/rostest: ${unit_passed} passed, ${unit_failed} failed"

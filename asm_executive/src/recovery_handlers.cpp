@@ -57,6 +57,7 @@ Reaction RepairHandler::handle(Task& /*owner*/, const Failure& failure)
   }
   ++attempts_;
   ++world_.recoveries.repair;
+  world_.recoveries.last_failure = failure.describe();
   const RepairAnswer answer = planner_.repair(target_.stepIndex(), failure);
   last_code_ = answer.code;
   if (answer.code == OutcomeCode::SUCCESS && answer.step)
@@ -102,6 +103,7 @@ Reaction ReplanHandler::handle(Task& /*owner*/, const Failure& failure)
   }
   ++attempts_;
   ++world_.recoveries.replan;
+  world_.recoveries.last_failure = failure.describe();
   const ReplanQuery query = makeReplanQuery(world_, target_.failedStep(), &failure);
   const ReplanAnswer answer = planner_.replan(query);
   last_code_ = answer.code;
@@ -157,6 +159,7 @@ Reaction OperatorHandler::ask(const std::string& reason)
   c.has_robot_pose = world_.has_robot_pose;
   c.robot_pose = world_.robot_pose;
   ++world_.recoveries.operator_requests;
+  world_.recoveries.last_failure = failure_.describe();
   op_.request(c);
   waiting_ = true;
   return Reaction::wait();

@@ -289,6 +289,7 @@ asm_msgs::RecoveryCounts toRecoveryCounts(const RecoveryCounters& counters)
   c.replan = counters.replan;
   c.replan_succeeded = counters.replan_succeeded;
   c.operator_requests = counters.operator_requests;
+  c.last_failure = counters.last_failure;
   return c;
 }
 

@@ -214,7 +214,11 @@ std::unique_ptr<Task> TaskTemplate::buildBehaviour(const BehaviourParams& params
   WorldState* world = context_.world;
   t->addHandler(std::make_unique<RetryHandler>(
       cfg.retryLimitsFor(params.kind), cfg.retry_delay, context_.clock,
-      [world](const Failure&) { ++world->recoveries.contingency; }));
+      [world](const Failure& f)
+      {
+        ++world->recoveries.contingency;
+        world->recoveries.last_failure = f.describe();
+      }));
   return t;
 }
 

@@ -187,6 +187,9 @@ TEST_F(RecoveryTest, RepairOfInstallDoesNotRetrieveTheCarriedComponentAgain)
   EXPECT_EQ(ex->progress().steps[1].approach, 1);
   EXPECT_EQ(ex->world().installed, (std::set<int>{0, 1, 2}));
   EXPECT_EQ(ex->world().recoveries.repair_succeeded, 1);
+  // The latest recovery (the repair) names the failure it acted on.
+  EXPECT_NE(ex->world().recoveries.last_failure.find("BLOCKED"), std::string::npos)
+      << ex->world().recoveries.last_failure;
 }
 
 TEST_F(RecoveryTest, RepairOfRetrieveRerunsRetrieveWithNewParameters)

@@ -6,3 +6,4 @@ int32 repair_succeeded
 int32 replan                 # level 3: planner re-plan requests
 int32 replan_succeeded
 int32 operator_requests      # level 4: operator decisions asked for
+string last_failure          # the failure the latest recovery acted on ("" before the first)

@@ -142,9 +142,18 @@ class SimNodeTest(unittest.TestCase):
         """Waits for a /sim/state newer than now (sim time)."""
         t = rospy.Time.now()
         end = time.time() + 10
-        while time.time() < end and (self.state is None or self.state.header.stamp < t):
+        while time.time() < end and (self.state is None or self.state.header.stamp <= t):
             time.sleep(0.02)
         return self.state
+
+    def wait_until(self, predicate, timeout=10.0):
+        """Polls `predicate` (on the latest /sim/state etc.) until it holds or `timeout` wall s."""
+        end = time.time() + timeout
+        while time.time() < end:
+            if self.state is not None and predicate():
+                return True
+            time.sleep(0.02)
+        return False
 
     def goto(self, waypoints, expect=BehaviourOutcome.SUCCESS, carrying=False, cid=''):
         r = self.run_goal('goto', GotoGoal(waypoints=[pose(w) for w in waypoints],
@@ -270,8 +279,8 @@ class SimNodeTest(unittest.TestCase):
         self.align(BehaviourOutcome.MARKERS_NOT_VISIBLE)
         # ESTOP now: every behaviour fails until CLEAR_ESTOP
         self.inject('ESTOP', '--wait-status')
-        self.wait_state()
-        self.assertTrue(self.state.estop)
+        # The answer on LCM can overtake the next /sim/state: wait for a state that shows it.
+        self.assertTrue(self.wait_until(lambda: self.state.estop), 'no /sim/state with estop')
         self.goto([at.free], expect=BehaviourOutcome.ESTOP)
         self.run_goal('align', AlignGoal(markers=[1, 5]), BehaviourOutcome.ESTOP)
         self.inject('CLEAR_ESTOP', '--wait-status')

@@ -18,6 +18,8 @@ struct RecoveryCounters
   int replan = 0;  ///< level 3: planner re-plan requests
   int replan_succeeded = 0;
   int operator_requests = 0;  ///< level 4: operator decisions asked for
+  /// The failure the latest recovery (of any level) acted on, described; "" before the first.
+  std::string last_failure;
 };
 
 /// The executive's world model.

@@ -154,8 +154,7 @@ class RunMonitor(object):
         if prev is not None:
             for k in LEVELS:
                 if counts[k] > prev[k]:
-                    failure = next((n.last_failure for n in reversed(msg.nodes)
-                                    if n.last_failure), '')
+                    failure = msg.recoveries.last_failure
                     self.recovery_events.append({'time': t, 'level': k, 'count': counts[k],
                                                  'failure': failure[:300]})
                     if not k.endswith('succeeded'):
