@@ -183,6 +183,33 @@ Reaction EscalateHandler::handle(Task& /*owner*/, const Failure& failure)
   return Reaction::pass(std::move(f));
 }
 
+IgnoreHandler::IgnoreHandler(std::set<FailureType> types)
+    : FailureHandler("Ignore"), types_(std::move(types))
+{
+}
+
+Reaction IgnoreHandler::handle(Task& /*owner*/, const Failure& failure)
+{
+  if (!types_.count(failure.type))
+    return Reaction::pass(failure);
+  ++ignored_;
+  return Reaction::succeed();
+}
+
+std::string IgnoreHandler::summary() const
+{
+  std::ostringstream s;
+  s << "Ignore{";
+  bool first = true;
+  for (FailureType t : types_)
+  {
+    s << (first ? "" : " ") << failureTypeName(t);
+    first = false;
+  }
+  s << "; " << ignored_ << " ignored}";
+  return s.str();
+}
+
 std::string EscalateHandler::summary() const
 {
   std::ostringstream s;

@@ -1,5 +1,6 @@
 /// @file task_template.cpp
 /// Instantiation of the structure-assembly template from plan steps.
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -150,18 +151,64 @@ std::unique_ptr<Task> TaskTemplate::buildSubTask(const StepParams& step, int ind
 void TaskTemplate::addDrive(SubTask& task, const BehaviourParams& go,
                             const std::vector<int>& markers)
 {
-  if (!context_.config->dock_align || go.waypoints.size() < 3 || markers.empty())
+  // A run-in segment is short (the planner's are 0.6 m); a drive that ends with a long one has
+  // none (no room to run in straight) and is driven as one Goto.
+  constexpr double MAX_RUN_IN = 1.0;
+  const std::size_t n = go.waypoints.size();
+  if (!context_.config->dock_align || n < 3 || markers.empty() ||
+      std::hypot(go.waypoints[n - 1].x - go.waypoints[n - 2].x,
+                 go.waypoints[n - 1].y - go.waypoints[n - 2].y) > MAX_RUN_IN)
   {
     task.addChild(buildBehaviour(go));
     return;
   }
   BehaviourParams approach = go;
   approach.waypoints.pop_back();
+  // The last waypoint at least pre_align_distance before the run-in point (not the start).
+  const double pre = context_.config->pre_align_distance;
+  std::size_t split = 0;
+  double to_run_in = 0.0;
+  for (std::size_t i = approach.waypoints.size() - 1; pre > 0.0 && i >= 2; --i)
+  {
+    const Pose2D& a = approach.waypoints[i - 1];
+    const Pose2D& b = approach.waypoints[i];
+    to_run_in += std::hypot(b.x - a.x, b.y - a.y);
+    if (to_run_in >= pre)
+    {
+      split = i - 1;
+      break;
+    }
+  }
+  if (split > 0)
+  {
+    BehaviourParams first = approach;
+    first.waypoints.assign(approach.waypoints.begin(), approach.waypoints.begin() + split + 1);
+    task.addChild(buildBehaviour(first));
+    BehaviourParams look = go;
+    look.kind = BehaviourKind::ALIGN;
+    look.waypoints.clear();
+    look.markers = markers;
+    task.addChild(buildOptionalAlign(look));
+    approach.waypoints.erase(approach.waypoints.begin(), approach.waypoints.begin() + split);
+  }
   task.addChild(buildBehaviour(approach));
   addAlign(task, go, markers);
   BehaviourParams dock = go;
   dock.waypoints = {go.waypoints.back()};
   task.addChild(buildBehaviour(dock));
+}
+
+std::unique_ptr<Task> TaskTemplate::buildOptionalAlign(const BehaviourParams& params)
+{
+  const ExecutiveConfig& cfg = *context_.config;
+  auto t = std::make_unique<BehaviourTask>(params, *context_.behaviours, *context_.world,
+                                           *context_.clock, cfg.timeoutFor(params.kind));
+  if (!cfg.operator_only.empty())
+    t->addHandler(
+        std::make_unique<EscalateHandler>(std::map<FailureType, FailureType>{}, cfg.operator_only));
+  t->addHandler(std::make_unique<IgnoreHandler>(
+      std::set<FailureType>{FailureType::MARKERS_NOT_VISIBLE, FailureType::MISALIGNED}));
+  return t;
 }
 
 void TaskTemplate::addAlign(SubTask& task, const BehaviourParams& base,

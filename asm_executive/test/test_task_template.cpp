@@ -274,6 +274,50 @@ TEST_F(TemplateTest, DockAlignCorrectsDriftBeforeTheLastSegment)
   EXPECT_EQ(factory_.count("InstallComponent/Goto/c1"), 1);
 }
 
+TEST_F(TemplateTest, PreAlignOnTheWayIsOptionalAndLongRunInsAreOneGoto)
+{
+  ExecutiveConfig on;
+  on.dock_align = true;
+  on.pre_align_distance = 1.5;
+  PlanData plan = makePlan(3);
+  // Step 2: a waypoint 2.8 m before the run-in point, where the (optional) Align happens.
+  plan.steps[1].install_path = {Pose2D{6.0, -3.0, 1.57}, Pose2D{4.0, -1.0, 0.78},
+                                Pose2D{2.0, 1.0, 0.0}, Pose2D{1.0, 1.0, 0.0}};
+  // Step 3: its last segment is 3 m long: no run-in point, one Goto.
+  plan.steps[2].install_path = {Pose2D{7.0, -3.0, 1.57}, Pose2D{4.0, 2.0, 0.0},
+                                Pose2D{1.0, 2.0, 0.0}};
+  factory_.add("InstallComponent/Align/c1", Script::fail(FailureType::MARKERS_NOT_VISIBLE), 1);
+  Executive ex(on, factory_, planner_, nullptr, clock_);
+  ex.load(plan);
+  runToEnd(ex, clock_);
+  EXPECT_EQ(ex.status(), NodeStatus::SUCCEEDED);
+  std::vector<std::string> install;
+  std::vector<BehaviourParams> gotos;
+  for (std::size_t i = 0; i < factory_.started.size(); ++i)
+  {
+    const std::string& k = factory_.started[i];
+    if (k.rfind("InstallComponent/", 0) == 0 && k.find("/c1") != std::string::npos)
+    {
+      install.push_back(k.substr(0, k.find("/c1")));
+      if (factory_.params[i].kind == BehaviourKind::GOTO)
+        gotos.push_back(factory_.params[i]);
+    }
+  }
+  // Goto, optional Align (failed: ignored, not retried), Goto, Align, Goto, Align, install.
+  EXPECT_EQ(install, (std::vector<std::string>{
+                         "InstallComponent/Goto", "InstallComponent/Align", "InstallComponent/Goto",
+                         "InstallComponent/Align", "InstallComponent/Goto", "InstallComponent/Align",
+                         "InstallComponent/Manipulate"}));
+  ASSERT_EQ(gotos.size(), 3u);
+  ASSERT_EQ(gotos[0].waypoints.size(), 2u);
+  EXPECT_EQ(gotos[0].waypoints[1].x, 4.0);
+  ASSERT_EQ(gotos[1].waypoints.size(), 2u);
+  EXPECT_EQ(gotos[1].waypoints[0].x, 4.0);
+  EXPECT_EQ(gotos[1].waypoints[1].x, 2.0);
+  EXPECT_EQ(ex.world().recoveries.contingency, 0);
+  EXPECT_EQ(factory_.count("InstallComponent/Goto/c2"), 1);
+}
+
 TEST_F(TemplateTest, BraceOfTheInstalledBeamFollowsTheInstall)
 {
   PlanData plan = makePlan(2);

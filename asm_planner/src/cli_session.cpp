@@ -20,7 +20,11 @@ const char* SESSION_FLAGS_HELP =
     "  --weight W               weighted A*: a plan at most W times the optimum (default 1:\n"
     "                           optimal); the JSON reports the proven lower bound cost_bound\n"
     "  --anytime                repeat with smaller weights down to 1 while time is left\n"
-    "  --threads N              lazy motion search: evaluate N edges at once (default 1)\n";
+"  --threads N              lazy motion search: evaluate N edges at once (default 1)\n"
+    "  --drive-margin           motion: drives keep an 8 cm margin away from their ends (as\n"
+    "                           planner_node's ~drive_margin in the whole loop)\n"
+    "  --clearance-weight W     motion: cost of driving closer than clearance_soft (default:\n"
+    "                           the goal's planner.weights.clearance_weight)\n";
 
 int parseSessionFlag(int argc, char** argv, int& i, SessionFlags& flags, std::string& error)
 {
@@ -94,6 +98,21 @@ int parseSessionFlag(int argc, char** argv, int& i, SessionFlags& flags, std::st
     flags.threads = static_cast<int>(n);
     return 1;
   }
+  if (arg == "--drive-margin")
+  {
+    flags.drive_margin = true;
+    return 1;
+  }
+  if (arg == "--clearance-weight")
+  {
+    if (!value(v) || !parseDouble(v, flags.clearance_weight) || !(flags.clearance_weight >= 0) ||
+        flags.clearance_weight > 1e6)
+    {
+      error = "--clearance-weight takes a number between 0 and 1e6";
+      return -1;
+    }
+    return 1;
+  }
   if (arg == "--time-limit")
   {
     if (!value(v) || !parseDouble(v, flags.time_limit) || flags.time_limit <= 0)
@@ -146,7 +165,11 @@ bool openSession(const std::string& goal_path, const SessionFlags& flags, bool j
   session.proxy = std::make_unique<GeometricProxyCost>(*session.model);
   if (flags.cost == "motion")
   {
-    session.motion = std::make_unique<MotionEdgeEvaluator>(*session.model);
+    MotionCostOptions mo = motionCostOptions(goal);
+    mo.drive.drive_margin = flags.drive_margin;
+    if (flags.clearance_weight >= 0)
+      mo.clearance_weight = flags.clearance_weight;
+    session.motion = std::make_unique<MotionEdgeEvaluator>(*session.model, mo);
     session.motion_bound = std::make_unique<MotionBoundCost>(*session.motion);
   }
   SearchOptions& o = session.options;

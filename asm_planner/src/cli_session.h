@@ -28,6 +28,8 @@ struct SessionFlags
   double weight = 1.0;        ///< weighted A* (1: optimal)
   bool anytime = false;       ///< restarting weighted A* down to weight 1 while time is left
   int threads = 1;            ///< lazy search: edges evaluated together (one thread each)
+  bool drive_margin = false;  ///< motion: drives keep DRIVE_MARGIN where they can (as the loop)
+  double clearance_weight = -1.0;  ///< motion: cost weight of low clearance; < 0: the goal's
 };
 
 /// A loaded goal with everything needed to search it.

@@ -194,11 +194,26 @@ double DrivePlanner::pathLength(const std::vector<Pose2D>& path)
   return length;
 }
 
+bool DrivePlanner::marginExempt(const Pose2D& p) const
+{
+  for (const Pose2D& e : exempt_)
+    if (std::hypot(p.x - e.x, p.y - e.y) < options_.margin_exempt_radius)
+      return true;
+  return false;
+}
+
 bool DrivePlanner::poseFree(const Pose2D& p) const
 {
   const Rect& r = world_.model().goal().environment.bounds;
   if (p.x < r.min[0] - EPS || p.x > r.max[0] + EPS || p.y < r.min[1] - EPS || p.y > r.max[1] + EPS)
     return false;
+  if (world_.wide() && marginExempt(p))
+  {
+    world_.setWide(false);
+    const bool free = world_.robotFree(p);
+    world_.setWide(true);
+    return free;
+  }
   return world_.robotFree(p);
 }
 
@@ -488,54 +503,74 @@ DriveResult DrivePlanner::plan(const Pose2D& start, const Pose2D& goal, uint32_t
   };
   // Skid-steer: leave the start by backing out straight and reach the goal by driving in
   // straight, so that the turns happen away from what the robot docks at (and odometry drift
-  // along the way does not swing the carried component into it); plain drives when there is no
-  // room for that.
+  // along the way does not swing the carried component into it); each end plain when there is
+  // no room for that.
   const double out = options_.skid_steer ? options_.dock_distance : 0.0;
   const Pose2D backed{start.x - out * std::cos(start.yaw), start.y - out * std::sin(start.yaw),
                       start.yaw};
   const Pose2D before{goal.x - out * std::cos(goal.yaw), goal.y - out * std::sin(goal.yaw),
                       goal.yaw};
-  const bool framed = out > 0.0 && poseFree(start) && poseFree(goal) &&
-                      distance(start, goal) > 2.0 * out && poseFree(backed) && poseFree(before) &&
-                      motionFree(start, backed) && motionFree(before, goal);
-  auto frame = [&](std::vector<Pose2D> core)
+  const bool room = out > 0.0 && distance(start, goal) > 2.0 * out;
+  const bool back_out = room && poseFree(start) && poseFree(backed) && motionFree(start, backed);
+  const bool run_in = room && poseFree(goal) && poseFree(before) && motionFree(before, goal);
+  // Between the docking segments the robot keeps DRIVE_MARGIN of clearance, except near the
+  // ends of that stretch; a drive that cannot keep it is planned again at true size.
+  auto attempt = [&](bool framed_start, bool framed_goal, bool wide)
   {
-    if (!framed || core.empty())
+    const Pose2D& from = framed_start ? backed : start;
+    const Pose2D& to = framed_goal ? before : goal;
+    auto frame = [&](std::vector<Pose2D> core)
+    {
+      if (core.empty())
+        return core;
+      if (framed_start)
+        core.insert(core.begin(), start);
+      if (framed_goal)
+        core.push_back(goal);
       return core;
-    core.insert(core.begin(), start);
-    core.push_back(goal);
-    return core;
+    };
+    exempt_ = {start, goal, from, to};
+    r = DriveResult();
+    world_.setWide(wide);
+    if (!poseFree(start))
+      r.reason = why("start pose", start);
+    else if (!poseFree(goal))
+      r.reason = why("goal pose", goal);
+    else if (!(r.path = frame(candidatePath(from, to, false))).empty())
+      r.found = true;
+    else if (!connected(from, to))
+      r.reason = "no free corridor for the robot's base connects them";
+    else if (!(r.path = frame(candidatePath(from, to, true))).empty())
+      r.found = true;
+    else
+    {
+      std::string detail;
+      r.path = frame(sampledPath(from, to, seed, detail));
+      r.found = r.sampled = !r.path.empty();
+      if (!r.found)
+        r.reason = detail;
+    }
+    world_.setWide(false);
+    if (r.found && !canonicalYaws(r.path, r.reason, wide))
+    {
+      r.found = false;
+      r.path.clear();
+    }
+    r.margin = r.found && wide;
+    exempt_.clear();
   };
-  const Pose2D& from = framed ? backed : start;
-  const Pose2D& to = framed ? before : goal;
-  // Between the docking segments the robot keeps DRIVE_MARGIN of clearance, when it has it at
-  // both ends of that stretch.
-  world_.setWide(true);
-  const bool wide = framed && options_.drive_margin && poseFree(backed) && poseFree(before);
-  world_.setWide(wide);
-  if (!poseFree(start))
-    r.reason = why("start pose", start);
-  else if (!poseFree(goal))
-    r.reason = why("goal pose", goal);
-  else if (!(r.path = frame(candidatePath(from, to, false))).empty())
-    r.found = true;
-  else if (!connected(from, to))
-    r.reason = "no free corridor for the robot's base connects them";
-  else if (!(r.path = frame(candidatePath(from, to, true))).empty())
-    r.found = true;
-  else
+  // Both ends docked straight when both have room; one end when only one has, else (or when that
+  // fails) a plain drive.
+  std::vector<std::pair<bool, bool>> framings{{back_out, run_in}};
+  if (back_out != run_in)
+    framings.emplace_back(false, false);
+  for (const auto& [framed_start, framed_goal] : framings)
   {
-    std::string detail;
-    r.path = frame(sampledPath(from, to, seed, detail));
-    r.found = r.sampled = !r.path.empty();
-    if (!r.found)
-      r.reason = detail;
-  }
-  world_.setWide(false);
-  if (r.found && !canonicalYaws(r.path, r.reason, wide))
-  {
-    r.found = false;
-    r.path.clear();
+    attempt(framed_start, framed_goal, options_.drive_margin);
+    if (!r.found && options_.drive_margin && poseFree(start) && poseFree(goal))
+      attempt(framed_start, framed_goal, false);
+    if (r.found || !poseFree(start) || !poseFree(goal))
+      break;
   }
   if (r.found)
   {

@@ -151,8 +151,9 @@ EdgeCost MotionEdgeEvaluator::Impl::compute(const EdgeQuery& q, Worker& w, bool&
                                              " outside the crane workspace " + rectText(workspace));
   }
 
-  // RetrieveComponent: drive to the pick pose (the component still in its slot), then lift.
-  const WorldScene retrieve_scene{words.data(), c, {}};
+  // RetrieveComponent: drive to the pick pose (the component still in its slot, an obstacle like
+  // every other stored one: the robot stops approach_standoff short of it), then lift.
+  const WorldScene retrieve_scene{words.data(), -1, {}};
   const WorldScene carry_scene{words.data(), c, carried};
   if (bound_only)
   {

@@ -18,6 +18,7 @@ MotionEdgeEvaluator::MotionEdgeEvaluator(const AssemblyModel& model,
   impl_->max_radius = w->world->maxFootprintRadius();
   for (const Component& c : model.components())
   {
+    // Without the component itself: a lower bound of the clearance penalty at the pick pose.
     w->world->setScene(WorldScene{nullptr, c.index, {}});
     const double clear = w->world->clearance(c.pick, options.drive.clearance_cap);
     impl_->pick_penalty.push_back(options.clearance_weight *

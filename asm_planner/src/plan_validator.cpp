@@ -97,11 +97,25 @@ Outcome validatePlanPaths(const AssemblyModel& model, const Plan& plan, double r
     return OrientedBox{
         {comp.center[0], comp.center[1]}, {comp.size[0] / 2, comp.size[1] / 2}, comp.yaw};
   };
-  // carried >= 0: the install drive, with the component held approach_standoff ahead of the base
-  // as it will be installed from `approach` (it may touch the components it joins).
-  auto check = [&](const std::vector<Pose2D>& path, const std::vector<int>& installed,
-                   const std::string& what, int carried = -1, int approach = 0) -> Outcome
+  auto stored_box = [&](int c)
   {
+    const Component& comp = model.component(c);
+    return OrientedBox{
+        {comp.storage.x, comp.storage.y}, {comp.size[0] / 2, comp.size[1] / 2}, comp.storage.yaw};
+  };
+  // carried >= 0: the install drive, with the component held approach_standoff ahead of the base
+  // as it will be installed from `approach` (it may touch the components it joins). Every
+  // component not installed is in its slot, except the carried one and `returned` (a
+  // ReturnComponent's).
+  auto check = [&](const std::vector<Pose2D>& path, const std::vector<int>& installed,
+                   const std::string& what, int carried = -1, int approach = 0,
+                   int returned = -1) -> Outcome
+  {
+    std::vector<int> stored;
+    for (const Component& comp : model.components())
+      if (comp.index != carried && comp.index != returned &&
+          std::find(installed.begin(), installed.end(), comp.index) == installed.end())
+        stored.push_back(comp.index);
     for (std::size_t i = 0; i + 1 < path.size() || (i == 0 && path.size() == 1); ++i)
     {
       const Pose2D& a = path[i];
@@ -150,6 +164,10 @@ Outcome validatePlanPaths(const AssemblyModel& model, const Plan& plan, double r
             if (geometry::overlap(robot, box_of(c)))
               return Outcome::failure(StatusCode::INVALID_REQUEST,
                                       where() + " hits installed " + model.component(c).id);
+          for (int c : stored)
+            if (geometry::overlap(robot, stored_box(c)))
+              return Outcome::failure(StatusCode::INVALID_REQUEST,
+                                      where() + " hits stored " + model.component(c).id);
           if (carried < 0)
             continue;
           const Component& cc = model.component(carried);
@@ -173,6 +191,11 @@ Outcome validatePlanPaths(const AssemblyModel& model, const Plan& plan, double r
               return Outcome::failure(
                   StatusCode::INVALID_REQUEST,
                   where() + ": the carried " + cc.id + " hits installed " + model.component(c).id);
+          for (int c : stored)
+            if (geometry::overlap(held, stored_box(c)))
+              return Outcome::failure(
+                  StatusCode::INVALID_REQUEST,
+                  where() + ": the carried " + cc.id + " hits stored " + model.component(c).id);
         }
       }
     }
@@ -182,7 +205,8 @@ Outcome validatePlanPaths(const AssemblyModel& model, const Plan& plan, double r
   {
     const Outcome o =
         check(plan.setup[i].path, plan.initial,
-              "setup task " + std::to_string(i + 1) + " (" + plan.setup[i].type + ")");
+              "setup task " + std::to_string(i + 1) + " (" + plan.setup[i].type + ")", -1, 0,
+              plan.setup[i].component);
     if (!o.ok())
       return o;
   }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "asm_planner/drive_planner.h"
 #include "asm_planner/motion_world.h"
 #include "sim_internal.h"
 
@@ -113,12 +114,11 @@ const BehaviourState& SimWorld::startGoto(const GotoRequest& request)
   {
     const double dx = g.path[i].x - g.path[i - 1].x, dy = g.path[i].y - g.path[i - 1].y;
     g.cumulative.push_back(g.cumulative.back() + std::hypot(dx, dy));
-    // A segment is driven backwards when its end waypoint faces away from it (the planner's
-    // holonomic "back out" segments); skid-steer bases cannot strafe.
-    const double heading = std::atan2(dy, dx);
-    g.reverse.push_back(std::hypot(dx, dy) > 1e-6 && std::hypot(dx, dy) <= config_.max_reverse &&
-                        std::cos(wrapAngle(heading - g.path[i].yaw)) < -0.3 &&
-                        std::cos(wrapAngle(heading - g.path[i - 1].yaw)) < -0.3);
+    // A segment is driven backwards when both its waypoints face away from it: the planner's
+    // rule (asm_planner::segmentMotion), so that the base drives its paths as they were checked.
+    g.reverse.push_back(std::hypot(dx, dy) > 1e-6 &&
+                        asm_planner::segmentMotion(g.path[i - 1], g.path[i], config_.max_reverse)
+                            .reverse);
   }
   g.length = g.cumulative.back();
   g.turning = true;  // a skid-steer base first turns onto the path (it may stand in a tight spot)

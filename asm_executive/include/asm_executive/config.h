@@ -47,6 +47,12 @@ struct ExecutiveConfig
   /// Off in the core's defaults (one Goto per drive); executive_node turns it on
   /// (config/executive.yaml).
   bool dock_align = false;
+  /// With dock_align: a drive whose path reaches its run-in point over more than this distance
+  /// (m) also stops at its last waypoint at least this far before the run-in point and Aligns
+  /// there, if the markers are in view (a failed Align there is ignored). The drift of the long
+  /// drive is then corrected before the robot comes near the structure, not only at the run-in
+  /// point, where a lateral error swings a carried beam into its neighbours. <= 0: off.
+  double pre_align_distance = 0.0;
 
   /// The retry limits of `kind`.
   const RetryLimits& retryLimitsFor(BehaviourKind kind) const;

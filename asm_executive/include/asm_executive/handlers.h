@@ -81,6 +81,25 @@ class FallbackHandler : public FailureHandler
   Failure original_;
 };
 
+/// Makes an optional task: when the owner fails with one of `types` it counts as succeeded (e.g.
+/// an Align on the way whose markers may be out of view); other failures are passed on.
+class IgnoreHandler : public FailureHandler
+{
+ public:
+  /// Ignores failures of `types`.
+  explicit IgnoreHandler(std::set<FailureType> types);
+
+  Reaction handle(Task& owner, const Failure& failure) override;
+  std::string summary() const override;
+
+  /// How many failures it ignored.
+  int ignored() const { return ignored_; }
+
+ private:
+  std::set<FailureType> types_;
+  int ignored_ = 0;
+};
+
 /// Passes every failure on after changing it: remaps types (`remap`), marks `operator_only` the
 /// failure types that must skip automatic repair and re-plan (ESTOP, ...), runs `annotate`, and
 /// appends `note` to the history. Never recovers anything.

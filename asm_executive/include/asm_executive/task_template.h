@@ -54,10 +54,13 @@ class TaskTemplate
   /// One setup task.
   std::unique_ptr<Task> buildSetupTask(const SetupTaskParams& setup);
   /// Adds a drive to `task`: one Goto, or with ExecutiveConfig::dock_align (three or more
-  /// waypoints and markers to see) Goto to the run-in point, Align on `markers`, Goto to the end.
+  /// waypoints and markers to see) Goto to the run-in point, Align on `markers`, Goto to the end;
+  /// with ExecutiveConfig::pre_align_distance also an optional Align on the way.
   void addDrive(SubTask& task, const BehaviourParams& go, const std::vector<int>& markers);
   /// Adds an Align on `markers` to `task` (the other parameters from `base`).
   void addAlign(SubTask& task, const BehaviourParams& base, const std::vector<int>& markers);
+  /// An Align that counts as done when the markers are not in view (no retries).
+  std::unique_ptr<Task> buildOptionalAlign(const BehaviourParams& params);
   /// One behaviour task with its contingency handlers.
   std::unique_ptr<Task> buildBehaviour(const BehaviourParams& params,
                                        BehaviourTask::Effect on_success = {});

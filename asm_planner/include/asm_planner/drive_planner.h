@@ -32,11 +32,16 @@ struct DriveOptions
   /// Skid-steer: drives start by backing out this far straight and end by driving in this far
   /// straight along the goal's yaw, when there is room (m; 0: off).
   double dock_distance = 0.6;
-  /// Skid-steer: between the docking segments drives keep DRIVE_MARGIN (motion_world.h) of
-  /// clearance round the robot and the carried component, where both ends of that stretch have it.
+  /// Drives keep DRIVE_MARGIN (motion_world.h) of clearance round the robot and the carried
+  /// component everywhere but at their ends: the docking segments, and poses whose centre is
+  /// within margin_exempt_radius of the ends of the stretch between them (of the start and goal
+  /// when there are no docking segments), where the robot must come close to what it docks at.
+  /// A drive that cannot keep the margin is planned at true size (DriveResult::margin false).
   /// Off by default (the tightest feasible drives); planner_node's ~drive_margin turns it on for
-  /// execution in the simulator, whose Goto controller cuts corners.
+  /// execution in the simulator, whose base drifts off the planned path.
   bool drive_margin = false;
+  /// See drive_margin (m).
+  double margin_exempt_radius = 0.4;
 };
 
 /// How the base moves along one waypoint segment a -> b under the skid-steer model (the
@@ -64,6 +69,7 @@ struct DriveResult
   std::vector<Pose2D> path;  ///< start first, goal last
   double length = 0.0;       ///< planar length of the path, at least |goal - start|
   double clearance = 0.0;    ///< min(cap, smallest base clearance over the samples)
+  bool margin = false;       ///< it keeps DriveOptions::drive_margin's margin (see there)
   double seconds = 0.0;      ///< planning time (not part of the deterministic result)
   /// Why no path (deterministic text): "start pose (x, y) collides with ...", "goal pose ...",
   /// "no free corridor ...", "RRTConnect: none in N iterations".
@@ -122,8 +128,13 @@ class DrivePlanner
   /// segment's direction; false when the path is then no longer free (its reason in `why`).
   bool canonicalYaws(std::vector<Pose2D>& path, std::string& why, bool wide_core = false) const;
 
+  /// True when the margin does not apply at `pose` (drive_margin: near the ends of the drive).
+  bool marginExempt(const Pose2D& pose) const;
+
   MotionWorld& world_;
   DriveOptions options_;
+  /// The drive plan() works on: positions near which the margin is not required.
+  std::vector<Pose2D> exempt_;
   std::unique_ptr<Impl> impl_;
 };
 
