@@ -45,4 +45,5 @@ operator_only: [ESTOP, PREEMPTED, UNAVAILABLE]   # types that skip repair and re
 crane_parallel: false         # crane sub-tasks concurrent with RetrieveComponent
 dock_align: true              # drives stop at the run-in point, Align, then dock (corrects drift first)
 pre_align_distance: 1.5       # ... and Align on the way too, this far before the run-in point (if in view; 0: off)
+align_interval: 3.0           # ... and at waypoints every this many metres of path (if in view; 0: off)
 align_before_grasp: true      # RetrieveComponent: Align on the component's markers before the grasp (false: Goto, grasp)

@@ -151,51 +151,70 @@ std::unique_ptr<Task> TaskTemplate::buildSubTask(const StepParams& step, int ind
 void TaskTemplate::addDrive(SubTask& task, const BehaviourParams& go,
                             const std::vector<int>& markers)
 {
+  const ExecutiveConfig& cfg = *context_.config;
+  const std::vector<Pose2D>& w = go.waypoints;
+  const std::size_t n = w.size();
+  auto length = [&w](std::size_t i) { return std::hypot(w[i].x - w[i - 1].x, w[i].y - w[i - 1].y); };
   // A run-in segment is short (the planner's are 0.6 m); a drive that ends with a long one has
-  // none (no room to run in straight) and is driven as one Goto.
+  // none (no room to run in straight).
   constexpr double MAX_RUN_IN = 1.0;
-  const std::size_t n = go.waypoints.size();
-  if (!context_.config->dock_align || n < 3 || markers.empty() ||
-      std::hypot(go.waypoints[n - 1].x - go.waypoints[n - 2].x,
-                 go.waypoints[n - 1].y - go.waypoints[n - 2].y) > MAX_RUN_IN)
+  const bool dock = cfg.dock_align && n >= 3 && !markers.empty() && length(n - 1) <= MAX_RUN_IN;
+  // The stretch before the run-in point (or the whole drive) ends at `core`. Optional Aligns at
+  // its waypoints: every align_interval of path, and the last one at least pre_align_distance
+  // before `core` (never at the start or at `core` itself).
+  const std::size_t core = dock ? n - 2 : n - 1;
+  std::set<std::size_t> looks;
+  if (cfg.dock_align && !markers.empty())
   {
-    task.addChild(buildBehaviour(go));
-    return;
-  }
-  BehaviourParams approach = go;
-  approach.waypoints.pop_back();
-  // The last waypoint at least pre_align_distance before the run-in point (not the start).
-  const double pre = context_.config->pre_align_distance;
-  std::size_t split = 0;
-  double to_run_in = 0.0;
-  for (std::size_t i = approach.waypoints.size() - 1; pre > 0.0 && i >= 2; --i)
-  {
-    const Pose2D& a = approach.waypoints[i - 1];
-    const Pose2D& b = approach.waypoints[i];
-    to_run_in += std::hypot(b.x - a.x, b.y - a.y);
-    if (to_run_in >= pre)
+    double since = 0.0;
+    for (std::size_t i = 1; cfg.align_interval > 0.0 && i < core; ++i)
     {
-      split = i - 1;
-      break;
+      since += length(i);
+      if (since >= cfg.align_interval)
+      {
+        looks.insert(i);
+        since = 0.0;
+      }
+    }
+    double before = 0.0;
+    for (std::size_t i = core; cfg.pre_align_distance > 0.0 && i >= 2; --i)
+    {
+      before += length(i);
+      if (before >= cfg.pre_align_distance)
+      {
+        looks.insert(i - 1);
+        break;
+      }
     }
   }
-  if (split > 0)
+  std::size_t from = 0;
+  // Each part starts at the waypoint the previous one ended at, except the dock (its last
+  // segment alone, from the pose the Align corrected).
+  auto driveTo = [&](std::size_t to, bool with_start = true)
   {
-    BehaviourParams first = approach;
-    first.waypoints.assign(approach.waypoints.begin(), approach.waypoints.begin() + split + 1);
-    task.addChild(buildBehaviour(first));
+    BehaviourParams part = go;
+    part.waypoints.assign(w.begin() + static_cast<long>(with_start ? from : from + 1),
+                          w.begin() + static_cast<long>(to) + 1);
+    task.addChild(buildBehaviour(part));
+    from = to;
+  };
+  for (std::size_t k : looks)
+  {
+    driveTo(k);
     BehaviourParams look = go;
     look.kind = BehaviourKind::ALIGN;
     look.waypoints.clear();
     look.markers = markers;
     task.addChild(buildOptionalAlign(look));
-    approach.waypoints.erase(approach.waypoints.begin(), approach.waypoints.begin() + split);
   }
-  task.addChild(buildBehaviour(approach));
+  if (!dock)
+  {
+    driveTo(n - 1);
+    return;
+  }
+  driveTo(n - 2);
   addAlign(task, go, markers);
-  BehaviourParams dock = go;
-  dock.waypoints = {go.waypoints.back()};
-  task.addChild(buildBehaviour(dock));
+  driveTo(n - 1, false);
 }
 
 std::unique_ptr<Task> TaskTemplate::buildOptionalAlign(const BehaviourParams& params)

@@ -274,7 +274,7 @@ TEST_F(TemplateTest, DockAlignCorrectsDriftBeforeTheLastSegment)
   EXPECT_EQ(factory_.count("InstallComponent/Goto/c1"), 1);
 }
 
-TEST_F(TemplateTest, PreAlignOnTheWayIsOptionalAndLongRunInsAreOneGoto)
+TEST_F(TemplateTest, AlignsOnTheWayAreOptionalAndLongLastSegmentsAreNoRunIn)
 {
   ExecutiveConfig on;
   on.dock_align = true;
@@ -283,7 +283,8 @@ TEST_F(TemplateTest, PreAlignOnTheWayIsOptionalAndLongRunInsAreOneGoto)
   // Step 2: a waypoint 2.8 m before the run-in point, where the (optional) Align happens.
   plan.steps[1].install_path = {Pose2D{6.0, -3.0, 1.57}, Pose2D{4.0, -1.0, 0.78},
                                 Pose2D{2.0, 1.0, 0.0}, Pose2D{1.0, 1.0, 0.0}};
-  // Step 3: its last segment is 3 m long: no run-in point, one Goto.
+  // Step 3: its last segment is 3 m long: no run-in point (no dock Align), but the optional
+  // Align 3 m before the end.
   plan.steps[2].install_path = {Pose2D{7.0, -3.0, 1.57}, Pose2D{4.0, 2.0, 0.0},
                                 Pose2D{1.0, 2.0, 0.0}};
   factory_.add("InstallComponent/Align/c1", Script::fail(FailureType::MARKERS_NOT_VISIBLE), 1);
@@ -315,7 +316,30 @@ TEST_F(TemplateTest, PreAlignOnTheWayIsOptionalAndLongRunInsAreOneGoto)
   EXPECT_EQ(gotos[1].waypoints[0].x, 4.0);
   EXPECT_EQ(gotos[1].waypoints[1].x, 2.0);
   EXPECT_EQ(ex.world().recoveries.contingency, 0);
-  EXPECT_EQ(factory_.count("InstallComponent/Goto/c2"), 1);
+  std::vector<std::string> last;
+  for (const std::string& k : factory_.started)
+    if (k.rfind("InstallComponent/", 0) == 0 && k.find("/c2") != std::string::npos)
+      last.push_back(k.substr(0, k.find("/c2")));
+  EXPECT_EQ(last, (std::vector<std::string>{"InstallComponent/Goto", "InstallComponent/Align",
+                                            "InstallComponent/Goto", "InstallComponent/Align",
+                                            "InstallComponent/Manipulate"}));
+
+  // Every align_interval of path too: step 2's 2.8 m segments each end at an Align point.
+  factory_.started.clear();
+  factory_.params.clear();
+  ExecutiveConfig every = on;
+  every.pre_align_distance = 0.0;
+  every.align_interval = 2.0;
+  plan.steps[1].install_path = {Pose2D{8.0, -3.0, 1.57}, Pose2D{6.0, -1.0, 0.78},
+                                Pose2D{4.0, 1.0, 0.0}, Pose2D{2.0, 1.0, 0.0},
+                                Pose2D{1.0, 1.0, 0.0}};
+  Executive often(every, factory_, planner_, nullptr, clock_);
+  often.load(plan);
+  runToEnd(often, clock_);
+  EXPECT_EQ(often.status(), NodeStatus::SUCCEEDED);
+  // Gotos to waypoints 1, 2 and 3 (the run-in point), optional Aligns at 1 and 2, dock.
+  EXPECT_EQ(factory_.count("InstallComponent/Goto/c1"), 4);
+  EXPECT_EQ(factory_.count("InstallComponent/Align/c1"), 4);
 }
 
 TEST_F(TemplateTest, BraceOfTheInstalledBeamFollowsTheInstall)

@@ -152,7 +152,7 @@ void SimWorld::stepGoto(double h)
   // Within reach of a corner where the base must stop and turn: that corner is reached.
   for (size_t i = segmentAt(g.cumulative, g.s); i + 1 < g.path.size(); ++i)
   {
-    if (g.cumulative[i] - g.s >= 0.08 || !stopCorner(g, i, config_.corner_angle))
+    if (g.cumulative[i] - g.s >= config_.corner_reach || !stopCorner(g, i, config_.corner_angle))
       break;
     g.s = g.cumulative[i];
   }
@@ -166,10 +166,12 @@ void SimWorld::stepGoto(double h)
     g.last_progress = time_;
   }
   double v = 0.0, w = 0.0, metric = 0.0;
+  double turn_left = M_PI;  // of a turn in place (rad): its look-ahead stops there
   if (g.turning_final)
   {
     const double err = wrapAngle(end.yaw - odom_.yaw);
     metric = std::fabs(err);
+    turn_left = std::fabs(err);
     if (metric < g.request.yaw_tolerance && std::fabs(w_cmd_) < 0.2)
     {
       v_cmd_ = w_cmd_ = 0.0;
@@ -214,6 +216,7 @@ void SimWorld::stepGoto(double h)
     if (g.turning)
     {
       w = clamp(config_.heading_gain * alpha, -config_.max_omega, config_.max_omega);
+      turn_left = std::fabs(alpha);
     }
     else
     {
@@ -236,7 +239,8 @@ void SimWorld::stepGoto(double h)
   std::string what;
   int what_body = -1;
   const double v_probe = std::fabs(v_cmd_) > std::fabs(v) ? v_cmd_ : v;
-  bool blocked = lookAheadBlocked(v_probe, w, g.turning_final ? 0.0 : remaining, what, &what_body);
+  bool blocked = lookAheadBlocked(v_probe, w, g.turning_final ? 0.0 : remaining, what, &what_body,
+                                  turn_left);
   if (blocked && !g.turning_final && std::fabs(v) > 1e-3 && std::fabs(w) > 1e-3)
   {
     // Driving on would hit something: turn onto the path in place first, if that is free.
@@ -314,7 +318,7 @@ void SimWorld::stepGoto(double h)
 }
 
 bool SimWorld::lookAheadBlocked(double v, double w, double remaining, std::string& what,
-                                int* body) const
+                                int* body, double turn_left) const
 {
   std::vector<Pose2D> probes;
   if (std::fabs(v) > 1e-3)
@@ -333,8 +337,13 @@ bool SimWorld::lookAheadBlocked(double v, double w, double remaining, std::strin
   }
   else if (std::fabs(w) > 1e-3)
   {
+    // Up to 0.16 rad ahead, but not past the end of the turn (+ 0.02 rad): a planned turn may end
+    // close to something.
     for (int k = 1; k <= 2; ++k)
-      probes.push_back({truth_.x, truth_.y, truth_.yaw + (w > 0 ? 0.08 : -0.08) * k});
+    {
+      const double a = std::min(0.08 * k, turn_left + 0.02);
+      probes.push_back({truth_.x, truth_.y, truth_.yaw + (w > 0 ? a : -a)});
+    }
   }
   for (const auto& p : probes)
   {

@@ -53,6 +53,9 @@ struct ExecutiveConfig
   /// drive is then corrected before the robot comes near the structure, not only at the run-in
   /// point, where a lateral error swings a carried beam into its neighbours. <= 0: off.
   double pre_align_distance = 0.0;
+  /// With dock_align: optional Aligns also at the waypoints of a drive where this much path (m)
+  /// was driven since the last one (the drift grows with distance and turns). <= 0: off.
+  double align_interval = 0.0;
 
   /// The retry limits of `kind`.
   const RetryLimits& retryLimitsFor(BehaviourKind kind) const;

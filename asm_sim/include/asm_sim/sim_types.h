@@ -160,6 +160,8 @@ struct SimConfig
   double rotate_exit = 0.1;       ///< ... until the error is below this (rad)
   double max_reverse = 1.5;       ///< longest segment driven backwards (longer: turn round) (m)
   double corner_angle = 1.0;      ///< sharper path corners are driven to, then turned on (rad)
+  /// ... to within this distance along the path (m): the planner checked the turn at the corner.
+  double corner_reach = 0.02;
   double heading_gain = 2.0;      ///< turn-in-place and final-yaw gain (1/s)
   double stop_margin = 0.1;       ///< extra distance of the collision look-ahead (m)
   double rejoin_distance = 0.5;   ///< Goto: follow from the nearest waypoint segment this close (m)

@@ -4,6 +4,7 @@
 /// One behaviour runs at a time (the later sim_node wraps each kind as an action server).
 #pragma once
 
+#include <cmath>
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -149,8 +150,10 @@ class SimWorld
   // base
   void stepGoto(double h);
   void driveBase(double v_cmd, double w_cmd, double h);
+  /// True when the motion (v, w) would hit something within its braking distance (linear) or
+  /// the next 0.16 rad, at most `turn_left` + 0.02 rad (turning in place).
   bool lookAheadBlocked(double v, double w, double remaining, std::string& what,
-                        int* body = nullptr) const;
+                        int* body = nullptr, double turn_left = M_PI) const;
   void updateCarried();
   // manipulator, crane, Align
   void stepTimed(double h);
