@@ -488,6 +488,38 @@ std::vector<Pose2D> DrivePlanner::candidatePath(const Pose2D& start, const Pose2
 
 DriveResult DrivePlanner::plan(const Pose2D& start, const Pose2D& goal, uint32_t seed)
 {
+  if (options_.escape_distance > 0.0 && !poseFree(start) && poseFree(goal))
+  {
+    // Backwards first: what stopped the robot is usually ahead of it.
+    for (int k = 1; 0.05 * k <= options_.escape_distance + 1e-9; ++k)
+    {
+      for (double dir : {-1.0, 1.0})
+      {
+        const double d = 0.05 * k * dir;
+        const Pose2D p{start.x + d * std::cos(start.yaw), start.y + d * std::sin(start.yaw),
+                       start.yaw};
+        if (!poseFree(p))
+          continue;
+        DriveOptions no_escape = options_;
+        no_escape.escape_distance = 0.0;
+        std::swap(options_, no_escape);
+        DriveResult r = plan(p, goal, seed);
+        std::swap(options_, no_escape);
+        if (r.found)
+        {
+          r.path.insert(r.path.begin(), start);
+          r.length += std::fabs(d);
+          r.escaped = std::fabs(d);
+        }
+        else
+        {
+          r.reason = "after escaping the start " + formatPose(start) + " to " + formatPose(p) +
+                     ": " + r.reason;
+        }
+        return r;
+      }
+    }
+  }
   const auto t0 = std::chrono::steady_clock::now();
   DriveResult r;
   auto why = [this](const char* what, const Pose2D& p)
@@ -503,8 +535,8 @@ DriveResult DrivePlanner::plan(const Pose2D& start, const Pose2D& goal, uint32_t
   };
   // Skid-steer: leave the start by backing out straight and reach the goal by driving in
   // straight, so that the turns happen away from what the robot docks at (and odometry drift
-  // along the way does not swing the carried component into it); each end plain when there is
-  // no room for that.
+  // along the way does not swing the carried component into it); plain drives when there is no
+  // room for that.
   const double out = options_.skid_steer ? options_.dock_distance : 0.0;
   const Pose2D backed{start.x - out * std::cos(start.yaw), start.y - out * std::sin(start.yaw),
                       start.yaw};
@@ -515,18 +547,19 @@ DriveResult DrivePlanner::plan(const Pose2D& start, const Pose2D& goal, uint32_t
   const bool run_in = room && poseFree(goal) && poseFree(before) && motionFree(before, goal);
   // Between the docking segments the robot keeps DRIVE_MARGIN of clearance, except near the
   // ends of that stretch; a drive that cannot keep it is planned again at true size.
-  auto attempt = [&](bool framed_start, bool framed_goal, bool wide)
+  auto attempt = [&](bool framed, bool wide)
   {
-    const Pose2D& from = framed_start ? backed : start;
-    const Pose2D& to = framed_goal ? before : goal;
+    const Pose2D& from = framed ? backed : start;
+    const Pose2D& to = framed ? before : goal;
     auto frame = [&](std::vector<Pose2D> core)
     {
       if (core.empty())
         return core;
-      if (framed_start)
+      if (framed)
+      {
         core.insert(core.begin(), start);
-      if (framed_goal)
         core.push_back(goal);
+      }
       return core;
     };
     exempt_ = {start, goal, from, to};
@@ -559,19 +592,13 @@ DriveResult DrivePlanner::plan(const Pose2D& start, const Pose2D& goal, uint32_t
     r.margin = r.found && wide;
     exempt_.clear();
   };
-  // Both ends docked straight when both have room; one end when only one has, else (or when that
-  // fails) a plain drive.
-  std::vector<std::pair<bool, bool>> framings{{back_out, run_in}};
-  if (back_out != run_in)
-    framings.emplace_back(false, false);
-  for (const auto& [framed_start, framed_goal] : framings)
-  {
-    attempt(framed_start, framed_goal, options_.drive_margin);
-    if (!r.found && options_.drive_margin && poseFree(start) && poseFree(goal))
-      attempt(framed_start, framed_goal, false);
-    if (r.found || !poseFree(start) || !poseFree(goal))
-      break;
-  }
+  // Both ends docked straight when both have room, else a plain drive. (Docking one end alone
+  // makes drives longer than their lower bounds far more often: the four-square search then
+  // expands ten times as many states.)
+  const bool framed_both = back_out && run_in;
+  attempt(framed_both, options_.drive_margin);
+  if (!r.found && options_.drive_margin && poseFree(start) && poseFree(goal))
+    attempt(framed_both, false);
   if (r.found)
   {
     r.length = std::max(pathLength(r.path), distance(start, goal));

@@ -1,3 +1,3 @@
-# Level 2: a box appears on the path of the Goto running at sim step 3000 and stays: the retries are BLOCKED, the repair drives round the reported obstacle.
+# Level 2: a box appears 1.2 m ahead of the robot at the start of its first Goto (the first retrieve drive) and stays: the retries are BLOCKED, the repair drives round the reported obstacle.
 faults:
-  - {type: PERMANENT_OBSTACLE, step: 3000, params: {distance: 1.2, size: 0.3}}
+  - {type: PERMANENT_OBSTACLE, next: goto, params: {distance: 1.2, size: 0.3}}

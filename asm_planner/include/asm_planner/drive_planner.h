@@ -42,6 +42,10 @@ struct DriveOptions
   bool drive_margin = false;
   /// See drive_margin (m).
   double margin_exempt_radius = 0.4;
+  /// A start pose in collision (the robot stands there: an observed obstacle reported round it,
+  /// drift) is left by driving straight back, else forward, to the nearest free pose at most this
+  /// far (m, in 5 cm steps); the drive is planned from there. 0: such a start is refused.
+  double escape_distance = 0.3;
 };
 
 /// How the base moves along one waypoint segment a -> b under the skid-steer model (the
@@ -70,6 +74,7 @@ struct DriveResult
   double length = 0.0;       ///< planar length of the path, at least |goal - start|
   double clearance = 0.0;    ///< min(cap, smallest base clearance over the samples)
   bool margin = false;       ///< it keeps DriveOptions::drive_margin's margin (see there)
+  double escaped = 0.0;      ///< the start was in collision: length of the escape segment (m)
   double seconds = 0.0;      ///< planning time (not part of the deterministic result)
   /// Why no path (deterministic text): "start pose (x, y) collides with ...", "goal pose ...",
   /// "no free corridor ...", "RRTConnect: none in N iterations".
