@@ -13,12 +13,11 @@ if(CATKIN_ENABLE_TESTING)
   # four_square_lattice (its motion-evaluated plan with the loop's drive margin does not finish
   # within the 60 s planning limit), a drop in transit and a misaligned placement (the component
   # must be picked up again where it lies: neither the executive nor the planner can yet), the
-  # executive restart (its outcome depends on when the kill lands), markers occluded (its
-  # schedule's "next Align" is now an optional Align on the way, whose failure is ignored: it
-  # must target a mandatory one) and the campaign (see README.md, "Status"). By hand:
+  # executive restart (its outcome depends on when the kill lands) and the campaign (see
+  # README.md, "Status"). By hand:
   #   rostest asm_test nominal_four_square.test
   set(ASM_TEST_PASSING nominal_single_square nominal_two_squares fault_brace_failure
-      fault_grasp_failure fault_permanent_obstacle fault_transient_obstacle
+      fault_grasp_failure fault_markers_occluded fault_permanent_obstacle fault_transient_obstacle
       fault_wheel_stall fault_estop restart_planner)
   foreach(t ${ASM_TEST_PASSING})
     add_rostest(test/${t}.test)
