@@ -154,6 +154,11 @@ void TaskTemplate::addDrive(SubTask& task, const BehaviourParams& go,
   const ExecutiveConfig& cfg = *context_.config;
   const std::vector<Pose2D>& w = go.waypoints;
   const std::size_t n = w.size();
+  if (n < 2)
+  {
+    task.addChild(buildBehaviour(go));  // nothing to split (an empty path fails in the Goto)
+    return;
+  }
   auto length = [&w](std::size_t i) { return std::hypot(w[i].x - w[i - 1].x, w[i].y - w[i - 1].y); };
   // A run-in segment is short (the planner's are 0.6 m); a drive that ends with a long one has
   // none (no room to run in straight).
