@@ -40,7 +40,8 @@ if [ "$faults" != "none" ] && [ ! -f "$faults" ]; then
 fi
 mkdir -p "$root/results"
 echo "demo: planning $(basename "$goal")"
-rosrun asm_planner plan "$goal" --count --cost motion --weight 1.5 --out "$root/results/plan.yaml" \
+rosrun asm_planner plan "$goal" --count --cost motion --weight 2 --threads 2 --drive-margin \
+  --clearance-weight 5 --out "$root/results/plan.yaml" \
   --svg "$root/results/plan.svg" "${extra[@]}" || echo "demo: the plan CLI failed (see above)"
 
 echo "demo: running the whole loop on $(basename "$goal"), faults: $faults"
