@@ -10,13 +10,13 @@ catkin_install_python(PROGRAMS scripts/run_assembly scripts/campaign scripts/sen
 
 if(CATKIN_ENABLE_TESTING)
   # The end-to-end runs that complete today. The others (test/*.test too) do not yet: a drop in
-  # transit and a misaligned placement (the component must be picked up again where it lies:
-  # neither the executive nor the planner can yet), the executive restart (its outcome depends on
-  # when the kill lands) and the campaign (see README.md, "Status"). By hand:
+  # transit (the component must be picked up again from the floor), the executive restart (its
+  # outcome depends on when the kill lands) and the campaign (see README.md, "Status"). By hand:
   #   rostest asm_test fault_drop_in_transit.test
   set(ASM_TEST_PASSING nominal_single_square nominal_two_squares nominal_four_square
       fault_brace_failure fault_grasp_failure fault_markers_occluded fault_permanent_obstacle
-      fault_transient_obstacle fault_wheel_stall fault_estop restart_planner)
+      fault_transient_obstacle fault_wheel_stall fault_misaligned_placement fault_estop
+      restart_planner)
   foreach(t ${ASM_TEST_PASSING})
     add_rostest(test/${t}.test)
   endforeach()

@@ -92,11 +92,12 @@ std::string RetryHandler::summary() const
 }
 
 FallbackHandler::FallbackHandler(std::string name, std::unique_ptr<Task> fallback,
-                                 std::set<FailureType> types, int max_uses)
+                                 std::set<FailureType> types, int max_uses, OnUse on_use)
     : FailureHandler(std::move(name)),
       fallback_(std::move(fallback)),
       types_(std::move(types)),
-      max_uses_(max_uses)
+      max_uses_(max_uses),
+      on_use_(std::move(on_use))
 {
 }
 
@@ -106,6 +107,8 @@ Reaction FallbackHandler::handle(Task& owner, const Failure& failure)
   if (!matches || !fallback_ || uses_ >= max_uses_)
     return Reaction::pass(failure);
   ++uses_;
+  if (on_use_)
+    on_use_(failure);
   original_ = failure;
   fallback_->reset();
   return poll(owner);

@@ -135,13 +135,31 @@ std::unique_ptr<Task> TaskTemplate::buildSubTask(const StepParams& step, int ind
       put.mode = ManipulateMode::INSTALL;
       put.pose = step.install_pose;
       put.connections = step.connections;
-      t->addChild(buildBehaviour(put,
-                                 [c](WorldState& w, const BehaviourResult&)
-                                 {
-                                   w.installed.insert(c);
-                                   if (w.carried == c)
-                                     w.carried = -1;
-                                 }));
+      auto installed = [c](WorldState& w, const BehaviourResult&)
+      {
+        w.installed.insert(c);
+        if (w.carried == c)
+          w.carried = -1;
+      };
+      // A misaligned placement leaves the component where it was put, next to its pose: grasp
+      // it there again and install it once more (before the plain retries, which would try to
+      // install from an empty gripper).
+      BehaviourParams regrasp = base;
+      regrasp.kind = BehaviourKind::MANIPULATE;
+      regrasp.mode = ManipulateMode::GRASP;
+      auto again = std::make_unique<SequenceTask>("Reinstall");
+      again->addChild(
+          buildBehaviour(regrasp, [c](WorldState& w, const BehaviourResult&) { w.carried = c; }));
+      again->addChild(buildBehaviour(put, installed));
+      t->addChild(buildBehaviour(
+          put, installed,
+          std::make_unique<FallbackHandler>(
+              "Reinstall", std::move(again), std::set<FailureType>{FailureType::MISALIGNED}, 2,
+              [world](const Failure& f)  // a contingency (level 1): no planner involved
+              {
+                ++world->recoveries.contingency;
+                world->recoveries.last_failure = f.describe();
+              })));
       break;
     }
   }
@@ -273,7 +291,8 @@ std::unique_ptr<Task> TaskTemplate::buildSetupTask(const SetupTaskParams& setup)
 }
 
 std::unique_ptr<Task> TaskTemplate::buildBehaviour(const BehaviourParams& params,
-                                                   BehaviourTask::Effect on_success)
+                                                   BehaviourTask::Effect on_success,
+                                                   std::unique_ptr<FailureHandler> first)
 {
   const ExecutiveConfig& cfg = *context_.config;
   auto t = std::make_unique<BehaviourTask>(params, *context_.behaviours, *context_.world,
@@ -282,6 +301,8 @@ std::unique_ptr<Task> TaskTemplate::buildBehaviour(const BehaviourParams& params
   if (!cfg.operator_only.empty())
     t->addHandler(
         std::make_unique<EscalateHandler>(std::map<FailureType, FailureType>{}, cfg.operator_only));
+  if (first)
+    t->addHandler(std::move(first));
   WorldState* world = context_.world;
   t->addHandler(std::make_unique<RetryHandler>(
       cfg.retryLimitsFor(params.kind), cfg.retry_delay, context_.clock,

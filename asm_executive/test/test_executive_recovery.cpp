@@ -99,6 +99,25 @@ TEST_F(RecoveryTest, ContingencyAloneRecoversKnownFailures)
   EXPECT_EQ(ex->world().recoveries.contingency, 5);
 }
 
+TEST_F(RecoveryTest, MisalignedInstallIsGraspedAgainAndReinstalled)
+{
+  auto ex = make();
+  factory_.add("InstallComponent/Manipulate/c1", Script::fail(FailureType::MISALIGNED), 1);
+  EXPECT_EQ(run(*ex), NodeStatus::SUCCEEDED);
+  // INSTALL (misaligned), then the Reinstall fallback: GRASP where it lies, INSTALL.
+  std::vector<ManipulateMode> modes;
+  for (const BehaviourParams& p : factory_.params)
+    if (FakeFactory::keyOf(p) == "InstallComponent/Manipulate/c1")
+      modes.push_back(p.mode);
+  EXPECT_EQ(modes, (std::vector<ManipulateMode>{ManipulateMode::INSTALL, ManipulateMode::GRASP,
+                                                ManipulateMode::INSTALL}));
+  EXPECT_EQ(planner_.repair_calls + planner_.replan_calls, 0);
+  EXPECT_EQ(ex->world().recoveries.contingency, 1);
+  EXPECT_NE(ex->world().recoveries.last_failure.find("MISALIGNED"), std::string::npos);
+  EXPECT_EQ(ex->world().installed, (std::set<int>{0, 1, 2}));
+  EXPECT_EQ(ex->world().carried, -1);
+}
+
 TEST_F(RecoveryTest, EscalationOrderIsRetryRepairReplanOperator)
 {
   auto ex = make();

@@ -59,9 +59,12 @@ class RetryHandler : public FailureHandler
 class FallbackHandler : public FailureHandler
 {
  public:
+  /// Called each time the fallback starts (e.g. to count recoveries).
+  using OnUse = std::function<void(const Failure&)>;
+
   /// Runs `fallback` for failures of `types` (empty: any), at most `max_uses` times.
   FallbackHandler(std::string name, std::unique_ptr<Task> fallback,
-                  std::set<FailureType> types = {}, int max_uses = 1);
+                  std::set<FailureType> types = {}, int max_uses = 1, OnUse on_use = {});
 
   Reaction handle(Task& owner, const Failure& failure) override;
   Reaction poll(Task& owner) override;
@@ -77,6 +80,7 @@ class FallbackHandler : public FailureHandler
   std::unique_ptr<Task> fallback_;
   std::set<FailureType> types_;
   int max_uses_;
+  OnUse on_use_;
   int uses_ = 0;
   Failure original_;
 };

@@ -61,9 +61,10 @@ class TaskTemplate
   void addAlign(SubTask& task, const BehaviourParams& base, const std::vector<int>& markers);
   /// An Align that counts as done when the markers are not in view (no retries).
   std::unique_ptr<Task> buildOptionalAlign(const BehaviourParams& params);
-  /// One behaviour task with its contingency handlers.
+  /// One behaviour task with its contingency handlers (`first`, if any, before the retries).
   std::unique_ptr<Task> buildBehaviour(const BehaviourParams& params,
-                                       BehaviourTask::Effect on_success = {});
+                                       BehaviourTask::Effect on_success = {},
+                                       std::unique_ptr<FailureHandler> first = nullptr);
 
   /// The context.
   const ExecutiveContext& context() const { return context_; }
