@@ -174,7 +174,7 @@ void TaskTemplate::addDrive(SubTask& task, const BehaviourParams& go,
   const std::size_t n = w.size();
   if (n < 2)
   {
-    task.addChild(buildBehaviour(go));  // nothing to split (an empty path fails in the Goto)
+    task.addChild(buildDrive(go));  // nothing to split (an empty path fails in the Goto)
     return;
   }
   auto length = [&w](std::size_t i) { return std::hypot(w[i].x - w[i - 1].x, w[i].y - w[i - 1].y); };
@@ -218,7 +218,7 @@ void TaskTemplate::addDrive(SubTask& task, const BehaviourParams& go,
     BehaviourParams part = go;
     part.waypoints.assign(w.begin() + static_cast<long>(with_start ? from : from + 1),
                           w.begin() + static_cast<long>(to) + 1);
-    task.addChild(buildBehaviour(part));
+    task.addChild(buildDrive(part));
     from = to;
   };
   for (std::size_t k : looks)
@@ -238,6 +238,41 @@ void TaskTemplate::addDrive(SubTask& task, const BehaviourParams& go,
   driveTo(n - 2);
   addAlign(task, go, markers);
   driveTo(n - 1, false);
+}
+
+std::unique_ptr<Task> TaskTemplate::buildDrive(const BehaviourParams& go)
+{
+  if (!go.carrying || go.component < 0)
+    return buildBehaviour(go);
+  // A component dropped in transit lies on the floor in front of the gripper: grasp it there
+  // again and drive on (level 1; when that fails the step is repaired).
+  BehaviourParams regrasp = go;
+  regrasp.kind = BehaviourKind::MANIPULATE;
+  regrasp.mode = ManipulateMode::GRASP;
+  regrasp.waypoints.clear();
+  auto again = std::make_unique<SequenceTask>("PickUpAgain");
+  const int c = go.component;
+  const ExecutiveConfig& cfg = *context_.config;
+  auto grasp = std::make_unique<BehaviourTask>(
+      regrasp, *context_.behaviours, *context_.world, *context_.clock,
+      cfg.timeoutFor(regrasp.kind),
+      [c](WorldState& w, const BehaviourResult&) { w.carried = c; });
+  // Not graspable where it fell: still a drop, for the step's repair (fetch it anew).
+  grasp->addHandler(std::make_unique<EscalateHandler>(
+      std::map<FailureType, FailureType>{{FailureType::GRASP_FAILED, FailureType::DROPPED}},
+      cfg.operator_only));
+  again->addChild(std::move(grasp));
+  again->addChild(buildBehaviour(go));
+  WorldState* world = context_.world;
+  return buildBehaviour(go, {},
+                        std::make_unique<FallbackHandler>(
+                            "PickUpAgain", std::move(again),
+                            std::set<FailureType>{FailureType::DROPPED}, 1,
+                            [world](const Failure& f)
+                            {
+                              ++world->recoveries.contingency;
+                              world->recoveries.last_failure = f.describe();
+                            }));
 }
 
 std::unique_ptr<Task> TaskTemplate::buildOptionalAlign(const BehaviourParams& params)

@@ -228,10 +228,32 @@ TEST_F(RecoveryTest, RepairOfRetrieveRerunsRetrieveWithNewParameters)
             (std::vector<int>{100, 101}));
 }
 
-TEST_F(RecoveryTest, DroppedComponentIsRetrievedAgainAfterRepair)
+TEST_F(RecoveryTest, DroppedComponentIsGraspedAgainWhereItFell)
 {
   auto ex = make();
   factory_.add(INSTALL_GOTO_C1, Script::fail(FailureType::DROPPED));
+  EXPECT_EQ(run(*ex), NodeStatus::SUCCEEDED);
+  EXPECT_EQ(planner_.repair_calls + planner_.replan_calls, 0);
+  // The drive, GRASP where it fell, the drive again, then the install.
+  std::vector<std::string> c1;
+  for (const std::string& k : factory_.started)
+    if (k.rfind("InstallComponent/", 0) == 0 && k.find("/c1") != std::string::npos)
+      c1.push_back(k);
+  ASSERT_GE(c1.size(), 4u);
+  EXPECT_EQ(c1[0], INSTALL_GOTO_C1);
+  EXPECT_EQ(c1[1], "InstallComponent/Manipulate/c1");
+  EXPECT_EQ(c1[2], INSTALL_GOTO_C1);
+  EXPECT_EQ(factory_.count("RetrieveComponent/Goto/c1"), 1);
+  EXPECT_EQ(ex->world().recoveries.contingency, 1);
+  EXPECT_EQ(ex->world().installed, (std::set<int>{0, 1, 2}));
+}
+
+TEST_F(RecoveryTest, DroppedComponentIsRetrievedAgainAfterRepair)
+{
+  // Not graspable where it fell: the step is repaired and the component fetched anew.
+  auto ex = make();
+  factory_.add(INSTALL_GOTO_C1, Script::fail(FailureType::DROPPED));
+  factory_.add("InstallComponent/Manipulate/c1", Script::fail(FailureType::GRASP_FAILED), 1);
   repairWith([](StepParams&) {});
   EXPECT_EQ(run(*ex), NodeStatus::SUCCEEDED);
   EXPECT_EQ(planner_.repair_calls, 1);

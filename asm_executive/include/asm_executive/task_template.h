@@ -59,6 +59,9 @@ class TaskTemplate
   void addDrive(SubTask& task, const BehaviourParams& go, const std::vector<int>& markers);
   /// Adds an Align on `markers` to `task` (the other parameters from `base`).
   void addAlign(SubTask& task, const BehaviourParams& base, const std::vector<int>& markers);
+  /// One Goto of a drive; carrying, with a fallback that grasps a dropped component again where
+  /// it fell and drives on.
+  std::unique_ptr<Task> buildDrive(const BehaviourParams& go);
   /// An Align that counts as done when the markers are not in view (no retries).
   std::unique_ptr<Task> buildOptionalAlign(const BehaviourParams& params);
   /// One behaviour task with its contingency handlers (`first`, if any, before the retries).
