@@ -53,10 +53,11 @@ std::string ExecutiveConfig::describe() const
   s << "\ncrane parallel: " << (crane_parallel ? "on" : "off") << "\n";
   s << "align before grasp: " << (align_before_grasp ? "on" : "off") << "\n";
   s << "align before docking: " << (dock_align ? "on" : "off") << "\n";
-  s << "align on the way, from " << pre_align_distance << " m before the run-in point: "
-    << (dock_align && pre_align_distance > 0 ? "on" : "off") << "\n";
-  s << "align on the way, every " << align_interval << " m of path: "
-    << (dock_align && align_interval > 0 ? "on" : "off") << "\n";
+  s << "align on the way, from " << pre_align_distance
+    << " m before the run-in point: " << (dock_align && pre_align_distance > 0 ? "on" : "off")
+    << "\n";
+  s << "align on the way, every " << align_interval
+    << " m of path: " << (dock_align && align_interval > 0 ? "on" : "off") << "\n";
   return s.str();
 }
 

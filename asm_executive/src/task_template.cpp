@@ -177,7 +177,8 @@ void TaskTemplate::addDrive(SubTask& task, const BehaviourParams& go,
     task.addChild(buildDrive(go));  // nothing to split (an empty path fails in the Goto)
     return;
   }
-  auto length = [&w](std::size_t i) { return std::hypot(w[i].x - w[i - 1].x, w[i].y - w[i - 1].y); };
+  auto length = [&w](std::size_t i)
+  { return std::hypot(w[i].x - w[i - 1].x, w[i].y - w[i - 1].y); };
   // A run-in segment is short (the planner's are 0.6 m); a drive that ends with a long one has
   // none (no room to run in straight).
   constexpr double MAX_RUN_IN = 1.0;
@@ -254,8 +255,7 @@ std::unique_ptr<Task> TaskTemplate::buildDrive(const BehaviourParams& go)
   const int c = go.component;
   const ExecutiveConfig& cfg = *context_.config;
   auto grasp = std::make_unique<BehaviourTask>(
-      regrasp, *context_.behaviours, *context_.world, *context_.clock,
-      cfg.timeoutFor(regrasp.kind),
+      regrasp, *context_.behaviours, *context_.world, *context_.clock, cfg.timeoutFor(regrasp.kind),
       [c](WorldState& w, const BehaviourResult&) { w.carried = c; });
   // Not graspable where it fell: still a drop, for the step's repair (fetch it anew).
   grasp->addHandler(std::make_unique<EscalateHandler>(
@@ -264,15 +264,15 @@ std::unique_ptr<Task> TaskTemplate::buildDrive(const BehaviourParams& go)
   again->addChild(std::move(grasp));
   again->addChild(buildBehaviour(go));
   WorldState* world = context_.world;
-  return buildBehaviour(go, {},
-                        std::make_unique<FallbackHandler>(
-                            "PickUpAgain", std::move(again),
-                            std::set<FailureType>{FailureType::DROPPED}, 1,
-                            [world](const Failure& f)
-                            {
-                              ++world->recoveries.contingency;
-                              world->recoveries.last_failure = f.describe();
-                            }));
+  return buildBehaviour(
+      go, {},
+      std::make_unique<FallbackHandler>("PickUpAgain", std::move(again),
+                                        std::set<FailureType>{FailureType::DROPPED}, 1,
+                                        [world](const Failure& f)
+                                        {
+                                          ++world->recoveries.contingency;
+                                          world->recoveries.last_failure = f.describe();
+                                        }));
 }
 
 std::unique_ptr<Task> TaskTemplate::buildOptionalAlign(const BehaviourParams& params)
@@ -339,13 +339,13 @@ std::unique_ptr<Task> TaskTemplate::buildBehaviour(const BehaviourParams& params
   if (first)
     t->addHandler(std::move(first));
   WorldState* world = context_.world;
-  t->addHandler(std::make_unique<RetryHandler>(
-      cfg.retryLimitsFor(params.kind), cfg.retry_delay, context_.clock,
-      [world](const Failure& f)
-      {
-        ++world->recoveries.contingency;
-        world->recoveries.last_failure = f.describe();
-      }));
+  t->addHandler(std::make_unique<RetryHandler>(cfg.retryLimitsFor(params.kind), cfg.retry_delay,
+                                               context_.clock,
+                                               [world](const Failure& f)
+                                               {
+                                                 ++world->recoveries.contingency;
+                                                 world->recoveries.last_failure = f.describe();
+                                               }));
   return t;
 }
 

@@ -305,10 +305,10 @@ TEST_F(TemplateTest, AlignsOnTheWayAreOptionalAndLongLastSegmentsAreNoRunIn)
     }
   }
   // Goto, optional Align (failed: ignored, not retried), Goto, Align, Goto, Align, install.
-  EXPECT_EQ(install, (std::vector<std::string>{
-                         "InstallComponent/Goto", "InstallComponent/Align", "InstallComponent/Goto",
-                         "InstallComponent/Align", "InstallComponent/Goto", "InstallComponent/Align",
-                         "InstallComponent/Manipulate"}));
+  EXPECT_EQ(install, (std::vector<std::string>{"InstallComponent/Goto", "InstallComponent/Align",
+                                               "InstallComponent/Goto", "InstallComponent/Align",
+                                               "InstallComponent/Goto", "InstallComponent/Align",
+                                               "InstallComponent/Manipulate"}));
   ASSERT_EQ(gotos.size(), 3u);
   ASSERT_EQ(gotos[0].waypoints.size(), 2u);
   EXPECT_EQ(gotos[0].waypoints[1].x, 4.0);

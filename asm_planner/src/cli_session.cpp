@@ -20,7 +20,7 @@ const char* SESSION_FLAGS_HELP =
     "  --weight W               weighted A*: a plan at most W times the optimum (default 1:\n"
     "                           optimal); the JSON reports the proven lower bound cost_bound\n"
     "  --anytime                repeat with smaller weights down to 1 while time is left\n"
-"  --threads N              lazy motion search: evaluate N edges at once (default 1)\n"
+    "  --threads N              lazy motion search: evaluate N edges at once (default 1)\n"
     "  --drive-margin           motion: drives keep an 8 cm margin away from their ends (as\n"
     "                           planner_node's ~drive_margin in the whole loop)\n"
     "  --clearance-weight W     motion: cost of driving closer than clearance_soft (default:\n"

@@ -203,10 +203,9 @@ Outcome validatePlanPaths(const AssemblyModel& model, const Plan& plan, double r
   };
   for (std::size_t i = 0; i < plan.setup.size(); ++i)
   {
-    const Outcome o =
-        check(plan.setup[i].path, plan.initial,
-              "setup task " + std::to_string(i + 1) + " (" + plan.setup[i].type + ")", -1, 0,
-              plan.setup[i].component);
+    const Outcome o = check(plan.setup[i].path, plan.initial,
+                            "setup task " + std::to_string(i + 1) + " (" + plan.setup[i].type + ")",
+                            -1, 0, plan.setup[i].component);
     if (!o.ok())
       return o;
   }

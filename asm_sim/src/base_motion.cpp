@@ -116,9 +116,9 @@ const BehaviourState& SimWorld::startGoto(const GotoRequest& request)
     g.cumulative.push_back(g.cumulative.back() + std::hypot(dx, dy));
     // A segment is driven backwards when both its waypoints face away from it: the planner's
     // rule (asm_planner::segmentMotion), so that the base drives its paths as they were checked.
-    g.reverse.push_back(std::hypot(dx, dy) > 1e-6 &&
-                        asm_planner::segmentMotion(g.path[i - 1], g.path[i], config_.max_reverse)
-                            .reverse);
+    g.reverse.push_back(
+        std::hypot(dx, dy) > 1e-6 &&
+        asm_planner::segmentMotion(g.path[i - 1], g.path[i], config_.max_reverse).reverse);
   }
   g.length = g.cumulative.back();
   g.turning = true;  // a skid-steer base first turns onto the path (it may stand in a tight spot)
@@ -239,8 +239,8 @@ void SimWorld::stepGoto(double h)
   std::string what;
   int what_body = -1;
   const double v_probe = std::fabs(v_cmd_) > std::fabs(v) ? v_cmd_ : v;
-  bool blocked = lookAheadBlocked(v_probe, w, g.turning_final ? 0.0 : remaining, what, &what_body,
-                                  turn_left);
+  bool blocked =
+      lookAheadBlocked(v_probe, w, g.turning_final ? 0.0 : remaining, what, &what_body, turn_left);
   if (blocked && !g.turning_final && std::fabs(v) > 1e-3 && std::fabs(w) > 1e-3)
   {
     // Driving on would hit something: turn onto the path in place first, if that is free.
@@ -317,8 +317,8 @@ void SimWorld::stepGoto(double h)
     finish(ResultCode::TIMEOUT, "goto: time limit exceeded");
 }
 
-bool SimWorld::lookAheadBlocked(double v, double w, double remaining, std::string& what,
-                                int* body, double turn_left) const
+bool SimWorld::lookAheadBlocked(double v, double w, double remaining, std::string& what, int* body,
+                                double turn_left) const
 {
   std::vector<Pose2D> probes;
   if (std::fabs(v) > 1e-3)

@@ -162,14 +162,14 @@ struct SimConfig
   double corner_angle = 1.0;      ///< sharper path corners are driven to, then turned on (rad)
   /// ... to within this distance along the path (m): the planner checked the turn at the corner.
   double corner_reach = 0.02;
-  double heading_gain = 2.0;      ///< turn-in-place and final-yaw gain (1/s)
-  double stop_margin = 0.1;       ///< extra distance of the collision look-ahead (m)
-  double rejoin_distance = 0.5;   ///< Goto: follow from the nearest waypoint segment this close (m)
-  double max_backup = 0.5;        ///< a blocked Goto may back up this far to get clear (m)
-  double blocked_wait = 1.0;      ///< stands this long before reporting BLOCKED (s)
-  double stall_time = 3.0;        ///< no progress for this long: STALLED (s)
-  double stall_progress = 0.02;   ///< progress that counts (m or rad)
-  double max_substep = 0.02;      ///< step(dt) integrates in substeps no longer than this (s)
+  double heading_gain = 2.0;     ///< turn-in-place and final-yaw gain (1/s)
+  double stop_margin = 0.1;      ///< extra distance of the collision look-ahead (m)
+  double rejoin_distance = 0.5;  ///< Goto: follow from the nearest waypoint segment this close (m)
+  double max_backup = 0.5;       ///< a blocked Goto may back up this far to get clear (m)
+  double blocked_wait = 1.0;     ///< stands this long before reporting BLOCKED (s)
+  double stall_time = 3.0;       ///< no progress for this long: STALLED (s)
+  double stall_progress = 0.02;  ///< progress that counts (m or rad)
+  double max_substep = 0.02;     ///< step(dt) integrates in substeps no longer than this (s)
   // drift and slip
   double slip_bias_std = 0.002;  ///< per-wheel constant slip (fraction), drawn once per seed
   double slip_noise_std = 0.02;  ///< per-substep wheel slip noise (fraction)

@@ -4,8 +4,8 @@
 /// One behaviour runs at a time (the later sim_node wraps each kind as an action server).
 #pragma once
 
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <string>
