@@ -65,6 +65,25 @@ void expectSameStep(const StepParams& a, const StepParams& b)
   EXPECT_DOUBLE_EQ(a.cost, b.cost);
 }
 
+/// The InstallComponent behaviours started for component `id`, in order ("InstallComponent/Goto",
+/// ...); the parameters of its Gotos in `gotos` when given.
+std::vector<std::string> installBehaviours(const FakeFactory& factory, const std::string& id,
+                                           std::vector<BehaviourParams>* gotos = nullptr)
+{
+  const std::string tail = "/" + id;
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < factory.started.size(); ++i)
+  {
+    const std::string& k = factory.started[i];
+    if (k.rfind("InstallComponent/", 0) != 0 || k.find(tail) == std::string::npos)
+      continue;
+    names.push_back(k.substr(0, k.find(tail)));
+    if (gotos && factory.params[i].kind == BehaviourKind::GOTO)
+      gotos->push_back(factory.params[i]);
+  }
+  return names;
+}
+
 class TemplateTest : public ::testing::Test
 {
  protected:
@@ -240,18 +259,8 @@ TEST_F(TemplateTest, DockAlignCorrectsDriftBeforeTheLastSegment)
   ex.load(plan);
   runToEnd(ex, clock_);
   EXPECT_EQ(ex.status(), NodeStatus::SUCCEEDED);
-  std::vector<std::string> install;
   std::vector<BehaviourParams> gotos;
-  for (std::size_t i = 0; i < factory_.started.size(); ++i)
-  {
-    const std::string& k = factory_.started[i];
-    if (k.rfind("InstallComponent/", 0) == 0 && k.find("/c1") != std::string::npos)
-    {
-      install.push_back(k.substr(0, k.find("/c1")));
-      if (factory_.params[i].kind == BehaviourKind::GOTO)
-        gotos.push_back(factory_.params[i]);
-    }
-  }
+  const std::vector<std::string> install = installBehaviours(factory_, "c1", &gotos);
   EXPECT_EQ(install, (std::vector<std::string>{"InstallComponent/Goto", "InstallComponent/Align",
                                                "InstallComponent/Goto", "InstallComponent/Align",
                                                "InstallComponent/Manipulate"}));
@@ -292,18 +301,8 @@ TEST_F(TemplateTest, AlignsOnTheWayAreOptionalAndLongLastSegmentsAreNoRunIn)
   ex.load(plan);
   runToEnd(ex, clock_);
   EXPECT_EQ(ex.status(), NodeStatus::SUCCEEDED);
-  std::vector<std::string> install;
   std::vector<BehaviourParams> gotos;
-  for (std::size_t i = 0; i < factory_.started.size(); ++i)
-  {
-    const std::string& k = factory_.started[i];
-    if (k.rfind("InstallComponent/", 0) == 0 && k.find("/c1") != std::string::npos)
-    {
-      install.push_back(k.substr(0, k.find("/c1")));
-      if (factory_.params[i].kind == BehaviourKind::GOTO)
-        gotos.push_back(factory_.params[i]);
-    }
-  }
+  const std::vector<std::string> install = installBehaviours(factory_, "c1", &gotos);
   // Goto, optional Align (failed: ignored, not retried), Goto, Align, Goto, Align, install.
   EXPECT_EQ(install, (std::vector<std::string>{"InstallComponent/Goto", "InstallComponent/Align",
                                                "InstallComponent/Goto", "InstallComponent/Align",
@@ -316,13 +315,10 @@ TEST_F(TemplateTest, AlignsOnTheWayAreOptionalAndLongLastSegmentsAreNoRunIn)
   EXPECT_EQ(gotos[1].waypoints[0].x, 4.0);
   EXPECT_EQ(gotos[1].waypoints[1].x, 2.0);
   EXPECT_EQ(ex.world().recoveries.contingency, 0);
-  std::vector<std::string> last;
-  for (const std::string& k : factory_.started)
-    if (k.rfind("InstallComponent/", 0) == 0 && k.find("/c2") != std::string::npos)
-      last.push_back(k.substr(0, k.find("/c2")));
-  EXPECT_EQ(last, (std::vector<std::string>{"InstallComponent/Goto", "InstallComponent/Align",
-                                            "InstallComponent/Goto", "InstallComponent/Align",
-                                            "InstallComponent/Manipulate"}));
+  EXPECT_EQ(installBehaviours(factory_, "c2"),
+            (std::vector<std::string>{"InstallComponent/Goto", "InstallComponent/Align",
+                                      "InstallComponent/Goto", "InstallComponent/Align",
+                                      "InstallComponent/Manipulate"}));
 
   // Every align_interval of path too: step 2's 2.8 m segments each end at an Align point.
   factory_.started.clear();
