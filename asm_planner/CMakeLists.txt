@@ -48,6 +48,7 @@ add_library(asm_planner_core
   src/svg.cpp
   src/motion_world.cpp
   src/drive_planner.cpp
+  src/drive_candidates.cpp
   src/drive_motion.cpp
   src/crane_rules.cpp
   src/motion_cost.cpp

@@ -36,7 +36,7 @@ struct DriveOptions
   /// component everywhere but at their ends: the docking segments, and poses whose centre is
   /// within margin_exempt_radius of the ends of the stretch between them (of the start and goal
   /// when there are no docking segments), where the robot must come close to what it docks at.
-  /// A drive that cannot keep the margin is planned at true size (DriveResult::margin false).
+  /// A drive that cannot keep the margin is planned at true size.
   /// Off by default (the tightest feasible drives); planner_node's ~drive_margin turns it on for
   /// execution in the simulator, whose base drifts off the planned path.
   bool drive_margin = false;
@@ -73,8 +73,6 @@ struct DriveResult
   std::vector<Pose2D> path;  ///< start first, goal last
   double length = 0.0;       ///< planar length of the path, at least |goal - start|
   double clearance = 0.0;    ///< min(cap, smallest base clearance over the samples)
-  bool margin = false;       ///< it keeps DriveOptions::drive_margin's margin (see there)
-  double escaped = 0.0;      ///< the start was in collision: length of the escape segment (m)
   double seconds = 0.0;      ///< planning time (not part of the deterministic result)
   /// Why no path (deterministic text): "start pose (x, y) collides with ...", "goal pose ...",
   /// "no free corridor ...", "RRTConnect: none in N iterations".
@@ -124,6 +122,8 @@ class DrivePlanner
  private:
   struct Impl;
 
+  /// plan() from a start pose without the escape (DriveOptions::escape_distance).
+  DriveResult planFrom(const Pose2D& start, const Pose2D& goal, uint32_t seed);
   bool connected(const Pose2D& a, const Pose2D& b) const;
   std::vector<Pose2D> candidatePath(const Pose2D& start, const Pose2D& goal, bool detours) const;
   std::vector<Pose2D> sampledPath(const Pose2D& start, const Pose2D& goal, uint32_t seed,
