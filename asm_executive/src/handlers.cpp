@@ -46,24 +46,48 @@ Reaction RetryHandler::handle(Task& owner, const Failure& failure)
   ++done;
   if (on_retry_)
     on_retry_(failure);
-  if (delay_ > 0.0)
-  {
-    retry_at_ = clock_->now() + delay_;
-    return Reaction::wait();
-  }
+  retry_at_ = delay_ > 0.0 ? clock_->now() + delay_ : 0.0;
+  preparing_ = prepare_ && prepare_types_.count(failure.type) > 0;
+  if (preparing_)
+    prepare_->reset();
+  if (preparing_ || delay_ > 0.0)
+    return poll(owner);
   return Reaction::retry();
 }
 
 Reaction RetryHandler::poll(Task& /*owner*/)
 {
+  if (preparing_)
+  {
+    const NodeStatus s = prepare_->tick();
+    if (s == NodeStatus::RUNNING || s == NodeStatus::PENDING)
+      return Reaction::wait();
+    preparing_ = false;
+  }
   if (clock_ && clock_->now() < retry_at_)
     return Reaction::wait();
   return Reaction::retry();
 }
 
+void RetryHandler::halt(Task& /*owner*/)
+{
+  if (preparing_)
+    prepare_->halt();
+  preparing_ = false;
+}
+
 void RetryHandler::reset()
 {
   attempts_.clear();
+  preparing_ = false;
+  if (prepare_)
+    prepare_->reset();
+}
+
+void RetryHandler::setPrepare(std::unique_ptr<Task> task, std::set<FailureType> types)
+{
+  prepare_ = std::move(task);
+  prepare_types_ = std::move(types);
 }
 
 int RetryHandler::attempts(FailureType type) const

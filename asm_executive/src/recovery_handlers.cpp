@@ -105,7 +105,20 @@ Reaction ReplanHandler::handle(Task& /*owner*/, const Failure& failure)
   ++world_.recoveries.replan;
   world_.recoveries.last_failure = failure.describe();
   const ReplanQuery query = makeReplanQuery(world_, target_.failedStep(), &failure);
-  const ReplanAnswer answer = planner_.replan(query);
+  ReplanAnswer answer = planner_.replan(query);
+  std::string note = answerNote("replan", answer.code, answer.message);
+  if (answer.code == OutcomeCode::INFEASIBLE && !query.impassable.empty())
+  {
+    // Every other way on is infeasible: the failed edge is the only one left. Its failure came
+    // from executing it (drift, a wedged base), so it is tried again from the clean state that
+    // the setup tasks restore, with new paths, before the operator is asked.
+    ReplanQuery again = query;
+    again.impassable.clear();
+    ReplanAnswer second = planner_.replan(again);
+    note += "; with the failed edge allowed again: " + std::string(outcomeName(second.code));
+    if (second.code == OutcomeCode::SUCCESS)
+      answer = std::move(second);
+  }
   last_code_ = answer.code;
   if (answer.code == OutcomeCode::SUCCESS)
   {
@@ -113,7 +126,7 @@ Reaction ReplanHandler::handle(Task& /*owner*/, const Failure& failure)
     target_.replaceRemaining(answer);
     return Reaction::resume();
   }
-  f.history.push_back(answerNote("replan", answer.code, answer.message));
+  f.history.push_back(note);
   return Reaction::pass(std::move(f));
 }
 

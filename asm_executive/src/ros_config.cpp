@@ -106,6 +106,7 @@ bool loadConfig(const ros::NodeHandle& pnh, ExecutiveConfig& config, std::string
   pnh.param("dock_align", config.dock_align, true);
   pnh.param("pre_align_distance", config.pre_align_distance, 1.5);
   pnh.param("align_interval", config.align_interval, 3.0);
+  pnh.param("relocalise_on_retry", config.relocalise_on_retry, true);
   if (config.retry_delay < 0.0)
   {
     error = "~retry_delay: must be >= 0";

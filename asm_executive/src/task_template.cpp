@@ -27,8 +27,16 @@ TaskTemplate::TaskTemplate(const ExecutiveContext& context) : context_(context)
         "TaskTemplate: config, behaviours, planner, world and clock are required");
 }
 
+void TaskTemplate::addLandmarks(const StepParams& step)
+{
+  landmarks_.insert(step.retrieve_markers.begin(), step.retrieve_markers.end());
+  landmarks_.insert(step.install_markers.begin(), step.install_markers.end());
+}
+
 std::unique_ptr<AssembleStructure> TaskTemplate::instantiate(const PlanData& plan)
 {
+  for (const StepParams& step : plan.steps)
+    addLandmarks(step);
   auto root = std::make_unique<AssembleStructure>(plan, *this);
   const ExecutiveConfig& cfg = *context_.config;
   if (!cfg.operator_mode)
@@ -53,6 +61,7 @@ std::unique_ptr<AssembleComponent> TaskTemplate::buildStep(const StepParams& ste
 std::unique_ptr<Task> TaskTemplate::buildSubTask(const StepParams& step, int index,
                                                  SubTaskKind kind)
 {
+  addLandmarks(step);
   WorldState* world = context_.world;
   BehaviourParams base;
   base.subtask = subTaskName(kind);
@@ -339,13 +348,25 @@ std::unique_ptr<Task> TaskTemplate::buildBehaviour(const BehaviourParams& params
   if (first)
     t->addHandler(std::move(first));
   WorldState* world = context_.world;
-  t->addHandler(std::make_unique<RetryHandler>(cfg.retryLimitsFor(params.kind), cfg.retry_delay,
-                                               context_.clock,
-                                               [world](const Failure& f)
-                                               {
-                                                 ++world->recoveries.contingency;
-                                                 world->recoveries.last_failure = f.describe();
-                                               }));
+  auto retry = std::make_unique<RetryHandler>(cfg.retryLimitsFor(params.kind), cfg.retry_delay,
+                                              context_.clock,
+                                              [world](const Failure& f)
+                                              {
+                                                ++world->recoveries.contingency;
+                                                world->recoveries.last_failure = f.describe();
+                                              });
+  const bool drives =
+      params.kind == BehaviourKind::GOTO || params.kind == BehaviourKind::RETURN_COMPONENT;
+  if (drives && cfg.relocalise_on_retry && !landmarks_.empty())
+  {
+    BehaviourParams look = params;
+    look.kind = BehaviourKind::ALIGN;
+    look.waypoints.clear();
+    look.markers = landmarks();
+    retry->setPrepare(buildOptionalAlign(look),
+                      {FailureType::BLOCKED, FailureType::COLLISION_STOP});
+  }
+  t->addHandler(std::move(retry));
   return t;
 }
 

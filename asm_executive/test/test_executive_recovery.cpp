@@ -130,10 +130,14 @@ TEST_F(RecoveryTest, EscalationOrderIsRetryRepairReplanOperator)
                                              "start " + INSTALL_GOTO_C1,
                                              "repair 1",
                                              "replan",
+                                             "replan",
                                              "operator"};
   EXPECT_EQ(eventsFrom(INSTALL_GOTO_C1), expected);
   EXPECT_EQ(planner_.repair_calls, 1);
-  EXPECT_EQ(planner_.replan_calls, 1);
+  // INFEASIBLE with the failed edge impassable, then again with it allowed (INFEASIBLE too).
+  ASSERT_EQ(planner_.replan_calls, 2);
+  EXPECT_EQ(planner_.replan_queries[0].impassable.size(), 1u);
+  EXPECT_TRUE(planner_.replan_queries[1].impassable.empty());
   EXPECT_EQ(operator_.requests.size(), 1u);
   const RecoveryCounters& c = ex->world().recoveries;
   EXPECT_EQ(c.contingency, 2);
@@ -320,6 +324,29 @@ TEST_F(RecoveryTest, NoRepairReplansWithSetupTasksFirst)
   EXPECT_EQ(ex->world().recoveries.replan_succeeded, 1);
 }
 
+TEST_F(RecoveryTest, InfeasibleReplanTriesTheFailedEdgeAgain)
+{
+  auto ex = make();
+  factory_.add(INSTALL_GOTO_C1, Script::fail(FailureType::BLOCKED), 3);
+  planner_.on_replan = [&](const ReplanQuery& q)
+  {
+    if (!q.impassable.empty())  // the failed edge was the only way on
+      return ReplanAnswer{OutcomeCode::INFEASIBLE, "no feasible assembly sequence", {}, {}};
+    return completeFrom(plan_, q);
+  };
+  EXPECT_EQ(run(*ex), NodeStatus::SUCCEEDED);
+  ASSERT_EQ(planner_.replan_calls, 2);
+  EXPECT_EQ(planner_.replan_queries[0].impassable.size(), 1u);
+  EXPECT_TRUE(planner_.replan_queries[1].impassable.empty());
+  EXPECT_EQ(planner_.replan_queries[1].carried, 1);
+  const RecoveryCounters& c = ex->world().recoveries;
+  EXPECT_EQ(c.replan, 1);  // one re-plan, two planner calls
+  EXPECT_EQ(c.replan_succeeded, 1);
+  EXPECT_EQ(c.operator_requests, 0);
+  EXPECT_EQ(factory_.count("ReturnComponent"), 1);  // back to the clean state first
+  EXPECT_EQ(ex->world().installed, (std::set<int>{0, 1, 2}));
+}
+
 TEST_F(RecoveryTest, NoSetupTasksWhenNothingIsCarriedOrBraced)
 {
   auto ex = make();
@@ -378,14 +405,14 @@ TEST_F(RecoveryTest, DoneByHandUpdatesTheStateAndReplans)
   int replans = 0;
   planner_.on_replan = [&](const ReplanQuery& q)
   {
-    if (++replans == 1)
+    if (++replans <= 2)  // with the failed edge impassable, and with it allowed again
       return ReplanAnswer{OutcomeCode::INFEASIBLE, "blocked everywhere", {}, {}};
     return completeFrom(plan_, q);
   };
   operator_.answers.push_back(Decision::doneByHand({0, 1}));
   EXPECT_EQ(run(*ex), NodeStatus::SUCCEEDED);
-  ASSERT_EQ(planner_.replan_calls, 2);
-  const ReplanQuery& q = planner_.replan_queries[1];
+  ASSERT_EQ(planner_.replan_calls, 3);
+  const ReplanQuery& q = planner_.replan_queries[2];
   EXPECT_EQ(q.installed, (std::vector<int>{0, 1}));
   EXPECT_EQ(q.carried, -1);
   EXPECT_EQ(q.braced, -1);
@@ -480,7 +507,8 @@ TEST_F(RecoveryTest, RepairLimitThenReplanThenFailureWithoutOperator)
   repairWith([](StepParams&) {});  // "repairs" that do not help
   EXPECT_EQ(run(*ex), NodeStatus::FAILED);
   EXPECT_EQ(planner_.repair_calls, 2);
-  EXPECT_EQ(planner_.replan_calls, 1);
+  EXPECT_EQ(planner_.replan_calls, 2);  // one re-plan: the failed edge impassable, then allowed
+  EXPECT_EQ(ex->world().recoveries.replan, 1);
   EXPECT_EQ(factory_.count(INSTALL_GOTO_C1), 9);  // 3 runs of 1 + 2 retries
   ASSERT_TRUE(ex->failure().has_value());
   EXPECT_EQ(ex->failure()->type, FailureType::STALLED);
@@ -489,6 +517,7 @@ TEST_F(RecoveryTest, RepairLimitThenReplanThenFailureWithoutOperator)
   ASSERT_EQ(h.size(), 3u) << f.describe();
   EXPECT_NE(h[1].find("limit of 2 repairs"), std::string::npos);
   EXPECT_NE(h[2].find("replan: INFEASIBLE"), std::string::npos);
+  EXPECT_NE(h[2].find("with the failed edge allowed again: INFEASIBLE"), std::string::npos) << h[2];
   expectNothingRunning(*ex);
 }
 

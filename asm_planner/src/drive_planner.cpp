@@ -342,6 +342,21 @@ DriveResult DrivePlanner::plan(const Pose2D& start, const Pose2D& goal, uint32_t
   return planFrom(start, goal, seed);  // no free pose within reach: refused with the reason
 }
 
+DriveResult DrivePlanner::planOneOff(const Pose2D& start, const Pose2D& goal, uint32_t seed,
+                                     int attempts)
+{
+  DriveResult r = plan(start, goal, seed);
+  for (int k = 1; k < attempts && !r.found && r.sampling_failed; ++k)
+  {
+    const double seconds = r.seconds;
+    r = plan(start, goal, seed + 0x9e3779b9u * static_cast<uint32_t>(k));
+    r.seconds += seconds;
+    if (!r.found && (k + 1 == attempts || !r.sampling_failed))
+      r.reason += " (" + std::to_string(k + 1) + " seeds tried)";
+  }
+  return r;
+}
+
 DriveResult DrivePlanner::planFrom(const Pose2D& start, const Pose2D& goal, uint32_t seed)
 {
   const auto t0 = std::chrono::steady_clock::now();
@@ -405,12 +420,16 @@ DriveResult DrivePlanner::planFrom(const Pose2D& start, const Pose2D& goal, uint
       r.path = frame(sampledPath(from, to, seed, detail));
       r.found = r.sampled = !r.path.empty();
       if (!r.found)
+      {
         r.reason = detail;
+        r.sampling_failed = true;
+      }
     }
     world_.setWide(false);
     if (r.found && !canonicalYaws(r.path, r.reason, wide))
     {
       r.found = false;
+      r.sampling_failed = r.sampled;
       r.path.clear();
     }
     exempt_.clear();

@@ -75,7 +75,7 @@ DriveResult MotionEdgeEvaluator::Impl::poseDrive(Worker& w, const Pose2D& from, 
   for (double v : {from.x, from.y, from.yaw, to.x, to.y, to.yaw})
     h = mix(h, std::llround(v * 1e6));
   w.world->setScene(scene);
-  return w.planner->plan(from, to, static_cast<uint32_t>(mix(h, salt) >> 16));
+  return w.planner->planOneOff(from, to, static_cast<uint32_t>(mix(h, salt) >> 16));
 }
 
 EdgeCost MotionEdgeEvaluator::Impl::compute(const EdgeQuery& q, Worker& w, bool& sampled,

@@ -136,7 +136,8 @@ struct MotionEdgeEvaluator::Impl
                    bool bound_only = false);
   DriveResult drive(motion_detail::Worker& w, const motion_detail::Key& key, const Pose2D& from,
                     const Pose2D& to, const WorldScene& scene);
-  /// A drive from an arbitrary pose (repair, re-plan): not cached, seeded from its poses.
+  /// A drive from an arbitrary pose (repair, re-plan, setup tasks): not cached, seeded from its
+  /// poses, planned with DrivePlanner::planOneOff (more seeds when sampling finds nothing).
   DriveResult poseDrive(motion_detail::Worker& w, const Pose2D& from, const Pose2D& to,
                         const WorldScene& scene, int64_t salt);
   std::unique_ptr<motion_detail::Worker> acquire();

@@ -2,8 +2,10 @@
 // yaw"]
 //          [--subtask S] [--behaviour B] [--progress P] [--carrying] [--json] [--out FILE]
 // rosrun asm_planner replan GOAL.yaml PLAN.yaml --step K [--carrying] [--braced]
-//          [--robot "x y yaw"] [--obstacle "x y sx sy"] [--json] [--out FILE]
+//          [--installed ID,ID,...] [--robot "x y yaw"] [--obstacle "x y sx sy"] [--json]
+//          [--out FILE]
 // One source for both tools: ASM_RECOVERY_TOOL is "repair" or "replan".
+#include <algorithm>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -41,7 +43,9 @@ std::string usage()
          "  --behaviour B          Goto, Align or Manipulate (default Goto)\n"
          "  --progress P           fraction of the sub-task done, 0..1 (default 0)\n";
   else
-    u += "  --braced               the crane braces the structure (the step's brace)\n";
+    u += "  --braced               the crane braces the structure (the step's brace)\n"
+         "  --installed ID,ID,...  the structure as it stands (default: the state before step K;\n"
+         "                         step K's component, not installed, is the impassable edge's)\n";
   u += "  --json                 end stdout with one JSON line\n"
        "  --out FILE             write the repaired / re-planned plan as YAML\n";
   u += cli::SESSION_FLAGS_HELP;
@@ -74,6 +78,8 @@ int main(int argc, char** argv)
   std::string subtask, behaviour = "Goto";
   Pose2D robot;
   std::vector<ObstacleSpec> obstacles;
+  std::string installed_ids;
+  bool have_installed = false;
   cli::SessionFlags flags;
   for (int i = 1; i < argc; ++i)
   {
@@ -104,6 +110,12 @@ int main(int argc, char** argv)
       carrying = true;
     else if (arg == "--braced" && !REPAIR)
       braced = true;
+    else if (arg == "--installed" && !REPAIR)
+    {
+      if (!value(installed_ids))
+        return cli::invalidRequest(json, "--installed takes a comma-separated list of ids");
+      have_installed = true;
+    }
     else if (arg == "--step")
     {
       if (!value(v) || !cli::parseInt(v, step) || step < 1)
@@ -172,6 +184,26 @@ int main(int argc, char** argv)
     return cli::invalidRequest(json, "--step " + std::to_string(step) + ": the plan has " +
                                          std::to_string(plan.steps.size()) + " steps");
   const PlanStep& failed = plan.steps[step - 1];
+  std::vector<int> installed = failed.source;
+  if (have_installed)
+  {
+    installed.clear();
+    std::istringstream in(installed_ids);
+    std::string id;
+    while (std::getline(in, id, ','))
+    {
+      if (id.empty())
+        continue;
+      const int c = model.indexOf(id);
+      if (c < 0)
+        return cli::invalidRequest(json, "--installed: no component '" + id + "' in the goal");
+      if (c == failed.component)
+        return cli::invalidRequest(json, "--installed: step " + std::to_string(step) +
+                                             "'s component " + id + " cannot be installed");
+      installed.push_back(c);
+    }
+    std::sort(installed.begin(), installed.end());
+  }
   if (!have_robot)
   {
     robot = failed.robot_from;
@@ -216,12 +248,12 @@ int main(int argc, char** argv)
   else
   {
     ReplanRequest req;
-    req.installed = failed.source;
+    req.installed = installed;
     req.has_robot_pose = true;
     req.robot_pose = robot;
     req.carried = carrying ? failed.component : -1;
     req.braced = braced && failed.brace.needed ? failed.brace.component : -1;
-    req.impassable.push_back(ImpassableEdge{failed.source, failed.component, -1});
+    req.impassable.push_back(ImpassableEdge{installed, failed.component, -1});
     req.obstacles = obstacles;
     const ReplanResult r = recovery.replan(req);
     outcome = r.outcome;

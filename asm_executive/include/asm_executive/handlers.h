@@ -36,8 +36,14 @@ class RetryHandler : public FailureHandler
 
   Reaction handle(Task& owner, const Failure& failure) override;
   Reaction poll(Task& owner) override;
+  void halt(Task& owner) override;
   void reset() override;
   std::string summary() const override;
+  const Task* recoveryTask() const override { return preparing_ ? prepare_.get() : nullptr; }
+
+  /// Runs `task` before each retry of a failure of `types` (e.g. an Align that localises the
+  /// base before a blocked Goto drives again). How it ends does not matter: the retry follows.
+  void setPrepare(std::unique_ptr<Task> task, std::set<FailureType> types);
 
   /// Retries done so far for `type`.
   int attempts(FailureType type) const;
@@ -51,6 +57,9 @@ class RetryHandler : public FailureHandler
   OnRetry on_retry_;
   std::map<FailureType, int> attempts_;
   double retry_at_ = 0.0;
+  std::unique_ptr<Task> prepare_;
+  std::set<FailureType> prepare_types_;
+  bool preparing_ = false;
 };
 
 /// Runs `fallback` when the owner fails with one of `types` (empty: any type): the fallback's

@@ -14,6 +14,8 @@
 #pragma once
 
 #include <memory>
+#include <set>
+#include <vector>
 
 #include "asm_executive/assembly_tasks.h"
 #include "asm_executive/behaviour.h"
@@ -64,16 +66,23 @@ class TaskTemplate
   std::unique_ptr<Task> buildDrive(const BehaviourParams& go);
   /// An Align that counts as done when the markers are not in view (no retries).
   std::unique_ptr<Task> buildOptionalAlign(const BehaviourParams& params);
-  /// One behaviour task with its contingency handlers (`first`, if any, before the retries).
+  /// One behaviour task with its contingency handlers (`first`, if any, before the retries; a
+  /// Goto's retries with ExecutiveConfig::relocalise_on_retry Align on landmarks() first).
   std::unique_ptr<Task> buildBehaviour(const BehaviourParams& params,
                                        BehaviourTask::Effect on_success = {},
                                        std::unique_ptr<FailureHandler> first = nullptr);
 
   /// The context.
   const ExecutiveContext& context() const { return context_; }
+  /// The marker ids of every step instantiated or built so far (their retrieve and install
+  /// sets), sorted: what an Align may localise on wherever the base stands.
+  std::vector<int> landmarks() const { return {landmarks_.begin(), landmarks_.end()}; }
 
  private:
+  void addLandmarks(const StepParams& step);
+
   ExecutiveContext context_;
+  std::set<int> landmarks_;
 };
 
 }  // namespace asm_executive

@@ -77,7 +77,13 @@ struct DriveResult
   /// Why no path (deterministic text): "start pose (x, y) collides with ...", "goal pose ...",
   /// "no free corridor ...", "RRTConnect: none in N iterations".
   std::string reason;
+  /// Not found because sampling found nothing (or nothing the base can drive): another seed
+  /// may find a path, unlike a start or goal in collision or no free corridor.
+  bool sampling_failed = false;
 };
+
+/// Seeds DrivePlanner::planOneOff tries at most.
+constexpr int ONE_OFF_ATTEMPTS = 8;
 
 /// Drive planner over one MotionWorld. The robot moves between consecutive waypoints by
 /// interpolating the position linearly and the yaw along the shorter arc (holonomic, as in the
@@ -102,6 +108,13 @@ class DrivePlanner
   /// candidates, the connectivity pre-check, detours round the installed structure, then
   /// RRTConnect; `seed` seeds every random choice (its sampler and the path simplifier).
   DriveResult plan(const Pose2D& start, const Pose2D& goal, uint32_t seed);
+
+  /// plan() for a drive that is planned once, from where the robot stands (setup tasks, and
+  /// the first drive of a repair or a re-plan), not one of a search's many queries: when
+  /// sampling finds nothing, up to `attempts` seeds derived from `seed` are tried. The reason
+  /// of a failure is the last attempt's.
+  DriveResult planOneOff(const Pose2D& start, const Pose2D& goal, uint32_t seed,
+                         int attempts = ONE_OFF_ATTEMPTS);
 
   /// True when `pose` keeps the robot's centre in the room and collides with nothing.
   bool poseFree(const Pose2D& pose) const;
