@@ -324,6 +324,39 @@ TEST_F(RecoveryTest, NoRepairReplansWithSetupTasksFirst)
   EXPECT_EQ(ex->world().recoveries.replan_succeeded, 1);
 }
 
+TEST_F(RecoveryTest, BlockedGotoAlignsOnAnyMarkerBeforeEachRetry)
+{
+  ExecutiveConfig config;
+  config.relocalise_on_retry = true;
+  auto ex = make(config);
+  factory_.add(INSTALL_GOTO_C1, Script::fail(FailureType::BLOCKED), 2);
+  // Where the base stopped no marker is in view the first time: the retry follows anyway.
+  factory_.add("InstallComponent/Align/c1", Script::fail(FailureType::MARKERS_NOT_VISIBLE), 1);
+  EXPECT_EQ(run(*ex), NodeStatus::SUCCEEDED);
+  std::vector<std::string> kinds;  // what ran for c1's install, in order
+  std::vector<int> every;          // the markers of every step of the plan
+  for (const StepParams& step : plan_.steps)
+    for (const auto* set : {&step.retrieve_markers, &step.install_markers})
+      every.insert(every.end(), set->begin(), set->end());
+  std::sort(every.begin(), every.end());
+  every.erase(std::unique(every.begin(), every.end()), every.end());
+  int relocalising = 0;
+  for (const BehaviourParams& p : factory_.params)
+  {
+    if (p.subtask != "InstallComponent" || p.component_id != "c1")
+      continue;
+    kinds.push_back(behaviourKindName(p.kind));
+    if (p.kind == BehaviourKind::ALIGN && p.markers == every)
+      ++relocalising;
+  }
+  EXPECT_EQ(relocalising, 2) << "one before each of the two retries";
+  const std::vector<std::string> expected = {"Goto", "Align", "Goto",      "Align",
+                                             "Goto", "Align", "Manipulate"};
+  EXPECT_EQ(kinds, expected);
+  EXPECT_EQ(ex->world().recoveries.contingency, 2);
+  EXPECT_EQ(planner_.repair_calls + planner_.replan_calls, 0);
+}
+
 TEST_F(RecoveryTest, InfeasibleReplanTriesTheFailedEdgeAgain)
 {
   auto ex = make();

@@ -237,6 +237,13 @@ void SimNode::addServer(
     const std::string& name, BehaviourKind kind, ResultCode reject_code,
     std::function<bool(const typename ActionT::_action_goal_type::_goal_type&, std::string&)> start)
 {
+  // actionlib keeps a finished goal in the status list for status_list_timeout of ROS time (5 s
+  // by default). Many times faster than real time that is a few milliseconds of wall time, and
+  // a busy client that sees the status list without its goal before the result declares the
+  // goal LOST.
+  const std::string timeout = name + "/status_list_timeout";
+  if (!pnh_.hasParam(timeout))
+    pnh_.setParam(timeout, 120.0);
   servers_.push_back(
       std::make_unique<BehaviourServer<ActionT>>(pnh_, name, *this, kind, reject_code, start));
 }
