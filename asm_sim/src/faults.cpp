@@ -89,11 +89,29 @@ bool SimWorld::consumeFault(FaultType type, int component, FaultRecord** record)
   return false;
 }
 
+bool SimWorld::fireWhenReady(FaultRecord& r)
+{
+  const Fault& f = r.fault;
+  const bool placed_ahead =
+      (f.type == FaultType::TRANSIENT_OBSTACLE || f.type == FaultType::PERMANENT_OBSTACLE) &&
+      !(f.params.count("x") && f.params.count("y"));
+  // An obstacle "on the path ahead" needs a path: ahead of a robot at rest it would test nothing
+  // (or stand where the next drive turns, blocking the step for good).
+  if (placed_ahead && !(goto_ && state_.running()))
+  {
+    r.armed = true;
+    return false;
+  }
+  fire(r);
+  return true;
+}
+
 void SimWorld::fireNextBehaviourFaults(BehaviourKind kind)
 {
   for (auto& r : faults_)
-    if (!r.fired && r.fault.trigger == FaultTrigger::NEXT_BEHAVIOUR && r.fault.behaviour == kind)
-      fire(r);
+    if (!r.fired && !r.armed && r.fault.trigger == FaultTrigger::NEXT_BEHAVIOUR &&
+        r.fault.behaviour == kind)
+      fireWhenReady(r);
 }
 
 void SimWorld::updateFaults()
@@ -103,10 +121,10 @@ void SimWorld::updateFaults()
     if (r.fired)
       continue;
     const Fault& f = r.fault;
-    if (f.trigger == FaultTrigger::NOW ||
+    if (r.armed || f.trigger == FaultTrigger::NOW ||
         (f.trigger == FaultTrigger::AT_STEP && step_count_ >= f.at_step) ||
         (f.trigger == FaultTrigger::AFTER_TIME && time_ >= r.injected + f.after - 1e-9))
-      fire(r);
+      fireWhenReady(r);
   }
   for (auto& r : faults_)
   {
@@ -145,9 +163,8 @@ void SimWorld::updateFaults()
   }
 }
 
-Pose2D SimWorld::pointAhead(double distance) const
+double SimWorld::reachAhead() const
 {
-  // Keep clear of the robot itself and of what it carries.
   double reach = model_->goal().manipulator.footprint[0] / 2;
   if (carried_ >= 0)
   {
@@ -156,23 +173,44 @@ Pose2D SimWorld::pointAhead(double distance) const
                                 std::fabs(std::cos(carried_yaw_)) * c.size[0] / 2 +
                                 std::fabs(std::sin(carried_yaw_)) * c.size[1] / 2);
   }
-  distance = std::max(distance, reach);
+  return reach;
+}
+
+double SimWorld::aheadDistance(double distance) const
+{
+  constexpr double CLEAR = 0.3;  // never closer to the robot or what it carries
+  return std::max(distance, reachAhead() + CLEAR);
+}
+
+Pose2D SimWorld::pointAhead(double distance) const
+{
+  distance = aheadDistance(distance);
   if (goto_)
   {
     const Goto& g = *goto_;
-    double s = std::min(g.length, g.s + distance);
-    for (size_t i = 1; i < g.path.size(); ++i)
-      if (s <= g.cumulative[i] + 1e-9)
-      {
-        const double seg = g.cumulative[i] - g.cumulative[i - 1];
-        const double t = seg > 1e-9 ? (s - g.cumulative[i - 1]) / seg : 1.0;
-        Pose2D p;
-        p.x = g.path[i - 1].x + t * (g.path[i].x - g.path[i - 1].x);
-        p.y = g.path[i - 1].y + t * (g.path[i].y - g.path[i - 1].y);
-        p.yaw = std::atan2(g.path[i].y - g.path[i - 1].y, g.path[i].x - g.path[i - 1].x);
-        // Past the end of a short path: the obstacle stands on the goal.
-        return p;
-      }
+    auto at = [&g](double s)
+    {
+      for (size_t i = 1; i < g.path.size(); ++i)
+        if (s <= g.cumulative[i] + 1e-9)
+        {
+          const double seg = g.cumulative[i] - g.cumulative[i - 1];
+          const double t = seg > 1e-9 ? (s - g.cumulative[i - 1]) / seg : 1.0;
+          return Pose2D{g.path[i - 1].x + t * (g.path[i].x - g.path[i - 1].x),
+                        g.path[i - 1].y + t * (g.path[i].y - g.path[i - 1].y),
+                        std::atan2(g.path[i].y - g.path[i - 1].y, g.path[i].x - g.path[i - 1].x)};
+        }
+      return g.path.back();
+    };
+    // `distance` along the path and as the crow flies: a path that backs out and turns comes
+    // back past the robot (past the end of a short path: the obstacle stands on the goal).
+    Pose2D p = at(std::min(g.length, g.s + distance));
+    for (double s = g.s + distance; s <= g.length + 1e-9; s += 0.05)
+    {
+      p = at(s);
+      if (std::hypot(p.x - truth_.x, p.y - truth_.y) >= distance)
+        break;
+    }
+    return p;
   }
   return {truth_.x + distance * std::cos(truth_.yaw), truth_.y + distance * std::sin(truth_.yaw),
           truth_.yaw};
@@ -195,7 +233,7 @@ void SimWorld::fire(FaultRecord& r)
       if (f.params.count("x") && f.params.count("y"))
         at = {f.params.at("x"), f.params.at("y"), 0.0};
       else
-        at = pointAhead(param(f, "distance", 1.2) + size / 2);
+        at = pointAhead(param(f, "distance", 1.2) + size / 2);  // roomAhead: on the path
       const int body =
           collision_->addBox("fault obstacle " + std::to_string(r.id), {{size, size, height}},
                              {at.x, at.y, height / 2, at.yaw}, GROUP_STATIC);

@@ -68,6 +68,23 @@ TEST_F(FaultTest, TransientObstacleBlocksThenGoesAway)
   EXPECT_EQ(test::run(sim), ResultCode::SUCCESS) << sim.behaviour().message;
 }
 
+TEST_F(FaultTest, ObstacleDueWhileTheRobotStandsWaitsForTheNextGoto)
+{
+  Fault f = fault(FaultType::PERMANENT_OBSTACLE, FaultTrigger::AT_STEP);
+  f.at_step = 5;
+  sim.injectFault(f);
+  const int bodies = sim.collision().bodyCount();
+  for (int i = 0; i < 50; ++i)
+    sim.step(0.02);
+  EXPECT_FALSE(sim.faults()[0].fired);  // no path to put it on
+  EXPECT_TRUE(sim.faults()[0].armed);
+  EXPECT_EQ(sim.collision().bodyCount(), bodies);
+  sim.startGoto(eastward(sim));
+  EXPECT_EQ(test::run(sim), ResultCode::BLOCKED) << sim.behaviour().message;
+  EXPECT_TRUE(sim.faults()[0].fired);
+  EXPECT_NE(sim.behaviour().message.find("fault obstacle 0"), std::string::npos);
+}
+
 TEST_F(FaultTest, PermanentObstacleStays)
 {
   Fault f = fault(FaultType::PERMANENT_OBSTACLE);

@@ -1,13 +1,15 @@
 # The demo's fault schedule (launch_scripts/demo.sh; asm_sim/README.md "Fault schedules"):
 # one fault for each automatic recovery level on the four-square lattice.
 faults:
-  # Level 1 (contingency retry): a box 1 m ahead at sim step 200 (the first drive), gone after
-  # 3 s: that Goto ends BLOCKED, its retry succeeds.
-  - {type: TRANSIENT_OBSTACLE, step: 200, duration: 3.0, params: {distance: 1.0}}
-  # Level 2 (repair): a box that stays on the path of the drive running at sim step 6000; the
-  # retries are BLOCKED, the planner repairs the step round the reported obstacle.
-  - {type: PERMANENT_OBSTACLE, step: 6000, params: {distance: 1.2, size: 0.3}}
-  # Level 3 (re-plan with setup tasks): from sim step 15000 the wheels stall for 14 s while the
-  # robot drives; retries and repair run out while it is stuck, the re-plan returns the carried
-  # component first (ReturnComponent) and goes on.
-  - {type: WHEEL_STALL, step: 15000, duration: 14.0}
+  # Level 1 (contingency retry): a box 1 m ahead on the first Goto's path, gone after 3 s: that
+  # Goto ends BLOCKED, its retry succeeds.
+  - {type: TRANSIENT_OBSTACLE, next: goto, duration: 3.0, params: {distance: 1.0}}
+  # Level 2 (repair): from sim step 6000 (120 s) a box stands for good in the first cell of the
+  # structure, where later drives to the east cell's approach poses pass: their retries are
+  # BLOCKED, the planner repairs the step round the reported obstacle.
+  - {type: PERMANENT_OBSTACLE, step: 6000, params: {x: 4.44, y: 13.9, size: 0.3}}
+  # Level 3 (re-plan with setup tasks): from sim step 75000 (1500 s, about two thirds through)
+  # the wheels stall for 30 s. The retries and both repairs of the step run out while the base
+  # is stuck; the re-plan starts with its setup tasks (ReleaseBrace, ReturnComponent when
+  # carrying) and goes on.
+  - {type: WHEEL_STALL, step: 75000, duration: 30.0}

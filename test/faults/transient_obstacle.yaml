@@ -1,3 +1,3 @@
-# Level 1: a box appears 1 m ahead at the start of the 2nd Goto and goes after 3 s (BLOCKED; the retry succeeds).
+# Level 1: a box appears on the first Goto's path 1 m ahead of the robot and goes after 5 s (BLOCKED; a retry succeeds).
 faults:
-  - {type: TRANSIENT_OBSTACLE, step: 200, duration: 3.0, params: {distance: 1.0}}
+  - {type: TRANSIENT_OBSTACLE, next: goto, duration: 5.0, params: {distance: 1.0}}

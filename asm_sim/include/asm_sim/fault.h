@@ -61,6 +61,9 @@ struct FaultRecord
   Fault fault;
   double injected = 0.0;  ///< simulated time of injection
   bool fired = false;
+  /// An obstacle fault to place on the path ahead whose trigger came while no Goto ran: it
+  /// fires when the next one starts.
+  bool armed = false;
   bool applied = false;  ///< its effect changed the world
   bool expired = false;  ///< its effect is over (or it was consumed)
   double fire_time = 0.0;

@@ -166,11 +166,19 @@ class SimWorld
   void fireNextBehaviourFaults(BehaviourKind kind);
   void updateFaults();
   void fire(FaultRecord& record);
+  /// fire(), except an obstacle to place on the path ahead while no Goto runs: armed.
+  bool fireWhenReady(FaultRecord& record);
   bool consumeFault(FaultType type, int component, FaultRecord** record);
   bool faultActive(FaultType type) const;
   void applyDrop(FaultRecord& record);
   void addOccluders(FaultRecord& record, const std::vector<int>& markers);
   Pose2D pointAhead(double distance) const;
+  /// Reach of the robot ahead of its centre: half its length, or the carried component's far
+  /// edge.
+  double reachAhead() const;
+  /// How far ahead of the robot's centre an obstacle asked `distance` ahead goes: at least
+  /// 0.3 m past the front of the robot, or of what it carries.
+  double aheadDistance(double distance) const;
   void setComponentPose(int c, const BodyPose& pose);
   int componentIndex(const std::string& id) const;
 
