@@ -58,7 +58,7 @@ std::string ExecutiveConfig::describe() const
     << "\n";
   s << "align on the way, every " << align_interval
     << " m of path: " << (dock_align && align_interval > 0 ? "on" : "off") << "\n";
-  s << "align on any marker before retrying a blocked Goto: "
+  s << "align on any marker before retrying a blocked Goto or a blind Align: "
     << (relocalise_on_retry ? "on" : "off") << "\n";
   return s.str();
 }

@@ -357,14 +357,19 @@ std::unique_ptr<Task> TaskTemplate::buildBehaviour(const BehaviourParams& params
                                               });
   const bool drives =
       params.kind == BehaviourKind::GOTO || params.kind == BehaviourKind::RETURN_COMPONENT;
-  if (drives && cfg.relocalise_on_retry && !landmarks_.empty())
+  if ((drives || params.kind == BehaviourKind::ALIGN) && cfg.relocalise_on_retry &&
+      !landmarks_.empty())
   {
+    // A blocked base, or one whose markers are out of view, is often not where it believes:
+    // the retry (and a repair after it) then starts from where it is.
     BehaviourParams look = params;
     look.kind = BehaviourKind::ALIGN;
     look.waypoints.clear();
     look.markers = landmarks();
     retry->setPrepare(buildOptionalAlign(look),
-                      {FailureType::BLOCKED, FailureType::COLLISION_STOP});
+                      drives
+                          ? std::set<FailureType>{FailureType::BLOCKED, FailureType::COLLISION_STOP}
+                          : std::set<FailureType>{FailureType::MARKERS_NOT_VISIBLE});
   }
   t->addHandler(std::move(retry));
   return t;

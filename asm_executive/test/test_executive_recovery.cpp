@@ -357,6 +357,23 @@ TEST_F(RecoveryTest, BlockedGotoAlignsOnAnyMarkerBeforeEachRetry)
   EXPECT_EQ(planner_.repair_calls + planner_.replan_calls, 0);
 }
 
+TEST_F(RecoveryTest, BlindAlignAlignsOnAnyMarkerBeforeItsRetry)
+{
+  ExecutiveConfig config;
+  config.relocalise_on_retry = true;
+  auto ex = make(config);
+  factory_.add("InstallComponent/Align/c1", Script::fail(FailureType::MARKERS_NOT_VISIBLE), 1);
+  EXPECT_EQ(run(*ex), NodeStatus::SUCCEEDED);
+  std::vector<std::size_t> align_markers;  // how many markers each Align of c1's install asked
+  for (const BehaviourParams& p : factory_.params)
+    if (p.subtask == "InstallComponent" && p.component_id == "c1" && p.kind == BehaviourKind::ALIGN)
+      align_markers.push_back(p.markers.size());
+  ASSERT_EQ(align_markers.size(), 3u) << "the Align, the relocalising one, the retry";
+  EXPECT_EQ(align_markers[0], align_markers[2]);
+  EXPECT_GT(align_markers[1], align_markers[0]);  // every marker of the plan
+  EXPECT_EQ(ex->world().recoveries.contingency, 1);
+}
+
 TEST_F(RecoveryTest, InfeasibleReplanTriesTheFailedEdgeAgain)
 {
   auto ex = make();
