@@ -89,7 +89,7 @@ bool SimWorld::consumeFault(FaultType type, int component, FaultRecord** record)
   return false;
 }
 
-bool SimWorld::fireWhenReady(FaultRecord& r)
+void SimWorld::fireWhenReady(FaultRecord& r)
 {
   const Fault& f = r.fault;
   const bool placed_ahead =
@@ -98,12 +98,9 @@ bool SimWorld::fireWhenReady(FaultRecord& r)
   // An obstacle "on the path ahead" needs a path: ahead of a robot at rest it would test nothing
   // (or stand where the next drive turns, blocking the step for good).
   if (placed_ahead && !(goto_ && state_.running()))
-  {
     r.armed = true;
-    return false;
-  }
-  fire(r);
-  return true;
+  else
+    fire(r);
 }
 
 void SimWorld::fireNextBehaviourFaults(BehaviourKind kind)
@@ -203,7 +200,7 @@ Pose2D SimWorld::pointAhead(double distance) const
     };
     // `distance` along the path and as the crow flies: a path that backs out and turns comes
     // back past the robot (past the end of a short path: the obstacle stands on the goal).
-    Pose2D p = at(std::min(g.length, g.s + distance));
+    Pose2D p = at(g.length);  // past the end: on the goal
     for (double s = g.s + distance; s <= g.length + 1e-9; s += 0.05)
     {
       p = at(s);

@@ -167,7 +167,7 @@ class SimWorld
   void updateFaults();
   void fire(FaultRecord& record);
   /// fire(), except an obstacle to place on the path ahead while no Goto runs: armed.
-  bool fireWhenReady(FaultRecord& record);
+  void fireWhenReady(FaultRecord& record);
   bool consumeFault(FaultType type, int component, FaultRecord** record);
   bool faultActive(FaultType type) const;
   void applyDrop(FaultRecord& record);
