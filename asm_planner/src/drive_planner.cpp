@@ -85,6 +85,33 @@ class SeededSampler : public ob::StateSampler
   ob::RealVectorBounds bounds_;
 };
 
+/// SE(2) whose interpolation can follow the drive planner's motion model (for the skid-steer
+/// base: turn, drive along the heading, turn), switched on for the second simplification of a
+/// path whose first one failed its re-check: a shortcut then starts and ends at points that lie
+/// on the motions the validator accepted. (With SE(2)'s straight interpolation they are off
+/// them; an eighth of the four-square lattice's sampled drives came out of PathSimplifier
+/// blocked, and the edge was impassable.) The first simplification and RRTConnect keep SE(2)'s
+/// interpolation: it finds shorter paths, and RRTConnect's goal tree checks each extension
+/// backwards, which a cut along the forward motion would not match.
+class MotionStateSpace : public ob::SE2StateSpace
+{
+ public:
+  explicit MotionStateSpace(const DrivePlanner* planner = nullptr) : planner_(planner) {}
+
+  void setPlanner(const DrivePlanner* planner) { planner_ = planner; }
+
+  void interpolate(const ob::State* from, const ob::State* to, double t,
+                   ob::State* state) const override
+  {
+    if (!planner_)
+      return ob::SE2StateSpace::interpolate(from, to, t, state);
+    setPose(state, planner_->interpolate(poseOf(from), poseOf(to), t));
+  }
+
+ private:
+  const DrivePlanner* planner_;
+};
+
 /// RRTConnect and PathSimplifier with a per-query seed for their protected generators.
 class SeededRRTConnect : public og::RRTConnect
 {
@@ -114,9 +141,16 @@ class WorldMotionValidator : public ob::MotionValidator
   {
   }
 
+  /// While a path is simplified: accept a motion only when it is free in both directions.
+  /// PathSimplifier::shortcutPath checks a shortcut from whichever of its two points it sampled
+  /// first and then puts it into the path forwards, and a skid-steer motion turns at different
+  /// places when driven backwards.
+  void setBothDirections(bool both) { both_directions_ = both; }
+
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override
   {
-    const bool ok = planner_.motionFree(poseOf(s1), poseOf(s2));
+    const bool ok = planner_.motionFree(poseOf(s1), poseOf(s2)) &&
+                    (!both_directions_ || planner_.motionFree(poseOf(s2), poseOf(s1)));
     ok ? ++valid_ : ++invalid_;
     return ok;
   }
@@ -124,6 +158,14 @@ class WorldMotionValidator : public ob::MotionValidator
   bool checkMotion(const ob::State* s1, const ob::State* s2,
                    std::pair<ob::State*, double>& last_valid) const override
   {
+    if (both_directions_ && !planner_.motionFree(poseOf(s2), poseOf(s1)))
+    {
+      last_valid.second = 0.0;
+      if (last_valid.first)
+        setPose(last_valid.first, poseOf(s1));
+      ++invalid_;
+      return false;
+    }
     const Pose2D a = poseOf(s1);
     const Pose2D b = poseOf(s2);
     const int n = planner_.steps(a, b, planner_.options().resolution);
@@ -143,6 +185,7 @@ class WorldMotionValidator : public ob::MotionValidator
 
  private:
   const DrivePlanner& planner_;
+  bool both_directions_ = false;
 };
 
 }  // namespace
@@ -151,7 +194,8 @@ using drive_detail::formatPose;
 
 struct DrivePlanner::Impl
 {
-  std::shared_ptr<ob::SE2StateSpace> space;
+  std::shared_ptr<MotionStateSpace> space;
+  std::shared_ptr<WorldMotionValidator> validator;
   ob::SpaceInformationPtr si;
   uint32_t sampler_seed = 0;
   uint32_t samplers = 0;  // samplers allocated in the current query
@@ -163,7 +207,7 @@ DrivePlanner::DrivePlanner(MotionWorld& world, const DriveOptions& options)
   if (ompl::msg::getLogLevel() < ompl::msg::LOG_ERROR)
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);  // failures are reported in DriveResult
   const Rect& r = world.model().goal().environment.bounds;
-  impl_->space = std::make_shared<ob::SE2StateSpace>();
+  impl_->space = std::make_shared<MotionStateSpace>();
   ob::RealVectorBounds bounds(2);
   bounds.setLow(0, r.min[0]);
   bounds.setLow(1, r.min[1]);
@@ -179,7 +223,8 @@ DrivePlanner::DrivePlanner(MotionWorld& world, const DriveOptions& options)
       });
   impl_->si = std::make_shared<ob::SpaceInformation>(impl_->space);
   impl_->si->setStateValidityChecker([this](const ob::State* s) { return poseFree(poseOf(s)); });
-  impl_->si->setMotionValidator(std::make_shared<WorldMotionValidator>(impl_->si.get(), *this));
+  impl_->validator = std::make_shared<WorldMotionValidator>(impl_->si.get(), *this);
+  impl_->si->setMotionValidator(impl_->validator);
   impl_->si->setup();
 }
 
@@ -290,22 +335,50 @@ std::vector<Pose2D> DrivePlanner::sampledPath(const Pose2D& start, const Pose2D&
     return {};
   }
   og::PathGeometric& solution = *pdef->getSolutionPath()->as<og::PathGeometric>();
-  SeededSimplifier simplifier(impl_->si, seed ^ 0xc2b2ae35u);
-  simplifier.reduceVertices(solution);
-  simplifier.shortcutPath(solution);
-  std::vector<Pose2D> path;
-  for (std::size_t i = 0; i < solution.getStateCount(); ++i)
-    path.push_back(poseOf(solution.getState(i)));
-  if (path.size() < 2)
-    path.resize(2);
-  path.front() = start;
-  path.back() = goal;
-  for (std::size_t i = 1; i < path.size(); ++i)
+  auto waypoints = [&](const og::PathGeometric& p)
   {
-    if (!motionFree(path[i - 1], path[i]))  // guard: should never trigger
+    std::vector<Pose2D> w;
+    for (std::size_t i = 0; i < p.getStateCount(); ++i)
+      w.push_back(poseOf(p.getState(i)));
+    if (w.size() < 2)
+      w.resize(2);
+    w.front() = start;
+    w.back() = goal;
+    return w;
+  };
+  auto free = [this](const std::vector<Pose2D>& w)
+  {
+    for (std::size_t i = 1; i < w.size(); ++i)
+      if (!motionFree(w[i - 1], w[i]))
+        return false;
+    return true;
+  };
+  SeededSimplifier simplifier(impl_->si, seed ^ 0xc2b2ae35u);
+  simplifier.reduceVertices(solution);  // checks what it keeps, forwards: still free
+  const og::PathGeometric reduced = solution;
+  simplifier.shortcutPath(solution);
+  std::vector<Pose2D> path = waypoints(solution);
+  if (!free(path))
+  {
+    // The shortcuts' ends were off the motions they cut, or a shortcut was checked backwards
+    // (see MotionStateSpace): shortcut again with the motion model's interpolation and motions
+    // checked both ways, whose every piece is free.
+    solution = reduced;
+    impl_->space->setPlanner(this);
+    impl_->validator->setBothDirections(true);
+    simplifier.shortcutPath(solution);
+    impl_->space->setPlanner(nullptr);
+    impl_->validator->setBothDirections(false);
+    path = waypoints(solution);
+    if (!free(path))
+      path = waypoints(reduced);
+    for (std::size_t i = 1; i < path.size(); ++i)
     {
-      reason = "RRTConnect path failed its re-check at waypoint " + std::to_string(i);
-      return {};
+      if (!motionFree(path[i - 1], path[i]))  // guard: should never trigger
+      {
+        reason = "RRTConnect path failed its re-check at waypoint " + std::to_string(i);
+        return {};
+      }
     }
   }
   return path;
