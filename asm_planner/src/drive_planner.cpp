@@ -168,7 +168,7 @@ class WorldMotionValidator : public ob::MotionValidator
     }
     const Pose2D a = poseOf(s1);
     const Pose2D b = poseOf(s2);
-    const int n = planner_.steps(a, b, planner_.checkResolution());
+    const int n = planner_.steps(a, b, planner_.options().resolution);
     for (int i = 1; i <= n; ++i)
     {
       if (planner_.poseFree(planner_.interpolate(a, b, static_cast<double>(i) / n)))
@@ -202,7 +202,7 @@ struct DrivePlanner::Impl
 };
 
 DrivePlanner::DrivePlanner(MotionWorld& world, const DriveOptions& options)
-    : world_(world), options_(options), check_resolution_(options.resolution), impl_(new Impl)
+    : world_(world), options_(options), impl_(new Impl)
 {
   if (ompl::msg::getLogLevel() < ompl::msg::LOG_ERROR)
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);  // failures are reported in DriveResult
@@ -272,7 +272,7 @@ bool DrivePlanner::motionFree(const Pose2D& a, const Pose2D& b) const
     if (m.length > 0.0 && (!poseFree({a.x, a.y, m.heading}) || !poseFree({b.x, b.y, m.heading})))
       return false;
   }
-  const int n = steps(a, b, check_resolution_);
+  const int n = steps(a, b, options_.resolution);
   // Coarse to fine (odd multiples of each power of two): collisions show up early.
   int top = 1;
   while (2 * top < n)
@@ -304,20 +304,6 @@ double DrivePlanner::pathClearance(const std::vector<Pose2D>& path, double cap) 
 std::vector<Pose2D> DrivePlanner::sampledPath(const Pose2D& start, const Pose2D& goal,
                                               uint32_t seed, std::string& reason)
 {
-  // Sampling with coarser motion checks is about three times cheaper; a path that misses a
-  // collision between the coarse checks fails the re-check at the true resolution, and only
-  // then is the query sampled again at that resolution.
-  const double coarse = std::max(options_.sampling_resolution, options_.resolution);
-  std::vector<Pose2D> path = sampledPathAt(start, goal, seed, coarse, reason);
-  if (path.empty() && coarse > options_.resolution && reason.find("re-check") != std::string::npos)
-    path = sampledPathAt(start, goal, seed, options_.resolution, reason);
-  return path;
-}
-
-std::vector<Pose2D> DrivePlanner::sampledPathAt(const Pose2D& start, const Pose2D& goal,
-                                                uint32_t seed, double resolution,
-                                                std::string& reason)
-{
   const auto t0 = std::chrono::steady_clock::now();
   impl_->sampler_seed = seed;
   impl_->samplers = 0;
@@ -334,9 +320,7 @@ std::vector<Pose2D> DrivePlanner::sampledPathAt(const Pose2D& start, const Pose2
   ob::IterationTerminationCondition iterations(options_.max_iterations);
   const ob::PlannerTerminationCondition ptc = ob::plannerOrTerminationCondition(
       iterations, ob::timedPlannerTerminationCondition(options_.time_limit));
-  check_resolution_ = resolution;
   const ob::PlannerStatus status = planner->solve(ptc);
-  check_resolution_ = options_.resolution;
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (status != ob::PlannerStatus::EXACT_SOLUTION)

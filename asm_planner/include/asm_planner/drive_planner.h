@@ -24,9 +24,6 @@ struct DriveOptions
   double clearance_step = 0.1;     ///< spacing of the clearance samples along a path (m)
   double clearance_cap = 1.0;      ///< clearances are reported up to this value (m)
   double grid_resolution = 0.1;    ///< cell size of the connectivity pre-check (m; <= 0: off)
-  /// Check spacing inside RRTConnect (m; at least `resolution`): its path is simplified and
-  /// re-checked at `resolution`, and sampled again at `resolution` when it fails that.
-  double sampling_resolution = 0.12;
   /// Skid-steer motions (the default): the base turns in place and drives along its heading,
   /// as the ATRV-2 (and asm_sim's Goto controller) does; false: the paper's holonomic motions.
   bool skid_steer = true;
@@ -130,8 +127,6 @@ class DrivePlanner
   /// arc length with one radian counted as `radius` metres; holonomic: linear, yaw along the
   /// shorter arc).
   Pose2D interpolate(const Pose2D& a, const Pose2D& b, double t) const;
-  /// The check spacing motionFree() uses now: `resolution`, except inside RRTConnect.
-  double checkResolution() const { return check_resolution_; }
   /// Poses checked along the motion a -> b so that no footprint point moves more than `step`.
   int steps(const Pose2D& a, const Pose2D& b, double step) const;
   /// Sum of the planar segment lengths.
@@ -146,9 +141,6 @@ class DrivePlanner
   std::vector<Pose2D> candidatePath(const Pose2D& start, const Pose2D& goal, bool detours) const;
   std::vector<Pose2D> sampledPath(const Pose2D& start, const Pose2D& goal, uint32_t seed,
                                   std::string& reason);
-  /// sampledPath() with RRTConnect checking motions every `resolution` (m).
-  std::vector<Pose2D> sampledPathAt(const Pose2D& start, const Pose2D& goal, uint32_t seed,
-                                    double resolution, std::string& reason);
   /// Skid-steer: gives every interior waypoint the heading of the segment after it (so that the
   /// base turns there exactly as a Goto controller turns between segments), keeping each
   /// segment's direction; false when the path is then no longer free (its reason in `why`).
@@ -159,7 +151,6 @@ class DrivePlanner
 
   MotionWorld& world_;
   DriveOptions options_;
-  double check_resolution_;
   /// The drive plan() works on: positions near which the margin is not required.
   std::vector<Pose2D> exempt_;
   std::unique_ptr<Impl> impl_;
