@@ -163,10 +163,11 @@ PlanResult AssemblyPlanner::solveBase(const Word* initial, int start_position)
   PlanResult result;
   result.stats = total;
   result.stats.seconds = since(t0);
-  result.outcome =
-      Outcome::failure(StatusCode::INFEASIBLE, "no candidate sequence instantiated in " +
-                                                   std::to_string(total.iterations) +
-                                                   " iterations (last: " + last_failure + ")");
+  // The iteration budget is spent, which proves nothing: a limit like the time limit.
+  result.outcome = Outcome::failure(StatusCode::TIMEOUT,
+                                    "iteration limit: no candidate sequence instantiated in " +
+                                        std::to_string(total.iterations) +
+                                        " iterations (last: " + last_failure + ")");
   return result;
 }
 

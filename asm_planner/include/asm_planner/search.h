@@ -53,7 +53,7 @@ struct SearchOptions
   double time_limit = 60.0;   ///< seconds; <= 0 is rejected
   unsigned seed = 0;          ///< breaks ties between equal-cost candidates
   bool use_heuristic = true;  ///< false: Dijkstra (h = 0)
-  int max_iterations = 1000;  ///< BASE: most candidate sequences instantiated
+  int max_iterations = 1000;  ///< BASE: most candidate sequences instantiated (then TIMEOUT)
   std::vector<ImpassableEdge> impassable;
   /// Re-plan: the robot starts at `start_pose` instead of the goal's start pose.
   bool use_start_pose = false;
