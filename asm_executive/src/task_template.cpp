@@ -263,9 +263,8 @@ std::unique_ptr<Task> TaskTemplate::buildDrive(const BehaviourParams& go)
   auto again = std::make_unique<SequenceTask>("PickUpAgain");
   const int c = go.component;
   const ExecutiveConfig& cfg = *context_.config;
-  auto grasp = std::make_unique<BehaviourTask>(
-      regrasp, *context_.behaviours, *context_.world, *context_.clock, cfg.timeoutFor(regrasp.kind),
-      [c](WorldState& w, const BehaviourResult&) { w.carried = c; });
+  auto grasp =
+      behaviourTask(regrasp, [c](WorldState& w, const BehaviourResult&) { w.carried = c; });
   // Not graspable where it fell: still a drop, for the step's repair (fetch it anew).
   grasp->addHandler(std::make_unique<EscalateHandler>(
       std::map<FailureType, FailureType>{{FailureType::GRASP_FAILED, FailureType::DROPPED}},
@@ -284,14 +283,22 @@ std::unique_ptr<Task> TaskTemplate::buildDrive(const BehaviourParams& go)
                                         }));
 }
 
-std::unique_ptr<Task> TaskTemplate::buildOptionalAlign(const BehaviourParams& params)
+std::unique_ptr<BehaviourTask> TaskTemplate::behaviourTask(const BehaviourParams& params,
+                                                           BehaviourTask::Effect on_success)
 {
   const ExecutiveConfig& cfg = *context_.config;
   auto t = std::make_unique<BehaviourTask>(params, *context_.behaviours, *context_.world,
-                                           *context_.clock, cfg.timeoutFor(params.kind));
+                                           *context_.clock, cfg.timeoutFor(params.kind),
+                                           std::move(on_success));
   if (!cfg.operator_only.empty())
     t->addHandler(
         std::make_unique<EscalateHandler>(std::map<FailureType, FailureType>{}, cfg.operator_only));
+  return t;
+}
+
+std::unique_ptr<Task> TaskTemplate::buildOptionalAlign(const BehaviourParams& params)
+{
+  auto t = behaviourTask(params);
   t->addHandler(std::make_unique<IgnoreHandler>(
       std::set<FailureType>{FailureType::MARKERS_NOT_VISIBLE, FailureType::MISALIGNED}));
   return t;
@@ -339,12 +346,7 @@ std::unique_ptr<Task> TaskTemplate::buildBehaviour(const BehaviourParams& params
                                                    std::unique_ptr<FailureHandler> first)
 {
   const ExecutiveConfig& cfg = *context_.config;
-  auto t = std::make_unique<BehaviourTask>(params, *context_.behaviours, *context_.world,
-                                           *context_.clock, cfg.timeoutFor(params.kind),
-                                           std::move(on_success));
-  if (!cfg.operator_only.empty())
-    t->addHandler(
-        std::make_unique<EscalateHandler>(std::map<FailureType, FailureType>{}, cfg.operator_only));
+  auto t = behaviourTask(params, std::move(on_success));
   if (first)
     t->addHandler(std::move(first));
   WorldState* world = context_.world;

@@ -24,6 +24,9 @@ internal_rule: ""    # "", unreachable, closed_cell, none
 weight: 1.0
 anytime: false
 threads: 1
+# Re-plans must answer within the request's time limit: a weighted run without a plan after this
+# fraction of the time left restarts with twice the weight (0: off; not with anytime).
+replan_escalate_after: 0.5
 # Motion: drives keep 8 cm of clearance round the robot and the carried component between their
 # docking segments (for a base that does not track paths exactly; fewer feasible drives).
 drive_margin: false

@@ -20,6 +20,9 @@ const char* SESSION_FLAGS_HELP =
     "  --weight W               weighted A*: a plan at most W times the optimum (default 1:\n"
     "                           optimal); the JSON reports the proven lower bound cost_bound\n"
     "  --anytime                repeat with smaller weights down to 1 while time is left\n"
+    "  --escalate-after F       a weighted run without a plan after this fraction (0-1) of\n"
+    "                           the time left restarts with twice the weight (as\n"
+    "                           planner_node's re-plans; default 0: off)\n"
     "  --threads N              lazy motion search: evaluate N edges at once (default 1)\n"
     "  --drive-margin           motion: drives keep an 8 cm margin away from their ends (as\n"
     "                           planner_node's ~drive_margin in the whole loop)\n"
@@ -75,6 +78,16 @@ int parseSessionFlag(int argc, char** argv, int& i, SessionFlags& flags, std::st
   if (arg == "--anytime")
   {
     flags.anytime = true;
+    return 1;
+  }
+  if (arg == "--escalate-after")
+  {
+    if (!value(v) || !parseDouble(v, flags.escalate_after) || !(flags.escalate_after >= 0.0) ||
+        !(flags.escalate_after < 1.0))
+    {
+      error = "--escalate-after takes a number in [0, 1)";
+      return -1;
+    }
     return 1;
   }
   if (arg == "--weight")
@@ -179,6 +192,7 @@ bool openSession(const std::string& goal_path, const SessionFlags& flags, bool j
   o.time_limit = goal.planner.time_limit;
   o.weight = flags.weight;
   o.anytime = flags.anytime;
+  o.escalate_after = flags.escalate_after;
   o.threads = flags.threads;
   return true;
 }

@@ -27,6 +27,7 @@ struct SessionFlags
   double time_limit = -1.0;   ///< <= 0: the goal's
   double weight = 1.0;        ///< weighted A* (1: optimal)
   bool anytime = false;       ///< restarting weighted A* down to weight 1 while time is left
+  double escalate_after = 0;  ///< SearchOptions::escalate_after (0: off)
   int threads = 1;            ///< lazy search: edges evaluated together (one thread each)
   bool drive_margin = false;  ///< motion: drives keep DRIVE_MARGIN where they can (as the loop)
   double clearance_weight = -1.0;  ///< motion: cost weight of low clearance; < 0: the goal's

@@ -109,7 +109,8 @@ class PlannerNode
   GoalOverrides overrides_;  ///< ~seed and the ~weights/* that are set
   double weight_ = 1.0;      ///< ~weight: weighted A* (1: optimal)
   bool anytime_ = false;     ///< ~anytime: restart with smaller weights while time is left
-  int threads_ = 1;          ///< ~threads: lazy motion edges evaluated together
+  double replan_escalate_after_ = 0.5;  ///< ~replan_escalate_after (SearchOptions::escalate_after)
+  int threads_ = 1;                     ///< ~threads: lazy motion edges evaluated together
   bool publish_markers_ = true;
 
   std::map<std::string, std::shared_ptr<GoalSession>> sessions_;
@@ -137,9 +138,15 @@ bool PlannerNode::init()
   pnh_.param("weight", weight_, 1.0);
   pnh_.param("anytime", anytime_, false);
   pnh_.param("threads", threads_, 1);
+  pnh_.param("replan_escalate_after", replan_escalate_after_, 0.5);
   if (!std::isfinite(weight_) || weight_ < 1.0 || weight_ > MAX_WEIGHT)
   {
     ROS_FATAL("~weight must be a number between 1 and %g (got %g)", MAX_WEIGHT, weight_);
+    return false;
+  }
+  if (!(replan_escalate_after_ >= 0.0 && replan_escalate_after_ < 1.0))
+  {
+    ROS_FATAL("~replan_escalate_after must be a number in [0, 1) (got %g)", replan_escalate_after_);
     return false;
   }
   if (threads_ < 1 || threads_ > 64)
@@ -512,6 +519,8 @@ bool PlannerNode::onReplan(asm_msgs::Replan::Request& req, asm_msgs::Replan::Res
           return invalid("obstacles: " + why);
         SearchOptions options = parent ? parent->options : searchOptions(s->goal, "", "");
         options.time_limit = req.time_limit;
+        if (!options.anytime)
+          options.escalate_after = replan_escalate_after_;
         RecoveryPlanner recovery(*s->graph, s->costs(), s->optimistic(), options);
         const uint64_t computed = s->computed(), reused = s->reused();
         const ReplanResult result = recovery.replan(r);

@@ -60,6 +60,15 @@ PlanResult AssemblyPlanner::solve(const Word* initial, int start_position)
         "weight must be a number between 1 and 100, found " + std::to_string(options_.weight));
     return result;
   }
+  if (!(options_.escalate_after >= 0.0 && options_.escalate_after < 1.0) ||
+      (options_.escalate_after > 0.0 && options_.anytime))
+  {
+    result.outcome = Outcome::failure(
+        StatusCode::INVALID_REQUEST,
+        "escalate_after must be in [0, 1) and not combined with anytime, found " +
+            std::to_string(options_.escalate_after) + (options_.anytime ? " with anytime" : ""));
+    return result;
+  }
   if (options_.threads < 1 || options_.threads > 64)
   {
     result.outcome =
@@ -174,6 +183,8 @@ PlanResult AssemblyPlanner::solveBase(const Word* initial, int start_position)
 PlanResult AssemblyPlanner::search(const Word* initial, int start_position, double time_limit,
                                    const std::vector<ImpassableEdge>& impassable)
 {
+  if (options_.escalate_after > 0.0)
+    return searchEscalating(initial, start_position, time_limit, impassable);
   if (!options_.anytime)
     return searchWeighted(initial, start_position, time_limit, impassable, options_.weight);
   // Restarting weighted A*: every run is a complete weighted search; the evaluator's cache makes
@@ -213,6 +224,48 @@ PlanResult AssemblyPlanner::search(const Word* initial, int start_position, doub
     best.outcome.message += " (anytime: " + std::to_string(total.runs) + " runs, weight " +
                             std::to_string(total.weight) + ")";
   return best;
+}
+
+PlanResult AssemblyPlanner::searchEscalating(const Word* initial, int start_position,
+                                             double time_limit,
+                                             const std::vector<ImpassableEdge>& impassable)
+{
+  // A weighted search that meets many dead ends late (states from which a component can no
+  // longer be carried in) can spend any time limit on them; a larger weight dives past them.
+  const auto t0 = Clock::now();
+  PlanResult run;
+  SearchStats total;
+  total.runs = 0;
+  double bound = 0.0;
+  for (double w = options_.weight;; w = std::min(MAX_WEIGHT, 2.0 * w))
+  {
+    const double left = time_limit - since(t0);
+    if (left <= 0.0 && total.runs > 0)
+      break;
+    const bool last = w >= MAX_WEIGHT;
+    run = searchWeighted(initial, start_position, last ? left : left * options_.escalate_after,
+                         impassable, w);
+    ++total.runs;
+    total.expansions += run.stats.expansions;
+    total.generated += run.stats.generated;
+    total.edges_evaluated += run.stats.edges_evaluated;
+    total.edges_impassable += run.stats.edges_impassable;
+    total.weight = w;
+    bound = std::max(bound, run.stats.cost_bound);
+    if (run.outcome.code != StatusCode::TIMEOUT || last)
+      break;
+  }
+  total.cost_bound = run.outcome.ok() ? std::min(bound, run.plan.cost) : bound;
+  total.seconds = since(t0);
+  run.stats = total;
+  if (run.outcome.code == StatusCode::TIMEOUT)
+    run.outcome.message = "no plan within the time limit of " + std::to_string(time_limit) +
+                          " s (" + std::to_string(total.runs) + " runs, the last with weight " +
+                          std::to_string(total.weight) + ")";
+  else if (total.runs > 1)
+    run.outcome.message += " (escalated: " + std::to_string(total.runs) + " runs, weight " +
+                           std::to_string(total.weight) + ")";
+  return run;
 }
 
 PlanResult AssemblyPlanner::extract(uint32_t goal_node, const SearchStats& stats) const

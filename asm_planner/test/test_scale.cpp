@@ -141,3 +141,46 @@ TEST(Scale, WeightedSearchPastTheExactAssignmentLimitKeepsItsGuarantees)
     }
   }
 }
+
+TEST(Scale, EscalationAnswersWhereTheOptimalSearchRunsOutOfTime)
+{
+  // 4 x 4: weight 1 does not finish in a minute (ties between equally good orders); escalation
+  // stops it after half the time limit and answers with weight 2, within 2x its proven bound.
+  AssemblyModel model(lattice(4, 4));
+  AssemblyGraph graph(model);
+  GeometricProxyCost costs(model);
+  SearchOptions o;
+  o.weight = 1.0;
+  o.time_limit = 2.0;
+  {
+    AssemblyPlanner planner(graph, costs);
+    planner.setup(o);
+    EXPECT_EQ(planner.solve().outcome.code, StatusCode::TIMEOUT);
+  }
+  o.escalate_after = 0.5;
+  AssemblyPlanner planner(graph, costs);
+  planner.setup(o);
+  const PlanResult r = planner.solve();
+  ASSERT_TRUE(r.outcome.ok()) << r.outcome.message;
+  EXPECT_EQ(r.stats.runs, 2);
+  EXPECT_EQ(r.stats.weight, 2.0);
+  EXPECT_NE(r.outcome.message.find("escalated"), std::string::npos) << r.outcome.message;
+  EXPECT_TRUE(validatePlan(graph, r.plan).ok());
+  EXPECT_GT(r.stats.cost_bound, 0.0);
+  EXPECT_LE(r.plan.cost, 2.0 * r.stats.cost_bound + 1e-6);
+
+  // Bad values are refused, as is escalation together with anytime.
+  for (double bad : {-0.1, 1.0, 2.0})
+  {
+    SearchOptions b = o;
+    b.escalate_after = bad;
+    AssemblyPlanner p(graph, costs);
+    p.setup(b);
+    EXPECT_EQ(p.solve().outcome.code, StatusCode::INVALID_REQUEST) << bad;
+  }
+  SearchOptions both = o;
+  both.anytime = true;
+  AssemblyPlanner p(graph, costs);
+  p.setup(both);
+  EXPECT_EQ(p.solve().outcome.code, StatusCode::INVALID_REQUEST);
+}

@@ -18,6 +18,8 @@
 #include "asm_planner/goal_parser.h"
 #include "asm_sim/fault_io.h"
 #include "asm_sim/sim_report.h"
+#include "behaviour_server.h"
+#include "sim_node.h"
 #include "sim_ros.h"
 
 namespace asm_sim
@@ -28,92 +30,6 @@ static_assert(asm_msgs::BehaviourOutcome::REPOSITION_FAILED == 7 &&
                   asm_msgs::BehaviourOutcome::ESTOP == 13,
               "asm_msgs/BehaviourOutcome changed: update asm_sim::outcomeCode");
 
-/// sim_node's parameters (README, "sim_node").
-struct SimNodeParams
-{
-  std::string goal_file;
-  int seed = 0;
-  double dt = 0.02;
-  double real_time_factor = 0.0;       ///< while a behaviour runs; <= 0: as fast as possible
-  double idle_real_time_factor = 1.0;  ///< while none runs (> 0, so that clients see time pass)
-  std::string lcm_url = DEFAULT_LCM_URL;
-  std::string fault_channel = FAULT_CHANNEL;  ///< answers on fault_channel + "_STATUS"
-  SimConfig config;                           ///< with the ~config/NAME overrides
-  int align_min_visible = 2;                  ///< Align: requested markers that must be seen
-  double state_sim_period = 0.0;  ///< > 0: also publish sim/state every this many simulated s
-};
-
-class SimNode;
-
-/// One action server; the node's loop drives it (no execute thread).
-class ServerBase
-{
- public:
-  virtual ~ServerBase() = default;
-  /// True while it has an active goal.
-  virtual bool active() const = 0;
-  /// Ends the active goal with `state` (SUCCEEDED, PREEMPTED or ABORTED by its code).
-  virtual void finish(const BehaviourState& state) = 0;
-  /// Publishes the progress and the believed pose of the running behaviour.
-  virtual void feedback() = 0;
-};
-
-/// The simulator node.
-class SimNode
-{
- public:
-  SimNode(const asm_planner::GoalSpec& goal, const SimNodeParams& params);
-  /// Opens LCM, starts the servers; false (logged) when LCM cannot be opened.
-  bool start();
-  /// Steps until shutdown; returns the exit status.
-  int run();
-
-  SimWorld& world() { return world_; }
-  /// Before a server starts a behaviour: another server's active goal ends PREEMPTED.
-  void releaseOthers(ServerBase* server, BehaviourKind kind);
-  /// The server whose goal the world now runs.
-  void setCurrent(ServerBase* server) { current_ = server; }
-  ServerBase* current() const { return current_; }
-  /// A server ended its goal with `state`.
-  void goalEnded(ServerBase* server, const BehaviourState& state);
-  /// Align is starting: remember the belief (Align moves world -> odom, not odom -> base_link).
-  void noteAlignStart() { align_start_belief_ = world_.odomPose(); }
-
- private:
-  template <class ActionT>
-  void addServer(
-      const std::string& name, BehaviourKind kind, ResultCode reject_code,
-      std::function<bool(const typename ActionT::_action_goal_type::_goal_type&, std::string&)>
-          start);
-  void pollIo();
-  void afterStep(double wall_now);
-  void publishClock();
-  void publishFrames();
-  void onFault(const lcm::ReceiveBuffer* buffer, const std::string& channel,
-               const asm_lcm::fault_command_t* command);
-  void publishFaultStatus(int request_id, bool accepted, const std::string& error, int fault_id);
-  bool faultsChanged();
-
-  SimNodeParams params_;
-  SimWorld world_;
-  ros::NodeHandle nh_, pnh_{"~"};
-  ros::Publisher clock_pub_, state_pub_, markers_pub_, faults_pub_;
-  tf2_ros::TransformBroadcaster tf_;
-  std::unique_ptr<lcm::LCM> lcm_;
-  std::vector<std::unique_ptr<ServerBase>> servers_;
-  ServerBase* current_ = nullptr;
-  OdomFrames frames_;
-  Pose2D align_start_belief_;
-  StepPacer pacer_;
-  std::vector<int> fault_requests_;  ///< request id per fault id
-  std::vector<int> fault_signature_;
-  bool ended_ = false;  ///< a goal ended since the last publication
-  double last_io_ = -1.0, last_clock_ = -1.0, last_frames_ = -1.0, last_state_ = -1.0,
-         last_markers_ = -1.0, last_feedback_ = -1.0;
-  double busy_wall_ = 0.0, busy_sim_ = 0.0;
-  double last_state_sim_ = 0.0;  ///< simulated time of the last sim/state
-};
-
 namespace
 {
 double wallNow()
@@ -121,110 +37,6 @@ double wallNow()
   using namespace std::chrono;
   return duration<double>(steady_clock::now().time_since_epoch()).count();
 }
-
-template <class ActionT>
-class BehaviourServer : public ServerBase
-{
- public:
-  using Goal = typename ActionT::_action_goal_type::_goal_type;
-  using Result = typename ActionT::_action_result_type::_result_type;
-  using Feedback = typename ActionT::_action_feedback_type::_feedback_type;
-  using Starter = std::function<bool(const Goal&, std::string&)>;
-
-  BehaviourServer(ros::NodeHandle& nh, const std::string& name, SimNode& node, BehaviourKind kind,
-                  ResultCode reject_code, Starter start)
-      : server_(nh, name, false),
-        node_(node),
-        kind_(kind),
-        reject_code_(reject_code),
-        start_(std::move(start))
-  {
-    server_.registerGoalCallback([this]() { onGoal(); });
-    server_.registerPreemptCallback([this]() { onPreempt(); });
-    server_.start();
-  }
-
-  bool active() const override { return server_.isActive(); }
-
-  void finish(const BehaviourState& state) override
-  {
-    if (!server_.isActive())
-      return;
-    const SimWorld& w = node_.world();
-    Result r;
-    r.outcome = outcomeMsg(state);
-    r.final_pose = finalPose(w, kind_);
-    r.progress = state.progress;
-    r.obstacles = observedObstacles(w, state);
-    const std::string text = r.outcome.name + ": " + state.message;
-    if (state.code == ResultCode::SUCCESS)
-      server_.setSucceeded(r, text);
-    else if (state.code == ResultCode::PREEMPTED && server_.isPreemptRequested())
-      server_.setPreempted(r, text);
-    else
-      server_.setAborted(r, text);
-    node_.goalEnded(this, state);
-  }
-
-  void feedback() override
-  {
-    if (!server_.isActive())
-      return;
-    Feedback f;
-    f.progress = node_.world().behaviour().progress;
-    f.robot_pose = toMsg(node_.world().odomPose());
-    server_.publishFeedback(f);
-  }
-
- private:
-  void onGoal()
-  {
-    if (server_.isActive())  // a new goal replaces ours: preempted
-      finish(preemptedState("replaced by a new goal"));
-    const auto goal = server_.acceptNewGoal();
-    std::string error;
-    if (!goal || !start_(*goal, error))
-    {
-      BehaviourState s;
-      s.kind = kind_;
-      s.status = BehaviourStatus::FAILED;
-      s.code = reject_code_;
-      s.message = goal ? error : "no goal";
-      ROS_WARN("sim: %s goal rejected: %s", behaviourName(kind_), s.message.c_str());
-      finish(s);
-      return;
-    }
-    node_.setCurrent(this);
-    if (node_.world().behaviour().done())  // failed at the start (bad request, ESTOP)
-      finish(node_.world().behaviour());
-  }
-
-  void onPreempt()
-  {
-    if (!server_.isActive() || server_.isNewGoalAvailable())
-      return;  // a new goal: onGoal() handles it
-    finish(preemptedState("cancelled"));
-  }
-
-  BehaviourState preemptedState(const std::string& why)
-  {
-    SimWorld& w = node_.world();
-    if (node_.current() == this && w.behaviour().running())
-      w.preempt();
-    BehaviourState s = node_.current() == this ? w.behaviour() : BehaviourState();
-    s.kind = kind_;
-    s.status = BehaviourStatus::FAILED;
-    s.code = ResultCode::PREEMPTED;
-    s.message = why;
-    return s;
-  }
-
-  mutable actionlib::SimpleActionServer<ActionT> server_;  // isActive() is not const
-  SimNode& node_;
-  BehaviourKind kind_;
-  ResultCode reject_code_;
-  Starter start_;
-};
 }  // namespace
 
 SimNode::SimNode(const asm_planner::GoalSpec& goal, const SimNodeParams& params)

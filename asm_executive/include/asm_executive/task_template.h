@@ -80,6 +80,10 @@ class TaskTemplate
 
  private:
   void addLandmarks(const StepParams& step);
+  /// The behaviour task alone, with only the escalation of ExecutiveConfig::operator_only (every
+  /// behaviour task has it; buildBehaviour adds the retries, buildOptionalAlign its ignore).
+  std::unique_ptr<BehaviourTask> behaviourTask(const BehaviourParams& params,
+                                               BehaviourTask::Effect on_success = {});
 
   ExecutiveContext context_;
   std::set<int> landmarks_;

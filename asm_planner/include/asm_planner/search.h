@@ -66,6 +66,12 @@ struct SearchOptions
   /// cached by the evaluator, so later runs reuse them. The result's cost_bound is the best
   /// lower bound any run proved.
   bool anytime = false;
+  /// Escalation (the other way round, for answers that must come in time, e.g. re-plans): a
+  /// weighted run that has no plan after this fraction of the time left is stopped and the
+  /// search starts again with twice the weight (up to MAX_WEIGHT, which gets all the time
+  /// left), reusing the evaluator's cache. 0: off. In [0, 1); not with `anytime`. The result's
+  /// weight is the last run's, its cost_bound the best any run proved.
+  double escalate_after = 0.0;
   /// Lazy search: how many unevaluated edges at the top of the open list are evaluated together,
   /// one thread each, when the evaluator is expensive (EdgeCostModel::parallelSafe()). A fixed
   /// number, not the machine's core count, so the same inputs give the same plan anywhere.
@@ -83,7 +89,7 @@ struct SearchStats
   uint64_t edges_evaluated = 0;   ///< calls of the edge evaluator
   uint64_t edges_impassable = 0;  ///< of which impassable
   int iterations = 1;             ///< BASE: candidate sequences tried
-  int runs = 1;                   ///< anytime: weighted A* runs
+  int runs = 1;                   ///< anytime, escalation: weighted A* runs
   double weight = 1.0;  ///< the plan costs at most this times the optimum (anytime: the last run's)
   /// A proven lower bound on the optimal plan cost over the same graph and evaluator: the
   /// smallest unweighted f = g + h left in the open list when the search stopped (or the plan's
@@ -157,6 +163,9 @@ class AssemblyPlanner
   /// node's optimal dual (O(m^2)), or beyond the exact limit that dual itself (O(m)).
   double childHeuristic(const Expansion& parent, const Word* child_state, int component,
                         int child_position) const;
+  /// SearchOptions::escalate_after: weighted runs with doubling weights until one answers.
+  PlanResult searchEscalating(const Word* initial, int start_position, double time_limit,
+                              const std::vector<ImpassableEdge>& impassable);
   /// One weighted A* run (SearchOptions::anytime repeats it).
   PlanResult searchWeighted(const Word* initial, int start_position, double time_limit,
                             const std::vector<ImpassableEdge>& impassable, double weight);

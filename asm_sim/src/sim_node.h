@@ -1,0 +1,107 @@
+/// @file sim_node.h
+/// sim_node's parameters and node class (private to the sim_node executable).
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <ros/ros.h>
+#include <tf2_ros/transform_broadcaster.h>
+#include <lcm/lcm-cpp.hpp>
+
+#include "asm_planner/goal.h"
+#include "asm_sim/fault_io.h"
+#include "asm_sim/sim_report.h"
+#include "sim_ros.h"
+
+namespace asm_sim
+{
+/// sim_node's parameters (README, "sim_node").
+struct SimNodeParams
+{
+  std::string goal_file;
+  int seed = 0;
+  double dt = 0.02;
+  double real_time_factor = 0.0;       ///< while a behaviour runs; <= 0: as fast as possible
+  double idle_real_time_factor = 1.0;  ///< while none runs (> 0, so that clients see time pass)
+  std::string lcm_url = DEFAULT_LCM_URL;
+  std::string fault_channel = FAULT_CHANNEL;  ///< answers on fault_channel + "_STATUS"
+  SimConfig config;                           ///< with the ~config/NAME overrides
+  int align_min_visible = 2;                  ///< Align: requested markers that must be seen
+  double state_sim_period = 0.0;  ///< > 0: also publish sim/state every this many simulated s
+};
+
+class SimNode;
+
+/// One action server; the node's loop drives it (no execute thread).
+class ServerBase
+{
+ public:
+  virtual ~ServerBase() = default;
+  /// True while it has an active goal.
+  virtual bool active() const = 0;
+  /// Ends the active goal with `state` (SUCCEEDED, PREEMPTED or ABORTED by its code).
+  virtual void finish(const BehaviourState& state) = 0;
+  /// Publishes the progress and the believed pose of the running behaviour.
+  virtual void feedback() = 0;
+};
+
+/// The simulator node.
+class SimNode
+{
+ public:
+  SimNode(const asm_planner::GoalSpec& goal, const SimNodeParams& params);
+  /// Opens LCM, starts the servers; false (logged) when LCM cannot be opened.
+  bool start();
+  /// Steps until shutdown; returns the exit status.
+  int run();
+
+  SimWorld& world() { return world_; }
+  /// Before a server starts a behaviour: another server's active goal ends PREEMPTED.
+  void releaseOthers(ServerBase* server, BehaviourKind kind);
+  /// The server whose goal the world now runs.
+  void setCurrent(ServerBase* server) { current_ = server; }
+  ServerBase* current() const { return current_; }
+  /// A server ended its goal with `state`.
+  void goalEnded(ServerBase* server, const BehaviourState& state);
+  /// Align is starting: remember the belief (Align moves world -> odom, not odom -> base_link).
+  void noteAlignStart() { align_start_belief_ = world_.odomPose(); }
+
+ private:
+  template <class ActionT>
+  void addServer(
+      const std::string& name, BehaviourKind kind, ResultCode reject_code,
+      std::function<bool(const typename ActionT::_action_goal_type::_goal_type&, std::string&)>
+          start);
+  void pollIo();
+  void afterStep(double wall_now);
+  void publishClock();
+  void publishFrames();
+  void onFault(const lcm::ReceiveBuffer* buffer, const std::string& channel,
+               const asm_lcm::fault_command_t* command);
+  void publishFaultStatus(int request_id, bool accepted, const std::string& error, int fault_id);
+  bool faultsChanged();
+
+  SimNodeParams params_;
+  SimWorld world_;
+  ros::NodeHandle nh_, pnh_{"~"};
+  ros::Publisher clock_pub_, state_pub_, markers_pub_, faults_pub_;
+  tf2_ros::TransformBroadcaster tf_;
+  std::unique_ptr<lcm::LCM> lcm_;
+  std::vector<std::unique_ptr<ServerBase>> servers_;
+  ServerBase* current_ = nullptr;
+  OdomFrames frames_;
+  Pose2D align_start_belief_;
+  StepPacer pacer_;
+  std::vector<int> fault_requests_;  ///< request id per fault id
+  std::vector<int> fault_signature_;
+  bool ended_ = false;  ///< a goal ended since the last publication
+  double last_io_ = -1.0, last_clock_ = -1.0, last_frames_ = -1.0, last_state_ = -1.0,
+         last_markers_ = -1.0, last_feedback_ = -1.0;
+  double busy_wall_ = 0.0, busy_sim_ = 0.0;
+  double last_state_sim_ = 0.0;  ///< simulated time of the last sim/state
+};
+
+}  // namespace asm_sim
