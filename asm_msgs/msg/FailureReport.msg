@@ -10,7 +10,8 @@ string ALIGN=Align
 string MANIPULATE=Manipulate
 
 string subtask                 # the failing sub-task (constants above; "" when unknown)
-string behaviour               # the failing behaviour: GOTO, ALIGN, MANIPULATE ("" when unknown)
+string behaviour               # the failing behaviour: Goto, Align, Manipulate, Brace, Reposition,
+                               # ReturnComponent, ReleaseBrace ("" when unknown)
 string failure                 # the behaviour's failure type (e.g. BLOCKED, STALLED, LOST_MARKER)
 bool robot_pose_known          # false: the robot is taken to stand where the step started
 geometry_msgs/Pose robot_pose  # where the robot stopped (`world`)

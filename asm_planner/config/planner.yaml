@@ -24,9 +24,10 @@ internal_rule: ""    # "", unreachable, closed_cell, none
 weight: 1.0
 anytime: false
 threads: 1
-# Re-plans must answer within the request's time limit: a weighted run without a plan after this
-# fraction of the time left restarts with twice the weight (0: off; not with anytime).
-replan_escalate_after: 0.5
+# Re-plans: a weighted run without a plan after this fraction of the time left restarts with
+# twice the weight (0: off; ignored with anytime). Off: a 10-run four-square campaign with 0.5
+# did no better than without (7 against 8 of 10 complete).
+replan_escalate_after: 0.0
 # Motion: drives keep 8 cm of clearance round the robot and the carried component between their
 # docking segments (for a base that does not track paths exactly; fewer feasible drives).
 drive_margin: false

@@ -109,7 +109,7 @@ class PlannerNode
   GoalOverrides overrides_;  ///< ~seed and the ~weights/* that are set
   double weight_ = 1.0;      ///< ~weight: weighted A* (1: optimal)
   bool anytime_ = false;     ///< ~anytime: restart with smaller weights while time is left
-  double replan_escalate_after_ = 0.5;  ///< ~replan_escalate_after (SearchOptions::escalate_after)
+  double replan_escalate_after_ = 0.0;  ///< ~replan_escalate_after (SearchOptions::escalate_after)
   int threads_ = 1;                     ///< ~threads: lazy motion edges evaluated together
   bool publish_markers_ = true;
 
@@ -138,7 +138,7 @@ bool PlannerNode::init()
   pnh_.param("weight", weight_, 1.0);
   pnh_.param("anytime", anytime_, false);
   pnh_.param("threads", threads_, 1);
-  pnh_.param("replan_escalate_after", replan_escalate_after_, 0.5);
+  pnh_.param("replan_escalate_after", replan_escalate_after_, 0.0);
   if (!std::isfinite(weight_) || weight_ < 1.0 || weight_ > MAX_WEIGHT)
   {
     ROS_FATAL("~weight must be a number between 1 and %g (got %g)", MAX_WEIGHT, weight_);
@@ -451,9 +451,14 @@ bool PlannerNode::onRepair(asm_msgs::RepairStep::Request& req, asm_msgs::RepairS
           return invalid("step " + std::to_string(req.step) + " is out of range: plan " +
                          req.plan_id + " has steps 0.." + std::to_string(steps - 1));
         const asm_msgs::FailureReport& f = req.failure;
-        if (!oneOf(f.behaviour, {"", "Goto", "Align", "Manipulate"}))
-          return invalid("failure.behaviour must be \"\", Goto, Align or Manipulate, not '" +
-                         f.behaviour + "'");
+        // The executive's behaviour names (the crane's too: a step's BraceStructure or
+        // RepositionStructure can fail and be repaired like its drives).
+        if (!oneOf(f.behaviour, {"", "Goto", "Align", "Manipulate", "Brace", "Reposition",
+                                 "ReturnComponent", "ReleaseBrace"}))
+          return invalid(
+              "failure.behaviour must be \"\", Goto, Align, Manipulate, Brace, "
+              "Reposition, ReturnComponent or ReleaseBrace, not '" +
+              f.behaviour + "'");
         const std::shared_ptr<GoalSession> s = issued->session;
         FailureReport report;
         report.step = req.step;

@@ -40,7 +40,7 @@ std::string usage()
          "                         InstallComponent (default RetrieveComponent, or "
          "InstallComponent\n"
          "                         with --carrying)\n"
-         "  --behaviour B          Goto, Align or Manipulate (default Goto)\n"
+         "  --behaviour B          Goto, Align, Manipulate, Brace or Reposition (default Goto)\n"
          "  --progress P           fraction of the sub-task done, 0..1 (default 0)\n";
   else
     u += "  --braced               the crane braces the structure (the step's brace)\n"
@@ -146,8 +146,10 @@ int main(int argc, char** argv)
     else if (REPAIR && arg == "--behaviour")
     {
       if (!value(behaviour) ||
-          (behaviour != "Goto" && behaviour != "Align" && behaviour != "Manipulate"))
-        return cli::invalidRequest(json, "--behaviour takes Goto, Align or Manipulate");
+          (behaviour != "Goto" && behaviour != "Align" && behaviour != "Manipulate" &&
+           behaviour != "Brace" && behaviour != "Reposition"))
+        return cli::invalidRequest(
+            json, "--behaviour takes Goto, Align, Manipulate, Brace or Reposition");
     }
     else if (REPAIR && arg == "--progress")
     {

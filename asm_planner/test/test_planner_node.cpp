@@ -221,6 +221,22 @@ void PlannerNodeTest::roundTrip(const std::string& file, const std::string& cost
     o.size.z = 1.0;
     f.obstacles.push_back(o);
   }
+  {
+    // A crane behaviour's failure is a request like any other (the executive sends its names).
+    asm_msgs::RepairStep crane = repair;
+    crane.request.failure.subtask = asm_msgs::FailureReport::REPOSITION_STRUCTURE;
+    crane.request.failure.behaviour = "Reposition";
+    crane.request.failure.failure = "REPOSITION_FAILED";
+    crane.request.failure.obstacles.clear();
+    ASSERT_TRUE(repair_.call(crane));
+    EXPECT_NE(crane.response.outcome.code, OutcomeMsg::INVALID_REQUEST)
+        << crane.response.outcome.message;
+    crane.request.failure.behaviour = "Dance";
+    ASSERT_TRUE(repair_.call(crane));
+    EXPECT_EQ(crane.response.outcome.code, OutcomeMsg::INVALID_REQUEST);
+    EXPECT_NE(crane.response.outcome.message.find("'Dance'"), std::string::npos)
+        << crane.response.outcome.message;
+  }
   ASSERT_TRUE(repair_.call(repair));
   const asm_msgs::RepairStep::Response& rr = repair.response;
   ASSERT_EQ(rr.outcome.code, OutcomeMsg::SUCCESS) << rr.outcome.message;

@@ -17,7 +17,7 @@ struct FailureReport
   int step = -1;  ///< 0-based index into the plan's steps
   std::string
       subtask;  ///< RetrieveComponent, BraceStructure, RepositionStructure, InstallComponent
-  std::string behaviour;  ///< Goto, Align or Manipulate ("" when unknown)
+  std::string behaviour;  ///< Goto, Align, Manipulate, Brace, Reposition, ... ("" when unknown)
   std::string failure;    ///< the behaviour's failure type (BLOCKED, STALLED, ...)
   bool has_robot_pose = false;
   Pose2D robot_pose;                    ///< where the robot stopped (world)
