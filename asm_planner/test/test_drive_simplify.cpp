@@ -5,28 +5,17 @@
 #include <string>
 
 #include "asm_planner/drive_planner.h"
-#include "asm_planner/goal_parser.h"
 #include "asm_planner/motion_world.h"
+#include "scenario_goal.h"
 
 using namespace asm_planner;
-
-namespace
-{
-GoalSpec scenario(const std::string& name)
-{
-  GoalParseResult r = parseGoalFile(std::string(ASM_PLANNER_SCENARIOS) + "/" + name);
-  EXPECT_TRUE(r.outcome.ok()) << name;
-  return r.goal;
-}
-
-}  // namespace
 
 TEST(DrivePlanner, SampledPathsSurviveTheirSimplification)
 {
   // Carrying each beam of the four-square lattice out of its storage column to each approach
   // pose needs RRTConnect for most; PathSimplifier's shortcuts used to leave an eighth of those
   // paths blocked (cut off the skid-steer motions, or checked backwards), and the drive failed.
-  const GoalSpec goal = scenario("four_square_lattice.yaml");
+  const GoalSpec goal = test::scenarioGoal("four_square_lattice.yaml");
   const AssemblyModel m(goal);
   MotionWorld world(m);
   DrivePlanner planner(world);

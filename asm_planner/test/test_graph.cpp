@@ -12,6 +12,7 @@
 #include "asm_planner/goal_parser.h"
 #include "asm_planner/graph_counter.h"
 #include "asm_planner/lattice.h"
+#include "scenario_goal.h"
 
 using namespace asm_planner;
 
@@ -26,13 +27,6 @@ GoalSpec lattice(int w, int h, int approaches = 2)
   EXPECT_TRUE(makeLatticeGoal(o, g).ok());
   g.manipulator.approach_positions = approaches;
   return g;
-}
-
-GoalSpec scenario(const std::string& name)
-{
-  GoalParseResult r = parseGoalFile(std::string(ASM_PLANNER_SCENARIOS) + "/" + name);
-  EXPECT_TRUE(r.outcome.ok()) << (r.errors.empty() ? r.outcome.message : r.errors[0].str());
-  return r.goal;
 }
 
 std::vector<Word> stateOf(const AssemblyGraph& g, const std::vector<std::string>& ids)
@@ -227,7 +221,7 @@ TEST(Graph, ScenarioFiguresEqualReadmeTable)
   ASSERT_EQ(table.size(), 3u) << "README figures table not found or incomplete";
   for (const std::string name : {"single_square", "two_squares", "four_square_lattice"})
   {
-    AssemblyModel m(scenario(name + ".yaml"));
+    AssemblyModel m(test::scenarioGoal(name + ".yaml"));
     AssemblyGraph g(m);
     GraphCounts c;
     ASSERT_TRUE(countGraph(g, c).ok());

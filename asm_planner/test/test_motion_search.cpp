@@ -6,18 +6,12 @@
 #include "asm_planner/motion_cost.h"
 #include "asm_planner/plan_validator.h"
 #include "asm_planner/search.h"
+#include "scenario_goal.h"
 
 using namespace asm_planner;
 
 namespace
 {
-GoalSpec scenario(const std::string& name)
-{
-  GoalParseResult r = parseGoalFile(std::string(ASM_PLANNER_SCENARIOS) + "/" + name);
-  EXPECT_TRUE(r.outcome.ok()) << name;
-  return r.goal;
-}
-
 PlanResult planMotion(const GoalSpec& goal, SearchMode mode, GraphKind graph = GraphKind::EXTENDED,
                       double weight = 1.0, int threads = 1)
 {
@@ -48,7 +42,7 @@ TEST(MotionSearch, LazyAndEagerAgreeOnOneAndTwoSquares)
 {
   for (const char* name : {"single_square.yaml", "two_squares.yaml"})
   {
-    const GoalSpec goal = scenario(name);
+    const GoalSpec goal = test::scenarioGoal(name);
     const PlanResult lazy = planMotion(goal, SearchMode::LAZY);
     const PlanResult eager = planMotion(goal, SearchMode::EAGER);
     ASSERT_TRUE(lazy.outcome.ok()) << name << ": " << lazy.outcome.message;
@@ -66,7 +60,7 @@ TEST(MotionSearch, LazyAndEagerAgreeOnOneAndTwoSquares)
 
 TEST(MotionSearch, BaseGraphMethodCostsAtLeastTheExtendedOptimum)
 {
-  const GoalSpec goal = scenario("single_square.yaml");
+  const GoalSpec goal = test::scenarioGoal("single_square.yaml");
   const PlanResult ext = planMotion(goal, SearchMode::LAZY);
   const PlanResult base = planMotion(goal, SearchMode::LAZY, GraphKind::BASE);
   ASSERT_TRUE(ext.outcome.ok() && base.outcome.ok()) << base.outcome.message;
@@ -76,7 +70,7 @@ TEST(MotionSearch, BaseGraphMethodCostsAtLeastTheExtendedOptimum)
 
 TEST(MotionSearch, SameSeedSamePlanDifferentSeedStillOptimal)
 {
-  GoalSpec goal = scenario("single_square.yaml");
+  GoalSpec goal = test::scenarioGoal("single_square.yaml");
   const PlanResult a = planMotion(goal, SearchMode::LAZY);
   const PlanResult b = planMotion(goal, SearchMode::LAZY);
   ASSERT_TRUE(a.outcome.ok() && b.outcome.ok());
@@ -87,7 +81,7 @@ TEST(MotionSearch, SameSeedSamePlanDifferentSeedStillOptimal)
 
 TEST(MotionSearch, PathValidatorCatchesADriveThroughTheStructure)
 {
-  const GoalSpec goal = scenario("single_square.yaml");
+  const GoalSpec goal = test::scenarioGoal("single_square.yaml");
   const PlanResult r = planMotion(goal, SearchMode::LAZY);
   ASSERT_TRUE(r.outcome.ok());
   AssemblyModel model(goal);
@@ -105,7 +99,7 @@ TEST(MotionSearch, PathValidatorCatchesADriveThroughTheStructure)
 
 TEST(MotionSearch, StorageWalledOffIsInfeasibleNamingComponentAndSubtask)
 {
-  const PlanResult r = planMotion(scenario("unreachable_storage.yaml"), SearchMode::LAZY);
+  const PlanResult r = planMotion(test::scenarioGoal("unreachable_storage.yaml"), SearchMode::LAZY);
   EXPECT_EQ(r.outcome.code, StatusCode::INFEASIBLE);
   EXPECT_NE(r.outcome.message.find("RetrieveComponent"), std::string::npos) << r.outcome.message;
   EXPECT_NE(r.outcome.message.find("pick pose of "), std::string::npos) << r.outcome.message;
@@ -117,7 +111,7 @@ TEST(MotionSearch, BraceBoundIsConsistentOnEveryEdge)
   // and be zero at the goal: then it never overestimates the braces left.
   for (const char* name : {"single_square.yaml", "two_squares.yaml"})
   {
-    AssemblyModel model(scenario(name));
+    AssemblyModel model(test::scenarioGoal(name));
     AssemblyGraph g(model);
     const int n = model.size();
     int edges = 0;
@@ -148,7 +142,7 @@ TEST(MotionSearch, BraceBoundIsConsistentOnEveryEdge)
 
 TEST(MotionSearch, ParallelLazyEvaluationKeepsTheOptimumAndIsDeterministic)
 {
-  const GoalSpec goal = scenario("two_squares.yaml");
+  const GoalSpec goal = test::scenarioGoal("two_squares.yaml");
   const PlanResult one = planMotion(goal, SearchMode::LAZY, GraphKind::EXTENDED, 1.0, 1);
   const PlanResult two = planMotion(goal, SearchMode::LAZY, GraphKind::EXTENDED, 1.0, 2);
   const PlanResult again = planMotion(goal, SearchMode::LAZY, GraphKind::EXTENDED, 1.0, 2);
@@ -166,7 +160,7 @@ TEST(MotionSearch, ParallelLazyEvaluationKeepsTheOptimumAndIsDeterministic)
 
 TEST(MotionSearch, WeightedLazyStaysWithinItsBoundOfTheOptimum)
 {
-  const GoalSpec goal = scenario("two_squares.yaml");
+  const GoalSpec goal = test::scenarioGoal("two_squares.yaml");
   const PlanResult optimal = planMotion(goal, SearchMode::LAZY);
   ASSERT_TRUE(optimal.outcome.ok());
   EXPECT_NEAR(optimal.stats.cost_bound, optimal.plan.cost, 1e-6);

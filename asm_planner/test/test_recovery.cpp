@@ -7,23 +7,17 @@
 #include "asm_planner/motion_cost.h"
 #include "asm_planner/plan_validator.h"
 #include "asm_planner/recovery.h"
+#include "scenario_goal.h"
 
 using namespace asm_planner;
 
 namespace
 {
-GoalSpec scenario(const std::string& name)
-{
-  GoalParseResult r = parseGoalFile(std::string(ASM_PLANNER_SCENARIOS) + "/" + name);
-  EXPECT_TRUE(r.outcome.ok());
-  return r.goal;
-}
-
 /// A planner session over one goal with the motion evaluator (proxy as optimistic model).
 struct Fixture
 {
   explicit Fixture(const std::string& name)
-      : goal(scenario(name)), model(goal), graph(model), proxy(model), motion(model)
+      : goal(test::scenarioGoal(name)), model(goal), graph(model), proxy(model), motion(model)
   {
     options.mode = SearchMode::LAZY;
     AssemblyPlanner planner(graph, motion, &proxy);

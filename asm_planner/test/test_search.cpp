@@ -10,6 +10,7 @@
 #include "asm_planner/plan_validator.h"
 #include "asm_planner/search.h"
 #include "lattice_goal.h"
+#include "scenario_goal.h"
 
 using namespace asm_planner;
 
@@ -18,13 +19,6 @@ namespace
 GoalSpec lattice(int w, int h)
 {
   return test::latticeGoal(w, h);
-}
-
-GoalSpec scenario(const std::string& name)
-{
-  GoalParseResult r = parseGoalFile(std::string(ASM_PLANNER_SCENARIOS) + "/" + name);
-  EXPECT_TRUE(r.outcome.ok());
-  return r.goal;
 }
 
 /// Textbook Dijkstra over the explicitly enumerated graph (no heuristic, no shared code with
@@ -143,7 +137,7 @@ TEST(Search, ProxyPlansAreValidOnEveryScenario)
   for (const std::string name :
        {"single_square.yaml", "two_squares.yaml", "four_square_lattice.yaml"})
   {
-    AssemblyModel m(scenario(name));
+    AssemblyModel m(test::scenarioGoal(name));
     AssemblyGraph g(m);
     GeometricProxyCost costs(m);
     for (GraphKind kind : {GraphKind::EXTENDED, GraphKind::BASE})
@@ -165,7 +159,7 @@ TEST(Search, ProxyPlansAreValidOnEveryScenario)
 
 TEST(Search, ExtendedNeverCostsMoreThanInstantiatedBase)
 {
-  AssemblyModel m(scenario("two_squares.yaml"));
+  AssemblyModel m(test::scenarioGoal("two_squares.yaml"));
   AssemblyGraph g(m);
   GeometricProxyCost costs(m);
   const PlanResult ext = plan(g, costs, GraphKind::EXTENDED);
@@ -176,7 +170,7 @@ TEST(Search, ExtendedNeverCostsMoreThanInstantiatedBase)
 
 TEST(Search, SameSeedSamePlan)
 {
-  AssemblyModel m(scenario("four_square_lattice.yaml"));
+  AssemblyModel m(test::scenarioGoal("four_square_lattice.yaml"));
   AssemblyGraph g(m);
   GeometricProxyCost costs(m);
   const PlanResult a = plan(g, costs, GraphKind::EXTENDED, 7);
