@@ -346,40 +346,37 @@ std::vector<Pose2D> DrivePlanner::sampledPath(const Pose2D& start, const Pose2D&
     w.back() = goal;
     return w;
   };
-  auto free = [this](const std::vector<Pose2D>& w)
+  auto blocked = [this](const std::vector<Pose2D>& w) -> std::size_t
   {
+    // The first waypoint that cannot be reached from the one before, 0 when every one can.
     for (std::size_t i = 1; i < w.size(); ++i)
       if (!motionFree(w[i - 1], w[i]))
-        return false;
-    return true;
+        return i;
+    return 0;
   };
   SeededSimplifier simplifier(impl_->si, seed ^ 0xc2b2ae35u);
   simplifier.reduceVertices(solution);  // checks what it keeps, forwards: still free
   const og::PathGeometric reduced = solution;
   simplifier.shortcutPath(solution);
   std::vector<Pose2D> path = waypoints(solution);
-  if (!free(path))
+  if (blocked(path) == 0)
+    return path;
+  // The shortcuts' ends were off the motions they cut, or a shortcut was checked backwards
+  // (see MotionStateSpace): shortcut again with the motion model's interpolation and motions
+  // checked both ways, whose every piece is free.
+  solution = reduced;
+  impl_->space->setPlanner(this);
+  impl_->validator->setBothDirections(true);
+  simplifier.shortcutPath(solution);
+  impl_->space->setPlanner(nullptr);
+  impl_->validator->setBothDirections(false);
+  path = waypoints(solution);
+  if (blocked(path) != 0)
+    path = waypoints(reduced);
+  if (const std::size_t i = blocked(path))  // guard: should never trigger
   {
-    // The shortcuts' ends were off the motions they cut, or a shortcut was checked backwards
-    // (see MotionStateSpace): shortcut again with the motion model's interpolation and motions
-    // checked both ways, whose every piece is free.
-    solution = reduced;
-    impl_->space->setPlanner(this);
-    impl_->validator->setBothDirections(true);
-    simplifier.shortcutPath(solution);
-    impl_->space->setPlanner(nullptr);
-    impl_->validator->setBothDirections(false);
-    path = waypoints(solution);
-    if (!free(path))
-      path = waypoints(reduced);
-    for (std::size_t i = 1; i < path.size(); ++i)
-    {
-      if (!motionFree(path[i - 1], path[i]))  // guard: should never trigger
-      {
-        reason = "RRTConnect path failed its re-check at waypoint " + std::to_string(i);
-        return {};
-      }
-    }
+    reason = "RRTConnect path failed its re-check at waypoint " + std::to_string(i);
+    return {};
   }
   return path;
 }

@@ -23,6 +23,16 @@ std::vector<int> installedList(const Word* s, int n)
       out.push_back(i);
   return out;
 }
+
+/// Adds one search's work to the total of a method that runs several (base iterations,
+/// anytime and escalating runs).
+void addWork(SearchStats& total, const SearchStats& run)
+{
+  total.expansions += run.expansions;
+  total.generated += run.generated;
+  total.edges_evaluated += run.edges_evaluated;
+  total.edges_impassable += run.edges_impassable;
+}
 }  // namespace
 
 PlanResult AssemblyPlanner::solve(const Word* initial, int start_position)
@@ -98,10 +108,7 @@ PlanResult AssemblyPlanner::solveBase(const Word* initial, int start_position)
         left > 0 ? search(initial, ANY_POSITION, left, impassable) : PlanResult();
     if (left <= 0)
       candidate.outcome = Outcome::failure(StatusCode::TIMEOUT, "time limit reached");
-    total.expansions += candidate.stats.expansions;
-    total.generated += candidate.stats.generated;
-    total.edges_evaluated += candidate.stats.edges_evaluated;
-    total.edges_impassable += candidate.stats.edges_impassable;
+    addWork(total, candidate.stats);
     if (!candidate.outcome.ok())
     {
       candidate.stats = total;
@@ -201,10 +208,7 @@ PlanResult AssemblyPlanner::search(const Word* initial, int start_position, doub
       break;
     PlanResult run = searchWeighted(initial, start_position, left, impassable, w);
     ++total.runs;
-    total.expansions += run.stats.expansions;
-    total.generated += run.stats.generated;
-    total.edges_evaluated += run.stats.edges_evaluated;
-    total.edges_impassable += run.stats.edges_impassable;
+    addWork(total, run.stats);
     bound = std::max(bound, run.stats.cost_bound);
     const bool better = run.outcome.ok() && (!best.outcome.ok() || run.plan.cost < best.plan.cost);
     if (better || total.runs == 1)
@@ -246,10 +250,7 @@ PlanResult AssemblyPlanner::searchEscalating(const Word* initial, int start_posi
     run = searchWeighted(initial, start_position, last ? left : left * options_.escalate_after,
                          impassable, w);
     ++total.runs;
-    total.expansions += run.stats.expansions;
-    total.generated += run.stats.generated;
-    total.edges_evaluated += run.stats.edges_evaluated;
-    total.edges_impassable += run.stats.edges_impassable;
+    addWork(total, run.stats);
     total.weight = w;
     bound = std::max(bound, run.stats.cost_bound);
     if (run.outcome.code != StatusCode::TIMEOUT || last)
