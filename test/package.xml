@@ -14,5 +14,6 @@
   <exec_depend>rospy</exec_depend>
   <exec_depend>actionlib</exec_depend>
   <exec_depend>rosbag</exec_depend>
+  <exec_depend>rosnode</exec_depend>
   <test_depend>rostest</test_depend>
 </package>

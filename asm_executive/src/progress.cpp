@@ -1,5 +1,8 @@
 /// @file progress.cpp
 /// Progress as YAML (yaml-cpp).
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -290,13 +293,27 @@ bool progressFromYaml(const std::string& text, Progress& progress, std::string* 
 
 bool saveProgress(const std::string& path, const Progress& progress, std::string* error)
 {
-  std::ofstream out(path);
-  if (out)
-    out << progressToYaml(progress);
-  if (!out)
+  // Written beside the file and renamed over it (atomic on POSIX): an executive killed while it
+  // saves leaves the previous progress whole, never half a file it cannot resume from.
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    if (out)
+      out << progressToYaml(progress);
+    out.flush();
+    if (!out)
+    {
+      if (error)
+        *error = tmp + ": cannot write";
+      std::remove(tmp.c_str());
+      return false;
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0)
   {
     if (error)
-      *error = path + ": cannot write";
+      *error = path + ": cannot replace with " + tmp + ": " + std::strerror(errno);
+    std::remove(tmp.c_str());
     return false;
   }
   return true;

@@ -3,6 +3,10 @@
 /// snapshots, progress files and resuming.
 #include <algorithm>
 #include <cstdio>
+#include <fstream>
+
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -445,6 +449,31 @@ TEST_F(TemplateTest, MalformedProgressNamesTheField)
   EXPECT_FALSE(progressFromYaml("asm_executive_progress: 2\n", q, &error));
   EXPECT_NE(error.find("unknown version"), std::string::npos) << error;
   EXPECT_FALSE(loadProgress("/nonexistent/progress.yaml", q, &error));
+}
+
+TEST_F(TemplateTest, FailedProgressSaveKeepsThePreviousFile)
+{
+  const std::string path = ::testing::TempDir() + "asm_executive_progress_keep.yaml";
+  const std::string tmp = path + ".tmp";
+  std::string error;
+  WorldState w;
+  w.installed = {0};
+  ASSERT_TRUE(saveProgress(path, makeProgress(w, makePlan(2).steps, 1), &error)) << error;
+  std::ifstream left(tmp);
+  EXPECT_FALSE(left.good()) << "the temporary file is renamed over the progress file";
+
+  // The temporary file cannot be written (a directory stands in its place): the save fails,
+  // names the file, and the progress saved before is still whole.
+  ASSERT_EQ(::mkdir(tmp.c_str(), 0700), 0);
+  w.installed = {0, 1};
+  EXPECT_FALSE(saveProgress(path, makeProgress(w, makePlan(2).steps, 2), &error));
+  EXPECT_NE(error.find(tmp), std::string::npos) << error;
+  ::rmdir(tmp.c_str());
+  Progress back;
+  ASSERT_TRUE(loadProgress(path, back, &error)) << error;
+  EXPECT_EQ(back.installed, std::vector<int>({0}));
+  EXPECT_EQ(back.next_step, 1);
+  std::remove(path.c_str());
 }
 
 TEST_F(TemplateTest, RestartedExecutiveResumesByReplanning)

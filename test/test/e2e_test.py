@@ -5,7 +5,9 @@ killing nodes mid-run, answering an operator request) and checks the real outcom
 
 Parameters (private): goal_file; expect_level (contingency | repair | replan | operator_requests | any | none:
 that level, and no later one unless `allow_higher`, must have happened); restart_executive_after,
-kill_planner_after (components installed before the kill); operator_retry (answer operator
+kill_planner_after (components installed before the kill); kill_delay (simulated s from that
+install to the kill); kill_on (install | carrying: the delay starts once the robot holds a
+component); kill_hard (SIGKILL, not a shutdown request); operator_retry (answer operator
 requests with RETRY after CLEAR_ESTOP); timeout (wall s); log (write the run record there)."""
 import json
 import subprocess
@@ -40,6 +42,9 @@ class EndToEnd(unittest.TestCase):
             monitor, goal, timeout=timeout, time_limit=60.0,
             restart_executive_after=rospy.get_param('~restart_executive_after', None),
             kill_planner_after=rospy.get_param('~kill_planner_after', None),
+            kill_delay=rospy.get_param('~kill_delay', 0.0),
+            kill_on=rospy.get_param('~kill_on', 'install'),
+            kill_hard=rospy.get_param('~kill_hard', False),
             operator_allowance=1 if operator_retry else 0)
         log = rospy.get_param('~log', '')
         if log:
@@ -68,6 +73,12 @@ class EndToEnd(unittest.TestCase):
                                                                          summary))
         for e in rec['events']:
             self.assertTrue(e['ok'], '%s failed' % e['event'])
+            if rospy.get_param('~kill_on', 'install') == 'carrying':
+                self.assertIsNotNone(e['carried'], '%s while the robot held nothing:\n%s'
+                                     % (e['event'], summary))
+        expected_kills = sum(1 for k in ('~restart_executive_after', '~kill_planner_after')
+                             if rospy.get_param(k, None) is not None)
+        self.assertEqual(len(rec['events']), expected_kills, summary)
 
     def _answer_operator(self, monitor):
         """Operator: clears the estop over LCM, then answers the first request RETRY (a second

@@ -216,13 +216,21 @@ class RunMonitor(object):
         timeout or early stop, else the result)."""
         deadline = time.monotonic() + timeout
         while time.monotonic() < deadline and not rospy.is_shutdown():
-            if self.client.wait_for_result(rospy.Duration(0.1)) or \
+            if self.client.wait_for_result(rospy.Duration(0.02)) or \
                     self.client.get_state() in (GoalStatus.ABORTED, GoalStatus.SUCCEEDED,
                                                 GoalStatus.PREEMPTED, GoalStatus.REJECTED):
                 return self.client.get_result()
             if until is not None and until():
                 return None
         return None
+
+    def carried(self):
+        """The id of the component the robot holds now, or None."""
+        with self.lock:
+            if self.state is None:
+                return None
+            return next((c.id for c in self.state.components if c.location == goalcheck.CARRIED),
+                        None)
 
     def installed_count(self):
         """Components installed in the simulated world now."""

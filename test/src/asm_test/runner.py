@@ -2,11 +2,14 @@
 request, then record. Used by `rosrun asm_test run_assembly` (which also starts the stack) and by
 the rostests (where rostest starts it)."""
 import os
+import signal
 import socket
 import subprocess
 import time
+from xmlrpc.client import ServerProxy
 
 import rosgraph
+import rosnode
 import rospy
 
 from asm_test.monitor import RunMonitor
@@ -37,26 +40,48 @@ def wait_for_master(uri, timeout=20.0):
     return False
 
 
-def kill_node(name):
-    """Shuts a node down through its XML-RPC API (`rosnode kill`); True when it answered."""
-    return subprocess.call(['rosnode', 'kill', name], stdout=subprocess.DEVNULL,
-                           stderr=subprocess.DEVNULL) == 0
-
-
-def _node_up(name):
+def kill_node(name, hard=False):
+    """Shuts a node down through its XML-RPC API (what `rosnode kill` does, in this process: a
+    `rosnode` child takes a few tenths of a wall second, tens of seconds of simulated time), or
+    with `hard` sends it SIGKILL (a crash: no shutdown, no last save). True when it was done."""
+    if hard:
+        try:
+            uri = rosgraph.Master('/run_assembly').lookupNode(name)
+            code, _, pid = ServerProxy(uri).getPid('/run_assembly')
+            if code != 1:
+                return False
+            os.kill(pid, signal.SIGKILL)
+            return True
+        except (OSError, rosgraph.MasterException):
+            return False
     try:
-        return rosgraph.Master('/run_assembly').lookupNode(name) is not None
-    except Exception:  # noqa: BLE001 (not registered)
+        killed, _ = rosnode.kill_nodes([name])
+    except rosnode.ROSNodeIOException:
         return False
+    return name in killed
+
+
+def _node_uri(name):
+    """The XML-RPC URI `name` is registered with, or None."""
+    try:
+        return rosgraph.Master('/run_assembly').lookupNode(name)
+    except Exception:  # noqa: BLE001 (not registered)
+        return None
 
 
 def drive(monitor, goal, timeout=300.0, time_limit=60.0, restart_executive_after=None,
-          kill_planner_after=None, stop_on_operator=True, operator_allowance=0):
+          kill_planner_after=None, stop_on_operator=True, operator_allowance=0, kill_delay=0.0,
+          kill_on='install', kill_hard=False):
     """Runs one assembly with `monitor` (a RunMonitor whose system is up) and returns its record.
 
     `restart_executive_after=K`: once K components are installed, kill the executive (it must be
     respawned by its launch file) and send the goal again (the executive resumes from its
     progress file). `kill_planner_after=K`: once K are installed, kill planner_node (respawned).
+    `kill_delay`: seconds of simulated time between the K-th install and the kill (to land it
+    in the middle of the next step: a drive, a grasp, a carrying drive). `kill_on='carrying'`:
+    the delay starts once, after the K-th install, the robot holds a component (the kill lands
+    in a carrying drive, with the component in the gripper). `kill_hard`: SIGKILL, not a
+    shutdown request.
     `stop_on_operator`: an operator request beyond the first `operator_allowance` (answered by
     someone else) ends the run (cancelled; recorded as such)."""
     wall0 = time.monotonic()
@@ -64,14 +89,25 @@ def drive(monitor, goal, timeout=300.0, time_limit=60.0, restart_executive_after
     monitor.send(time_limit=time_limit, ignore_progress=True)
     events = []
     pending = {'executive': restart_executive_after, 'planner': kill_planner_after}
+    due = {}  # node -> sim time of its kill, once its K-th install happened
+
+    def kill_due(node):
+        k = pending[node]
+        if k is None or monitor.installed_count() < k:
+            return False
+        if kill_on == 'carrying' and node not in due and not monitor.carried():
+            return False
+        if node not in due:
+            due[node] = rospy.get_time() + max(0.0, kill_delay)
+        return rospy.get_time() >= due[node]
+
     result = None
     stopped = None
     while time.monotonic() < deadline and not rospy.is_shutdown():
         def until():
             if stop_on_operator and len(monitor.operator_requests) > operator_allowance:
                 return True
-            n = monitor.installed_count()
-            return any(k is not None and n >= k for k in pending.values())
+            return any(kill_due(node) for node in pending)
         result = monitor.wait(deadline - time.monotonic(), until)
         if result is not None:
             break
@@ -81,18 +117,23 @@ def drive(monitor, goal, timeout=300.0, time_limit=60.0, restart_executive_after
             result = monitor.wait(10.0)
             break
         n = monitor.installed_count()
-        if pending['planner'] is not None and n >= pending['planner']:
+        if kill_due('planner'):
             pending['planner'] = None
-            ok = kill_node('/planner_node')
-            events.append({'time': rospy.get_time(), 'event': 'planner killed', 'ok': ok})
+            ok = kill_node('/planner_node', kill_hard)
+            events.append({'time': rospy.get_time(), 'event': 'planner killed', 'ok': ok,
+                           'carried': monitor.carried(), 'hard': kill_hard})
             monitor._say('killed planner_node (%d installed)' % n)
-        if pending['executive'] is not None and n >= pending['executive']:
+        if kill_due('executive'):
             pending['executive'] = None
-            ok = kill_node('/executive')
-            events.append({'time': rospy.get_time(), 'event': 'executive killed', 'ok': ok})
+            old_uri = _node_uri('/executive')
+            ok = kill_node('/executive', kill_hard)
+            events.append({'time': rospy.get_time(), 'event': 'executive killed', 'ok': ok,
+                           'carried': monitor.carried(), 'hard': kill_hard})
             monitor._say('killed the executive (%d installed); waiting for its respawn' % n)
+            # The respawned process registers under the same name with a new URI (a killed
+            # one stays registered until then: the master cannot know it died).
             t = time.monotonic()
-            while _node_up('/executive') and time.monotonic() - t < 10:
+            while _node_uri('/executive') in (None, old_uri) and time.monotonic() - t < 20:
                 time.sleep(0.1)
             monitor.wait_for_system(timeout=max(5.0, deadline - time.monotonic()))
             time.sleep(0.5)  # the respawned server's status topic connects after the server
