@@ -138,7 +138,7 @@ std::unique_ptr<Task> TaskTemplate::buildSubTask(const StepParams& step, int ind
       go.waypoints = step.install_path;
       go.carrying = true;
       addDrive(*t, go, step.install_markers);
-      addAlign(*t, base, step.install_markers);
+      addAlign(*t, go, step.install_markers);
       BehaviourParams put = base;
       put.kind = BehaviourKind::MANIPULATE;
       put.mode = ManipulateMode::INSTALL;
@@ -150,9 +150,9 @@ std::unique_ptr<Task> TaskTemplate::buildSubTask(const StepParams& step, int ind
         if (w.carried == c)
           w.carried = -1;
       };
-      // A misaligned placement leaves the component where it was put, next to its pose: grasp
-      // it there again and install it once more (before the plain retries, which would try to
-      // install from an empty gripper).
+      // A misaligned placement leaves the component where it was put, next to its pose (a drop
+      // during the install, on the floor below it): grasp it there again and install it once
+      // more (before the plain retries, which would try to install from an empty gripper).
       BehaviourParams regrasp = base;
       regrasp.kind = BehaviourKind::MANIPULATE;
       regrasp.mode = ManipulateMode::GRASP;
@@ -163,7 +163,8 @@ std::unique_ptr<Task> TaskTemplate::buildSubTask(const StepParams& step, int ind
       t->addChild(buildBehaviour(
           put, installed,
           std::make_unique<FallbackHandler>(
-              "Reinstall", std::move(again), std::set<FailureType>{FailureType::MISALIGNED}, 2,
+              "Reinstall", std::move(again),
+              std::set<FailureType>{FailureType::MISALIGNED, FailureType::DROPPED}, 2,
               [world](const Failure& f)  // a contingency (level 1): no planner involved
               {
                 ++world->recoveries.contingency;
@@ -252,16 +253,24 @@ void TaskTemplate::addDrive(SubTask& task, const BehaviourParams& go,
 
 std::unique_ptr<Task> TaskTemplate::buildDrive(const BehaviourParams& go)
 {
-  if (!go.carrying || go.component < 0)
-    return buildBehaviour(go);
-  // A component dropped in transit lies on the floor in front of the gripper: grasp it there
-  // again and drive on (level 1; when that fails the step is repaired).
-  BehaviourParams regrasp = go;
+  return buildBehaviour(go, {}, pickUpAgain(go, buildBehaviour(go)));
+}
+
+std::unique_ptr<FailureHandler> TaskTemplate::pickUpAgain(const BehaviourParams& params,
+                                                          std::unique_ptr<Task> then)
+{
+  if (!params.carrying || params.component < 0)
+    return nullptr;
+  // A component dropped in transit lies on the floor in front of the gripper, whichever
+  // behaviour was running (a Goto, or an Align on the way): grasp it there again and go on
+  // (level 1; when that fails the step is repaired).
+  BehaviourParams regrasp = params;
   regrasp.kind = BehaviourKind::MANIPULATE;
   regrasp.mode = ManipulateMode::GRASP;
   regrasp.waypoints.clear();
+  regrasp.markers.clear();
   auto again = std::make_unique<SequenceTask>("PickUpAgain");
-  const int c = go.component;
+  const int c = params.component;
   const ExecutiveConfig& cfg = *context_.config;
   auto grasp =
       behaviourTask(regrasp, [c](WorldState& w, const BehaviourResult&) { w.carried = c; });
@@ -270,17 +279,15 @@ std::unique_ptr<Task> TaskTemplate::buildDrive(const BehaviourParams& go)
       std::map<FailureType, FailureType>{{FailureType::GRASP_FAILED, FailureType::DROPPED}},
       cfg.operator_only));
   again->addChild(std::move(grasp));
-  again->addChild(buildBehaviour(go));
+  again->addChild(std::move(then));
   WorldState* world = context_.world;
-  return buildBehaviour(
-      go, {},
-      std::make_unique<FallbackHandler>("PickUpAgain", std::move(again),
-                                        std::set<FailureType>{FailureType::DROPPED}, 1,
-                                        [world](const Failure& f)
-                                        {
-                                          ++world->recoveries.contingency;
-                                          world->recoveries.last_failure = f.describe();
-                                        }));
+  return std::make_unique<FallbackHandler>("PickUpAgain", std::move(again),
+                                           std::set<FailureType>{FailureType::DROPPED}, 1,
+                                           [world](const Failure& f)
+                                           {
+                                             ++world->recoveries.contingency;
+                                             world->recoveries.last_failure = f.describe();
+                                           });
 }
 
 std::unique_ptr<BehaviourTask> TaskTemplate::behaviourTask(const BehaviourParams& params,
@@ -298,6 +305,14 @@ std::unique_ptr<BehaviourTask> TaskTemplate::behaviourTask(const BehaviourParams
 
 std::unique_ptr<Task> TaskTemplate::buildOptionalAlign(const BehaviourParams& params)
 {
+  auto t = optionalAlign(params);
+  if (auto fallback = pickUpAgain(params, optionalAlign(params)))
+    t->addHandler(std::move(fallback));
+  return t;
+}
+
+std::unique_ptr<BehaviourTask> TaskTemplate::optionalAlign(const BehaviourParams& params)
+{
   auto t = behaviourTask(params);
   t->addHandler(std::make_unique<IgnoreHandler>(
       std::set<FailureType>{FailureType::MARKERS_NOT_VISIBLE, FailureType::MISALIGNED}));
@@ -311,7 +326,7 @@ void TaskTemplate::addAlign(SubTask& task, const BehaviourParams& base,
   align.kind = BehaviourKind::ALIGN;
   align.waypoints.clear();
   align.markers = markers;
-  task.addChild(buildBehaviour(align));
+  task.addChild(buildBehaviour(align, {}, pickUpAgain(align, buildBehaviour(align))));
 }
 
 std::unique_ptr<Task> TaskTemplate::buildSetupTask(const SetupTaskParams& setup)

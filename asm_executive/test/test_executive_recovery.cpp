@@ -252,6 +252,43 @@ TEST_F(RecoveryTest, DroppedComponentIsGraspedAgainWhereItFell)
   EXPECT_EQ(ex->world().installed, (std::set<int>{0, 1, 2}));
 }
 
+TEST_F(RecoveryTest, DropNoticedByTheAlignBeforeTheInstallIsGraspedAgain)
+{
+  // The drop ends whichever behaviour runs: here the Align before the install (a campaign run
+  // lost n1_1 this way, fetched anew from its empty slot).
+  auto ex = make();
+  factory_.add("InstallComponent/Align/c1", Script::fail(FailureType::DROPPED));
+  EXPECT_EQ(run(*ex), NodeStatus::SUCCEEDED);
+  EXPECT_EQ(planner_.repair_calls + planner_.replan_calls, 0);
+  std::vector<std::string> c1;
+  for (const std::string& k : factory_.started)
+    if (k.rfind("InstallComponent/", 0) == 0 && k.find("/c1") != std::string::npos)
+      c1.push_back(k);
+  EXPECT_EQ(c1, (std::vector<std::string>{INSTALL_GOTO_C1, "InstallComponent/Align/c1",
+                                          "InstallComponent/Manipulate/c1",
+                                          "InstallComponent/Align/c1",
+                                          "InstallComponent/Manipulate/c1"}));
+  EXPECT_EQ(factory_.count("RetrieveComponent/Goto/c1"), 1);
+  EXPECT_EQ(ex->world().recoveries.contingency, 1);
+  EXPECT_EQ(ex->world().installed, (std::set<int>{0, 1, 2}));
+  EXPECT_EQ(ex->world().carried, -1);
+}
+
+TEST_F(RecoveryTest, DropDuringTheInstallIsGraspedAgainAndReinstalled)
+{
+  auto ex = make();
+  factory_.add("InstallComponent/Manipulate/c1", Script::fail(FailureType::DROPPED), 1);
+  EXPECT_EQ(run(*ex), NodeStatus::SUCCEEDED);
+  std::vector<ManipulateMode> modes;
+  for (const BehaviourParams& p : factory_.params)
+    if (FakeFactory::keyOf(p) == "InstallComponent/Manipulate/c1")
+      modes.push_back(p.mode);
+  EXPECT_EQ(modes, (std::vector<ManipulateMode>{ManipulateMode::INSTALL, ManipulateMode::GRASP,
+                                                ManipulateMode::INSTALL}));
+  EXPECT_EQ(planner_.repair_calls + planner_.replan_calls, 0);
+  EXPECT_EQ(ex->world().installed, (std::set<int>{0, 1, 2}));
+}
+
 TEST_F(RecoveryTest, DroppedComponentIsRetrievedAgainAfterRepair)
 {
   // Not graspable where it fell: the step is repaired and the component fetched anew.

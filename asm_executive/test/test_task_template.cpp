@@ -375,10 +375,11 @@ TEST_F(TemplateTest, SnapshotShowsTheTree)
   ex.load(makePlan(2));
   ex.tick();
   const auto nodes = ex.snapshot();
-  // root + 2 x (AssembleComponent + 4 sub-tasks + 6 behaviours + the install drive's PickUpAgain
-  // fallback (a sequence of GRASP and Goto) + the install's Reinstall fallback (a sequence of
-  // GRASP and INSTALL)) + 1 Brace + 1 Reposition
-  ASSERT_EQ(nodes.size(), 1u + 2u * 17u + 2u);
+  // root + 2 x (AssembleComponent + 4 sub-tasks + 6 behaviours + the PickUpAgain fallbacks of
+  // the install drive and of the Align before the install (each a sequence of GRASP and the
+  // behaviour again) + the install's Reinstall fallback (a sequence of GRASP and INSTALL))
+  // + 1 Brace + 1 Reposition
+  ASSERT_EQ(nodes.size(), 1u + 2u * 20u + 2u);
   EXPECT_EQ(nodes[0].kind, "AssembleStructure");
   EXPECT_EQ(nodes[1].name, "AssembleComponent");
   EXPECT_EQ(nodes[1].parent, 0);

@@ -59,12 +59,13 @@ class TaskTemplate
   /// waypoints and markers to see) Goto to the run-in point, Align on `markers`, Goto to the end;
   /// with ExecutiveConfig::pre_align_distance also an optional Align on the way.
   void addDrive(SubTask& task, const BehaviourParams& go, const std::vector<int>& markers);
-  /// Adds an Align on `markers` to `task` (the other parameters from `base`).
+  /// Adds an Align on `markers` to `task` (the other parameters from `base`; carrying, with the
+  /// pickUpAgain fallback).
   void addAlign(SubTask& task, const BehaviourParams& base, const std::vector<int>& markers);
-  /// One Goto of a drive; carrying, with a fallback that grasps a dropped component again where
-  /// it fell and drives on.
+  /// One Goto of a drive; carrying, with the pickUpAgain fallback.
   std::unique_ptr<Task> buildDrive(const BehaviourParams& go);
-  /// An Align that counts as done when the markers are not in view (no retries).
+  /// An Align that counts as done when the markers are not in view (no retries); carrying,
+  /// with the pickUpAgain fallback.
   std::unique_ptr<Task> buildOptionalAlign(const BehaviourParams& params);
   /// One behaviour task with its contingency handlers (`first`, if any, before the retries; a
   /// Goto's retries with ExecutiveConfig::relocalise_on_retry Align on landmarks() first).
@@ -80,6 +81,13 @@ class TaskTemplate
 
  private:
   void addLandmarks(const StepParams& step);
+  /// For a behaviour that carries (`params.carrying`, a component): a level-1 fallback for
+  /// DROPPED that grasps the component where it fell, then runs `then` (the behaviour again);
+  /// nullptr for one that does not carry.
+  std::unique_ptr<FailureHandler> pickUpAgain(const BehaviourParams& params,
+                                              std::unique_ptr<Task> then);
+  /// buildOptionalAlign without the fallback.
+  std::unique_ptr<BehaviourTask> optionalAlign(const BehaviourParams& params);
   /// The behaviour task alone, with only the escalation of ExecutiveConfig::operator_only (every
   /// behaviour task has it; buildBehaviour adds the retries, buildOptionalAlign its ignore).
   std::unique_ptr<BehaviourTask> behaviourTask(const BehaviourParams& params,
