@@ -79,7 +79,8 @@ target_compile_definitions(benchmark_planning PRIVATE
   ASM_PLANNER_SCENARIOS="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
 
 # The ROS shell: services, markers, frames (ROS is linked here only).
-add_executable(planner_node src/planner_node.cpp src/planner_ros.cpp src/planner_session.cpp)
+add_executable(planner_node src/planner_node.cpp src/planner_services.cpp src/planner_ros.cpp
+                            src/planner_session.cpp)
 target_include_directories(planner_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(planner_node asm_planner_core ${catkin_LIBRARIES})
 add_dependencies(planner_node ${catkin_EXPORTED_TARGETS})

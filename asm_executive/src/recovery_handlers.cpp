@@ -28,6 +28,12 @@ ReplanQuery makeReplanQuery(const WorldState& world, const StepParams* failed,
   q.braced = world.braced;
   if (failed)
     q.impassable.push_back(ImpassableEdge{failed->source, failed->component, -1});
+  if (failed && world.carried >= 0 && world.carried == failed->component)
+  {
+    // Holding the step's component: somewhere on its install drive, or at its end.
+    q.retrace = failed->install_path;
+    q.retrace_approach = failed->approach;
+  }
   if (failure && failure->obstacle)
     q.obstacles.push_back(*failure->obstacle);
   return q;

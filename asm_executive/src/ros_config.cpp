@@ -4,6 +4,8 @@
 
 #include <xmlrpcpp/XmlRpcValue.h>
 
+#include <cmath>
+
 namespace asm_executive
 {
 namespace
@@ -107,6 +109,13 @@ bool loadConfig(const ros::NodeHandle& pnh, ExecutiveConfig& config, std::string
   pnh.param("pre_align_distance", config.pre_align_distance, 1.5);
   pnh.param("align_interval", config.align_interval, 3.0);
   pnh.param("relocalise_on_retry", config.relocalise_on_retry, true);
+  pnh.param("look_back_distance", config.look_back_distance, 0.4);
+  if (!std::isfinite(config.look_back_distance) || config.look_back_distance > 1.5)
+  {
+    error = "~look_back_distance: must be a number <= 1.5 m (the base's longest reverse; <= 0: "
+            "off), not " + std::to_string(config.look_back_distance);
+    return false;
+  }
   if (config.retry_delay < 0.0)
   {
     error = "~retry_delay: must be >= 0";

@@ -180,6 +180,9 @@ ReplanAnswer RosPlanner::replan(const ReplanQuery& query)
   }
   for (const Obstacle& o : query.obstacles)
     r.obstacles.push_back(toObstacle(o));
+  for (const Pose2D& p : query.retrace)
+    r.retrace.push_back(toPose(p));
+  r.retrace_approach = query.retrace_approach;
   r.time_limit = options_.time_limit;
   // A second attempt only when a restarted planner no longer knows the plan and the goal could
   // be registered with it again.

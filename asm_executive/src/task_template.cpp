@@ -83,10 +83,11 @@ std::unique_ptr<Task> TaskTemplate::buildSubTask(const StepParams& step, int ind
       BehaviourParams go = base;
       go.kind = BehaviourKind::GOTO;
       go.waypoints = step.retrieve_path;
-      addDrive(*t, go, step.retrieve_markers);
+      const auto dock = addDrive(*t, go, step.retrieve_markers);
       if (context_.config->align_before_grasp)
       {
-        addAlign(*t, base, step.retrieve_markers);
+        addAlign(*t, base, step.retrieve_markers,
+                 dock ? lookAgain(base, dock->run_in, dock->end, step.retrieve_markers) : nullptr);
       }
       BehaviourParams grasp = base;
       grasp.kind = BehaviourKind::MANIPULATE;
@@ -137,8 +138,9 @@ std::unique_ptr<Task> TaskTemplate::buildSubTask(const StepParams& step, int ind
       go.kind = BehaviourKind::GOTO;
       go.waypoints = step.install_path;
       go.carrying = true;
-      addDrive(*t, go, step.install_markers);
-      addAlign(*t, go, step.install_markers);
+      const auto dock = addDrive(*t, go, step.install_markers);
+      addAlign(*t, go, step.install_markers,
+               dock ? lookAgain(go, dock->run_in, dock->end, step.install_markers) : nullptr);
       BehaviourParams put = base;
       put.kind = BehaviourKind::MANIPULATE;
       put.mode = ManipulateMode::INSTALL;
@@ -176,8 +178,8 @@ std::unique_ptr<Task> TaskTemplate::buildSubTask(const StepParams& step, int ind
   return t;
 }
 
-void TaskTemplate::addDrive(SubTask& task, const BehaviourParams& go,
-                            const std::vector<int>& markers)
+std::optional<TaskTemplate::Dock> TaskTemplate::addDrive(SubTask& task, const BehaviourParams& go,
+                                                         const std::vector<int>& markers)
 {
   const ExecutiveConfig& cfg = *context_.config;
   const std::vector<Pose2D>& w = go.waypoints;
@@ -185,7 +187,7 @@ void TaskTemplate::addDrive(SubTask& task, const BehaviourParams& go,
   if (n < 2)
   {
     task.addChild(buildDrive(go));  // nothing to split (an empty path fails in the Goto)
-    return;
+    return std::nullopt;
   }
   auto length = [&w](std::size_t i)
   { return std::hypot(w[i].x - w[i - 1].x, w[i].y - w[i - 1].y); };
@@ -238,17 +240,63 @@ void TaskTemplate::addDrive(SubTask& task, const BehaviourParams& go,
     BehaviourParams look = go;
     look.kind = BehaviourKind::ALIGN;
     look.waypoints.clear();
-    look.markers = markers;
+    // On the way the step's own markers are often out of sight (a slot seen from across the
+    // room): any marker of the plan in view corrects the drift of a long drive.
+    look.markers = withLandmarks(markers);
     task.addChild(buildOptionalAlign(look));
   }
   if (!dock)
   {
     driveTo(n - 1);
-    return;
+    return std::nullopt;
   }
   driveTo(n - 2);
-  addAlign(task, go, markers);
+  const Pose2D& run_in = w[n - 2];
+  const Pose2D& end = w[n - 1];
+  const double len = length(n - 1);
+  const double back = cfg.look_back_distance;
+  Pose2D behind = run_in;
+  if (len > 1e-6)
+  {
+    behind.x += back * (run_in.x - end.x) / len;
+    behind.y += back * (run_in.y - end.y) / len;
+  }
+  addAlign(task, go, markers, len > 1e-6 ? lookAgain(go, behind, run_in, markers) : nullptr);
   driveTo(n - 1, false);
+  return Dock{run_in, end};
+}
+
+std::vector<int> TaskTemplate::withLandmarks(const std::vector<int>& markers) const
+{
+  std::set<int> all(landmarks_.begin(), landmarks_.end());
+  all.insert(markers.begin(), markers.end());
+  return {all.begin(), all.end()};
+}
+
+std::unique_ptr<Task> TaskTemplate::lookAgain(const BehaviourParams& base, const Pose2D& back,
+                                              const Pose2D& here, const std::vector<int>& markers)
+{
+  const ExecutiveConfig& cfg = *context_.config;
+  if (!cfg.dock_align || cfg.look_back_distance <= 0.0)
+    return nullptr;
+  // Back along the approach (the way the base came, or its straight extension behind the run-in
+  // point), look at whatever is in view, drive back. The retry's Align then sees the markers
+  // from where the plan meant it to.
+  BehaviourParams out = base;
+  out.kind = BehaviourKind::GOTO;
+  out.waypoints = {back};
+  out.markers.clear();
+  BehaviourParams look = base;
+  look.kind = BehaviourKind::ALIGN;
+  look.waypoints.clear();
+  look.markers = withLandmarks(markers);
+  BehaviourParams in = out;
+  in.waypoints = {here};
+  auto seq = std::make_unique<SequenceTask>("LookAgain");
+  seq->addChild(behaviourTask(out));
+  seq->addChild(optionalAlign(look));
+  seq->addChild(behaviourTask(in));
+  return seq;
 }
 
 std::unique_ptr<Task> TaskTemplate::buildDrive(const BehaviourParams& go)
@@ -320,13 +368,14 @@ std::unique_ptr<BehaviourTask> TaskTemplate::optionalAlign(const BehaviourParams
 }
 
 void TaskTemplate::addAlign(SubTask& task, const BehaviourParams& base,
-                            const std::vector<int>& markers)
+                            const std::vector<int>& markers, std::unique_ptr<Task> look_again)
 {
   BehaviourParams align = base;
   align.kind = BehaviourKind::ALIGN;
   align.waypoints.clear();
   align.markers = markers;
-  task.addChild(buildBehaviour(align, {}, pickUpAgain(align, buildBehaviour(align))));
+  auto first = pickUpAgain(align, buildBehaviour(align));
+  task.addChild(buildBehaviour(align, {}, std::move(first), std::move(look_again)));
 }
 
 std::unique_ptr<Task> TaskTemplate::buildSetupTask(const SetupTaskParams& setup)
@@ -358,7 +407,8 @@ std::unique_ptr<Task> TaskTemplate::buildSetupTask(const SetupTaskParams& setup)
 
 std::unique_ptr<Task> TaskTemplate::buildBehaviour(const BehaviourParams& params,
                                                    BehaviourTask::Effect on_success,
-                                                   std::unique_ptr<FailureHandler> first)
+                                                   std::unique_ptr<FailureHandler> first,
+                                                   std::unique_ptr<Task> blind_prepare)
 {
   const ExecutiveConfig& cfg = *context_.config;
   auto t = behaviourTask(params, std::move(on_success));
@@ -374,7 +424,12 @@ std::unique_ptr<Task> TaskTemplate::buildBehaviour(const BehaviourParams& params
                                               });
   const bool drives =
       params.kind == BehaviourKind::GOTO || params.kind == BehaviourKind::RETURN_COMPONENT;
-  if ((drives || params.kind == BehaviourKind::ALIGN) && cfg.relocalise_on_retry &&
+  if (blind_prepare && params.kind == BehaviourKind::ALIGN)
+  {
+    retry->setPrepare(std::move(blind_prepare),
+                      std::set<FailureType>{FailureType::MARKERS_NOT_VISIBLE});
+  }
+  else if ((drives || params.kind == BehaviourKind::ALIGN) && cfg.relocalise_on_retry &&
       !landmarks_.empty())
   {
     // A blocked base, or one whose markers are out of view, is often not where it believes:

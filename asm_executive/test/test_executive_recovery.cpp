@@ -337,6 +337,11 @@ TEST_F(RecoveryTest, NoRepairReplansWithSetupTasksFirst)
   ASSERT_EQ(planner_.replan_calls, 1);
   EXPECT_EQ(planner_.replan_queries[0].carried, 1);
   EXPECT_EQ(planner_.replan_queries[0].braced, 0);
+  // The carrying drive it was on, for a ReturnComponent that must back out along it.
+  const StepParams& failed = plan_.steps[1];
+  ASSERT_EQ(planner_.replan_queries[0].retrace.size(), failed.install_path.size());
+  EXPECT_EQ(planner_.replan_queries[0].retrace.back().x, failed.install_path.back().x);
+  EXPECT_EQ(planner_.replan_queries[0].retrace_approach, failed.approach);
   EXPECT_TRUE(operator_.requests.empty());
 
   // Tree: step 1 (done), ReturnComponent, ReleaseBrace, the new steps for c1 and c2.

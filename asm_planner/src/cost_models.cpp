@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "asm_planner/drive_planner.h"
 #include "geometry2d.h"
 
 namespace asm_planner
@@ -83,6 +84,20 @@ EdgeCost EdgeCostModel::evaluateDrive(const Word*, const Pose2D& from, const Pos
   EdgeCost e;
   e.retrieve_path = {from, to};
   e.drive_to_storage = distance(from, to);
+  e.cost = e.drive_to_storage;
+  return e;
+}
+
+EdgeCost EdgeCostModel::evaluateRetrace(const Word*, const Pose2D& from,
+                                        const std::vector<Pose2D>& drive, int, int)
+{
+  EdgeCost e;
+  e.retrieve_path = retracePath(from, drive, DriveOptions().max_reverse);
+  e.feasible = !e.retrieve_path.empty();
+  if (!e.feasible)
+    e.reason = "no drive to retrace";
+  for (std::size_t i = 1; i < e.retrieve_path.size(); ++i)
+    e.drive_to_storage += distance(e.retrieve_path[i - 1], e.retrieve_path[i]);
   e.cost = e.drive_to_storage;
   return e;
 }

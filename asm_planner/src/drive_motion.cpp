@@ -2,6 +2,8 @@
 // sampling of a motion, and the canonical waypoint yaws (see drive_planner.h).
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include "asm_planner/drive_planner.h"
 #include "drive_internal.h"
@@ -35,6 +37,58 @@ SegmentMotion segmentMotion(const Pose2D& a, const Pose2D& b, double max_reverse
   m.turn_start = std::remainder(m.heading - a.yaw, 2.0 * M_PI);
   m.turn_end = std::remainder(b.yaw - m.heading, 2.0 * M_PI);
   return m;
+}
+
+std::vector<Pose2D> retracePath(const Pose2D& from, const std::vector<Pose2D>& drive,
+                                double max_reverse, double piece)
+{
+  if (drive.size() < 2)
+    return {};
+  piece = std::max(1e-2, std::min(piece, max_reverse));
+  // The segment `from` is on (the nearest), and where on it.
+  std::size_t seg = 0;
+  double best = std::numeric_limits<double>::infinity();
+  double at = 0.0;
+  for (std::size_t i = 0; i + 1 < drive.size(); ++i)
+  {
+    const Pose2D& a = drive[i];
+    const Pose2D& b = drive[i + 1];
+    const double dx = b.x - a.x, dy = b.y - a.y;
+    const double len2 = dx * dx + dy * dy;
+    const double t =
+        len2 > 1e-12 ? std::clamp(((from.x - a.x) * dx + (from.y - a.y) * dy) / len2, 0.0, 1.0)
+                     : 0.0;
+    const double d = std::hypot(a.x + t * dx - from.x, a.y + t * dy - from.y);
+    if (d < best - 1e-9)
+    {
+      best = d;
+      seg = i;
+      at = t;
+    }
+  }
+  std::vector<Pose2D> out{from};
+  for (std::size_t i = seg + 1; i-- > 0;)
+  {
+    const Pose2D& a = drive[i];
+    const Pose2D& b = drive[i + 1];
+    const double heading = segmentMotion(a, b, max_reverse).heading;
+    const double t0 = i == seg ? at : 1.0;
+    Pose2D q{a.x + t0 * (b.x - a.x), a.y + t0 * (b.y - a.y), heading};
+    if (i != seg)
+      out.push_back(q);  // at b: turn back onto this segment's heading
+    const double len = std::hypot(q.x - a.x, q.y - a.y);
+    const int n = static_cast<int>(std::ceil(len / piece - 1e-9));
+    for (int k = 1; k <= n; ++k)
+    {
+      const double f = static_cast<double>(k) / n;
+      out.push_back({q.x + f * (a.x - q.x), q.y + f * (a.y - q.y), heading});
+    }
+    if (n == 0 && i == seg)
+      out.push_back({a.x, a.y, heading});
+  }
+  if (std::fabs(std::remainder(out.back().yaw - drive.front().yaw, 2.0 * M_PI)) > 1e-9)
+    out.push_back(drive.front());  // the turn the drive began with, undone
+  return out;
 }
 
 Pose2D DrivePlanner::interpolate(const Pose2D& a, const Pose2D& b, double t) const

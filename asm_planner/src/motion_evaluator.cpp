@@ -130,6 +130,53 @@ EdgeCost MotionEdgeEvaluator::evaluateDrive(const Word* state, const Pose2D& fro
   return e;
 }
 
+EdgeCost MotionEdgeEvaluator::evaluateRetrace(const Word* state, const Pose2D& from,
+                                              const std::vector<Pose2D>& drive, int carried,
+                                              int approach)
+{
+  EdgeCost e;
+  e.feasible = false;
+  e.failed_subtask = "ReturnComponent";
+  const int n = impl_->model.size();
+  if (carried < 0 || carried >= n || approach < 0 ||
+      approach >= static_cast<int>(impl_->model.component(carried).approaches.size()))
+  {
+    e.reason = "no carried component or approach to retrace with";
+    return e;
+  }
+  const std::vector<Pose2D> path = retracePath(from, drive, impl_->options.drive.max_reverse);
+  if (path.size() < 2)
+  {
+    e.reason = "no drive to retrace";
+    return e;
+  }
+  std::shared_lock<std::shared_mutex> world_lock(impl_->world_mutex);
+  std::unique_ptr<Worker> w = impl_->acquire();
+  const std::vector<Word> words(state, state + wordsFor(impl_->model));
+  WorldScene scene{words.data(), carried, {}};
+  scene.carried = CarriedComponent{carried, MotionWorld::carriedYaw(impl_->model, carried, approach)};
+  w->world->setScene(scene);
+  std::size_t bad = 0;
+  for (std::size_t i = 1; i < path.size() && bad == 0; ++i)
+    if (!w->planner->motionFree(path[i - 1], path[i]))
+      bad = i;
+  const double clearance = bad ? 0.0 : w->planner->pathClearance(path, impl_->options.drive.clearance_cap);
+  impl_->release(std::move(w));
+  if (bad)
+  {
+    e.reason = "back along the carrying drive: the motion " + at(path[bad - 1]) + " -> " +
+               at(path[bad]) + " collides";
+    return e;
+  }
+  e.feasible = true;
+  e.failed_subtask.clear();
+  e.retrieve_path = path;
+  e.drive_to_storage = DrivePlanner::pathLength(path);
+  e.clearance = clearance;
+  e.cost = e.drive_to_storage;
+  return e;
+}
+
 std::size_t MotionEdgeEvaluator::addObstacle(const ObstacleSpec& obstacle)
 {
   std::unique_lock<std::shared_mutex> world_lock(impl_->world_mutex);

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "asm_planner/plan_validator.h"
+#include "drive_internal.h"
 
 namespace asm_planner
 {
@@ -247,6 +248,17 @@ ReplanResult RecoveryPlanner::replan(const ReplanRequest& request)
         Outcome::failure(StatusCode::INVALID_REQUEST, "the braced component does not exist"));
   if (request.has_robot_pose && !finitePose(request.robot_pose))
     return done(Outcome::failure(StatusCode::INVALID_REQUEST, "robot pose must be finite"));
+  for (const Pose2D& p : request.retrace)
+    if (!finitePose(p))
+      return done(Outcome::failure(StatusCode::INVALID_REQUEST, "retrace: poses must be finite"));
+  if (!request.retrace.empty() &&
+      (request.carried < 0 || request.retrace_approach < 0 ||
+       request.retrace_approach >=
+           static_cast<int>(model.component(request.carried).approaches.size())))
+    return done(Outcome::failure(
+        StatusCode::INVALID_REQUEST,
+        "retrace: needs a carried component and one of its approaches (got approach " +
+            std::to_string(request.retrace_approach) + ")"));
   const Outcome obstacles_ok = checkObstacles(request.obstacles);
   if (!obstacles_ok.ok())
     return done(obstacles_ok);
@@ -258,7 +270,29 @@ ReplanResult RecoveryPlanner::replan(const ReplanRequest& request)
   if (request.carried >= 0)
   {
     const Component& c = model.component(request.carried);
-    const EdgeCost drive = costs_.evaluateDrive(s.data(), robot, c.pick, request.carried);
+    EdgeCost drive = costs_.evaluateDrive(s.data(), robot, c.pick, request.carried);
+    if (!drive.feasible && !request.retrace.empty())
+    {
+      EdgeCost back = costs_.evaluateRetrace(s.data(), robot, request.retrace, request.carried,
+                                             request.retrace_approach);
+      const Pose2D end = back.feasible ? back.retrieve_path.back() : c.pick;
+      if (back.feasible && distance(end, c.pick) > 1e-3)
+      {
+        // The drive began elsewhere than at the slot (a repaired step's): on from its start.
+        const EdgeCost rest = costs_.evaluateDrive(s.data(), end, c.pick, request.carried);
+        back.feasible = rest.feasible;
+        back.reason = "then from " + drive_detail::formatPose(end) + ": " + rest.reason;
+        if (rest.feasible && !rest.retrieve_path.empty())
+          back.retrieve_path.insert(back.retrieve_path.end(), rest.retrieve_path.begin() + 1,
+                                    rest.retrieve_path.end());
+        back.drive_to_storage += rest.drive_to_storage;
+        back.cost += rest.cost;
+      }
+      if (back.feasible)
+        drive = back;
+      else
+        drive.reason += "; " + back.reason;
+    }
     if (!drive.feasible)
       return done(Outcome::failure(StatusCode::INFEASIBLE, "setup: ReturnComponent of " + c.id +
                                                                " to its slot: " + drive.reason));

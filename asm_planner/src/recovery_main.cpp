@@ -254,6 +254,11 @@ int main(int argc, char** argv)
     req.has_robot_pose = true;
     req.robot_pose = robot;
     req.carried = carrying ? failed.component : -1;
+    if (carrying)
+    {
+      req.retrace = failed.install_path;  // as the executive sends it
+      req.retrace_approach = failed.approach;
+    }
     req.braced = braced && failed.brace.needed ? failed.brace.component : -1;
     req.impassable.push_back(ImpassableEdge{installed, failed.component, -1});
     req.obstacles = obstacles;

@@ -3,10 +3,12 @@
 
 #include <cmath>
 
+#include "asm_planner/drive_planner.h"
 #include "asm_planner/goal_parser.h"
 #include "asm_planner/motion_cost.h"
 #include "asm_planner/plan_validator.h"
 #include "asm_planner/recovery.h"
+#include "asm_planner/state_table.h"
 #include "scenario_goal.h"
 
 using namespace asm_planner;
@@ -187,4 +189,144 @@ TEST(Replan, SameRequestSamePlan)
   const ReplanResult x = ra.replan(req), y = rb.replan(req);
   ASSERT_TRUE(x.outcome.ok() && y.outcome.ok());
   EXPECT_EQ(planToYaml(x.plan, a.model), planToYaml(y.plan, b.model));
+}
+
+namespace
+{
+/// The proxy, except that no drive between two poses is found (a ReturnComponent from a robot
+/// wedged where the sampling planner finds nothing).
+class NoOneOffDrives : public GeometricProxyCost
+{
+ public:
+  using GeometricProxyCost::GeometricProxyCost;
+  EdgeCost evaluateDrive(const Word*, const Pose2D&, const Pose2D&, int) override
+  {
+    EdgeCost e;
+    e.feasible = false;
+    e.reason = "no path (test)";
+    return e;
+  }
+};
+
+std::vector<Word> stateWords(const AssemblyGraph& graph, const std::vector<int>& installed)
+{
+  std::vector<Word> s(static_cast<std::size_t>(graph.words()), 0);
+  for (int c : installed)
+    setBit(s.data(), c);
+  return s;
+}
+}  // namespace
+
+TEST(Retrace, BacksAlongTheDriveWithTheHeadingsItWasDrivenWith)
+{
+  // Backed out of the slot (driven backwards), turned left, 3 m north, turned right, 2 m east.
+  const std::vector<Pose2D> drive{{0.0, 0.0, 0.0}, {-0.6, 0.0, 0.0}, {-0.6, 3.0, M_PI / 2},
+                                  {1.4, 3.0, 0.0}};
+  const Pose2D from{-0.58, 1.5, M_PI / 2 + 0.02};  // halfway north, drifted 2 cm
+  const std::vector<Pose2D> back = retracePath(from, drive, 1.5, 1.0);
+  ASSERT_EQ(back.size(), 5u);
+  EXPECT_DOUBLE_EQ(back[0].x, from.x);
+  // North part backwards, in two pieces of 0.75 m.
+  for (int i : {1, 2})
+  {
+    EXPECT_NEAR(back[i].x, -0.6, 1e-9);
+    EXPECT_NEAR(back[i].yaw, M_PI / 2, 1e-9);
+    EXPECT_TRUE(segmentMotion(back[i - 1], back[i], 1.5).reverse) << i;
+  }
+  EXPECT_NEAR(back[2].y, 0.0, 1e-9);
+  // The left turn undone in place, then forwards into the slot (it was backed out of).
+  EXPECT_NEAR(back[3].yaw, 0.0, 1e-9);
+  EXPECT_NEAR(segmentMotion(back[2], back[3], 1.5).length, 0.0, 1e-9);
+  EXPECT_FALSE(segmentMotion(back[3], back[4], 1.5).reverse);
+  EXPECT_NEAR(back[4].x, 0.0, 1e-9);
+  EXPECT_NEAR(back[4].y, 0.0, 1e-9);
+  EXPECT_NEAR(back[4].yaw, drive[0].yaw, 1e-9);
+  // From the end of the drive: the east part backwards first, the right turn undone.
+  const std::vector<Pose2D> whole = retracePath(drive.back(), drive, 1.5, 1.0);
+  ASSERT_GE(whole.size(), 4u);
+  EXPECT_TRUE(segmentMotion(whole[0], whole[1], 1.5).reverse);
+  EXPECT_NEAR(whole.back().x, 0.0, 1e-9);
+  EXPECT_TRUE(retracePath(from, {drive[0]}, 1.5).empty());
+}
+
+TEST(Retrace, MotionEvaluatorChecksTheWayBack)
+{
+  Fixture f("single_square.yaml");
+  ASSERT_TRUE(f.result.outcome.ok());
+  const PlanStep* step = nullptr;
+  for (const PlanStep& s : f.result.plan.steps)
+    if (s.install_path.size() >= 3 && !s.source.empty())
+      step = &s;
+  ASSERT_NE(step, nullptr);
+  const std::vector<Word> state = stateWords(f.graph, step->source);
+  const Pose2D from = step->install_path.back();
+  const EdgeCost back =
+      f.motion.evaluateRetrace(state.data(), from, step->install_path, step->component,
+                               step->approach);
+  ASSERT_TRUE(back.feasible) << back.reason;
+  EXPECT_NEAR(back.retrieve_path.back().x, step->install_path.front().x, 1e-9);
+  EXPECT_NEAR(back.retrieve_path.back().y, step->install_path.front().y, 1e-9);
+  EXPECT_GT(back.drive_to_storage, 0.0);
+
+  // An obstacle observed on the way back: refused, naming the motion.
+  const Pose2D mid = back.retrieve_path[back.retrieve_path.size() / 2];
+  f.motion.addObstacle(ObstacleSpec{"box", {{mid.x, mid.y}}, {{0.3, 0.3}}, 0.0, 1.0});
+  const EdgeCost blocked =
+      f.motion.evaluateRetrace(state.data(), from, step->install_path, step->component,
+                               step->approach);
+  EXPECT_FALSE(blocked.feasible);
+  EXPECT_NE(blocked.reason.find("collides"), std::string::npos) << blocked.reason;
+}
+
+TEST(Replan, ReturnComponentBacksOutAlongTheCarryingDriveWhenItFindsNoPath)
+{
+  const GoalSpec goal = test::scenarioGoal("single_square.yaml");
+  const AssemblyModel model(goal);
+  const AssemblyGraph graph(model);
+  NoOneOffDrives costs(model);
+  SearchOptions options;
+  AssemblyPlanner planner(graph, costs, nullptr);
+  planner.setup(options);
+  const PlanResult planned = planner.solve();
+  ASSERT_TRUE(planned.outcome.ok()) << planned.outcome.message;
+  const PlanStep& failed = planned.plan.steps[2];
+  const Component& c = model.component(failed.component);
+  const std::vector<Pose2D> drive{c.pick, c.approaches[failed.approach]};
+
+  ReplanRequest req;
+  req.installed = failed.source;
+  req.has_robot_pose = true;
+  req.robot_pose = drive.back();
+  req.carried = failed.component;
+  RecoveryPlanner recovery(graph, costs, nullptr, options);
+  const ReplanResult refused = recovery.replan(req);
+  EXPECT_EQ(refused.outcome.code, StatusCode::INFEASIBLE);
+  EXPECT_NE(refused.outcome.message.find("ReturnComponent"), std::string::npos);
+
+  req.retrace = drive;
+  req.retrace_approach = failed.approach;
+  const ReplanResult r = recovery.replan(req);
+  ASSERT_EQ(r.outcome.code, StatusCode::SUCCESS) << r.outcome.message;
+  ASSERT_FALSE(r.plan.setup.empty());
+  EXPECT_EQ(r.plan.setup[0].type, "ReturnComponent");
+  const std::vector<Pose2D> expected = retracePath(req.robot_pose, drive, 1.5);
+  ASSERT_EQ(r.plan.setup[0].path.size(), expected.size());
+  EXPECT_NEAR(r.plan.setup[0].path.back().x, c.pick.x, 1e-9);
+  EXPECT_NEAR(r.plan.setup[0].path.back().y, c.pick.y, 1e-9);
+
+  // A drive that did not start at the slot, and no way on from its start: refused, saying so.
+  req.retrace = {c.approaches[failed.approach], c.approaches[failed.approach]};
+  req.retrace[0].x += 1.0;
+  const ReplanResult elsewhere = recovery.replan(req);
+  EXPECT_EQ(elsewhere.outcome.code, StatusCode::INFEASIBLE);
+  EXPECT_NE(elsewhere.outcome.message.find("then from"), std::string::npos)
+      << elsewhere.outcome.message;
+
+  // Malformed: a retrace without a carried component, an approach that does not exist.
+  req.retrace = drive;
+  req.retrace_approach = 99;
+  EXPECT_EQ(recovery.replan(req).outcome.code, StatusCode::INVALID_REQUEST);
+  req.retrace_approach = 0;
+  req.carried = -1;
+  EXPECT_EQ(recovery.replan(req).outcome.code, StatusCode::INVALID_REQUEST);
 }

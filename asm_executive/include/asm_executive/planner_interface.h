@@ -39,6 +39,10 @@ struct ReplanQuery
   int braced = -1;   ///< component the crane braces, or -1
   std::vector<ImpassableEdge> impassable;
   std::vector<Obstacle> obstacles;  ///< observed since the plan was made
+  /// The carrying drive the robot was on (the failed step's install path) and the approach it
+  /// carried for: a ReturnComponent with no path of its own backs out along it.
+  std::vector<Pose2D> retrace;
+  int retrace_approach = 0;
 };
 
 /// Answer to a re-plan request.

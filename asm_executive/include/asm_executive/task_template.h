@@ -14,6 +14,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <set>
 #include <vector>
 
@@ -55,23 +56,35 @@ class TaskTemplate
   std::unique_ptr<Task> buildSubTask(const StepParams& step, int index, SubTaskKind kind);
   /// One setup task.
   std::unique_ptr<Task> buildSetupTask(const SetupTaskParams& setup);
+  /// The last leg of a docked drive: its run-in point and its end.
+  struct Dock
+  {
+    Pose2D run_in, end;
+  };
   /// Adds a drive to `task`: one Goto, or with ExecutiveConfig::dock_align (three or more
   /// waypoints and markers to see) Goto to the run-in point, Align on `markers`, Goto to the end;
-  /// with ExecutiveConfig::pre_align_distance also an optional Align on the way.
-  void addDrive(SubTask& task, const BehaviourParams& go, const std::vector<int>& markers);
+  /// with ExecutiveConfig::pre_align_distance also an optional Align on the way (on `markers` and
+  /// landmarks()). Returns the dock when it docked.
+  std::optional<Dock> addDrive(SubTask& task, const BehaviourParams& go,
+                               const std::vector<int>& markers);
   /// Adds an Align on `markers` to `task` (the other parameters from `base`; carrying, with the
-  /// pickUpAgain fallback).
-  void addAlign(SubTask& task, const BehaviourParams& base, const std::vector<int>& markers);
+  /// pickUpAgain fallback). `look_again` (if any) runs before each retry after
+  /// MARKERS_NOT_VISIBLE, instead of the relocalising Align.
+  void addAlign(SubTask& task, const BehaviourParams& base, const std::vector<int>& markers,
+                std::unique_ptr<Task> look_again = nullptr);
   /// One Goto of a drive; carrying, with the pickUpAgain fallback.
   std::unique_ptr<Task> buildDrive(const BehaviourParams& go);
   /// An Align that counts as done when the markers are not in view (no retries); carrying,
   /// with the pickUpAgain fallback.
   std::unique_ptr<Task> buildOptionalAlign(const BehaviourParams& params);
   /// One behaviour task with its contingency handlers (`first`, if any, before the retries; a
-  /// Goto's retries with ExecutiveConfig::relocalise_on_retry Align on landmarks() first).
+  /// Goto's retries with ExecutiveConfig::relocalise_on_retry Align on landmarks() first; an
+  /// Align's retries after MARKERS_NOT_VISIBLE run `blind_prepare` first when given, else
+  /// that relocalising Align).
   std::unique_ptr<Task> buildBehaviour(const BehaviourParams& params,
                                        BehaviourTask::Effect on_success = {},
-                                       std::unique_ptr<FailureHandler> first = nullptr);
+                                       std::unique_ptr<FailureHandler> first = nullptr,
+                                       std::unique_ptr<Task> blind_prepare = nullptr);
 
   /// The context.
   const ExecutiveContext& context() const { return context_; }
@@ -86,6 +99,13 @@ class TaskTemplate
   /// nullptr for one that does not carry.
   std::unique_ptr<FailureHandler> pickUpAgain(const BehaviourParams& params,
                                               std::unique_ptr<Task> then);
+  /// `markers` and landmarks(), sorted, without repeats.
+  std::vector<int> withLandmarks(const std::vector<int>& markers) const;
+  /// With ExecutiveConfig::look_back_distance: Goto `back`, an optional Align on withLandmarks
+  /// (`markers`), Goto `here` (a docking Align's prepare: a base too close to its markers, or
+  /// beside them, sees them from further back); nullptr when off.
+  std::unique_ptr<Task> lookAgain(const BehaviourParams& base, const Pose2D& back,
+                                  const Pose2D& here, const std::vector<int>& markers);
   /// buildOptionalAlign without the fallback.
   std::unique_ptr<BehaviourTask> optionalAlign(const BehaviourParams& params);
   /// The behaviour task alone, with only the escalation of ExecutiveConfig::operator_only (every

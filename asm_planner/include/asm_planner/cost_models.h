@@ -85,6 +85,14 @@ class EdgeCostModel
   /// is none. The default drives straight.
   virtual EdgeCost evaluateDrive(const Word* state, const Pose2D& from, const Pose2D& to,
                                  int carried);
+  /// The way back along `drive` (a carrying drive the robot was on, from its start; see
+  /// retracePath in drive_planner.h) from `from`, checked with the partial structure `state`
+  /// and component `carried` held as for approach `approach`, for a ReturnComponent that finds
+  /// no path of its own (the way in is a way out). The path goes into `retrieve_path`, its
+  /// length into `drive_to_storage`; infeasible with a reason naming the motion that collides.
+  /// The default accepts it unchecked.
+  virtual EdgeCost evaluateRetrace(const Word* state, const Pose2D& from,
+                                   const std::vector<Pose2D>& drive, int carried, int approach);
   /// True when evaluate() is thread-safe and costly enough to run several at once (the lazy
   /// search then evaluates SearchOptions::threads edges together).
   virtual bool parallelSafe() const { return false; }

@@ -65,6 +65,16 @@ struct SegmentMotion
 /// The skid-steer motion of the segment a -> b.
 SegmentMotion segmentMotion(const Pose2D& a, const Pose2D& b, double max_reverse);
 
+/// The way back along `drive` (waypoints, start first, under the skid-steer contract) for a
+/// robot standing at `from` on it or near it: from the nearest segment back to the drive's
+/// start, every segment in reverse order and driven with the heading it was driven with (so
+/// backwards where it was driven forwards, in pieces of at most `piece` metres, below
+/// `max_reverse`), the turns at its waypoints undone in place, ending at drive.front() with its
+/// yaw. The motion sweeps what the drive swept. `from` first; empty when `drive` has fewer than
+/// two poses.
+std::vector<Pose2D> retracePath(const Pose2D& from, const std::vector<Pose2D>& drive,
+                                double max_reverse, double piece = 1.0);
+
 /// A planned drive.
 struct DriveResult
 {

@@ -53,6 +53,13 @@ struct ReplanRequest
   int braced = -1;    ///< component the crane braces, or -1
   std::vector<ImpassableEdge> impassable;
   std::vector<ObstacleSpec> obstacles;
+  /// The carrying drive the robot was on when it stopped (the failed step's install path, from
+  /// the pick pose; empty: none), and the approach it carried `carried` for. When the
+  /// ReturnComponent finds no path of its own, it drives back along this one (see
+  /// EdgeCostModel::evaluateRetrace): a robot that drove a beam into a corridor too narrow to
+  /// turn in can always back out the way it came.
+  std::vector<Pose2D> retrace;
+  int retrace_approach = 0;
 };
 
 /// Re-plan: SUCCESS with setup tasks and steps from the current state to the goal.
