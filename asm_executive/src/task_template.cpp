@@ -83,12 +83,9 @@ std::unique_ptr<Task> TaskTemplate::buildSubTask(const StepParams& step, int ind
       BehaviourParams go = base;
       go.kind = BehaviourKind::GOTO;
       go.waypoints = step.retrieve_path;
-      const auto dock = addDrive(*t, go, step.retrieve_markers);
+      const bool docked = addDrive(*t, go, step.retrieve_markers);
       if (context_.config->align_before_grasp)
-      {
-        addAlign(*t, base, step.retrieve_markers,
-                 dock ? lookAgain(base, dock->run_in, dock->end, step.retrieve_markers) : nullptr);
-      }
+        addFinalAlign(*t, base, step.retrieve_markers, docked);
       BehaviourParams grasp = base;
       grasp.kind = BehaviourKind::MANIPULATE;
       grasp.mode = ManipulateMode::GRASP;
@@ -138,9 +135,8 @@ std::unique_ptr<Task> TaskTemplate::buildSubTask(const StepParams& step, int ind
       go.kind = BehaviourKind::GOTO;
       go.waypoints = step.install_path;
       go.carrying = true;
-      const auto dock = addDrive(*t, go, step.install_markers);
-      addAlign(*t, go, step.install_markers,
-               dock ? lookAgain(go, dock->run_in, dock->end, step.install_markers) : nullptr);
+      const bool docked = addDrive(*t, go, step.install_markers);
+      addFinalAlign(*t, go, step.install_markers, docked);
       BehaviourParams put = base;
       put.kind = BehaviourKind::MANIPULATE;
       put.mode = ManipulateMode::INSTALL;
@@ -178,8 +174,8 @@ std::unique_ptr<Task> TaskTemplate::buildSubTask(const StepParams& step, int ind
   return t;
 }
 
-std::optional<TaskTemplate::Dock> TaskTemplate::addDrive(SubTask& task, const BehaviourParams& go,
-                                                         const std::vector<int>& markers)
+bool TaskTemplate::addDrive(SubTask& task, const BehaviourParams& go,
+                            const std::vector<int>& markers)
 {
   const ExecutiveConfig& cfg = *context_.config;
   const std::vector<Pose2D>& w = go.waypoints;
@@ -187,7 +183,7 @@ std::optional<TaskTemplate::Dock> TaskTemplate::addDrive(SubTask& task, const Be
   if (n < 2)
   {
     task.addChild(buildDrive(go));  // nothing to split (an empty path fails in the Goto)
-    return std::nullopt;
+    return false;
   }
   auto length = [&w](std::size_t i)
   { return std::hypot(w[i].x - w[i - 1].x, w[i].y - w[i - 1].y); };
@@ -248,7 +244,7 @@ std::optional<TaskTemplate::Dock> TaskTemplate::addDrive(SubTask& task, const Be
   if (!dock)
   {
     driveTo(n - 1);
-    return std::nullopt;
+    return false;
   }
   driveTo(n - 2);
   const Pose2D& run_in = w[n - 2];
@@ -263,7 +259,25 @@ std::optional<TaskTemplate::Dock> TaskTemplate::addDrive(SubTask& task, const Be
   }
   addAlign(task, go, markers, len > 1e-6 ? lookAgain(go, behind, run_in, markers) : nullptr);
   driveTo(n - 1, false);
-  return Dock{run_in, end};
+  return true;
+}
+
+void TaskTemplate::addFinalAlign(SubTask& task, const BehaviourParams& base,
+                                 const std::vector<int>& markers, bool docked)
+{
+  if (!docked)
+  {
+    addAlign(task, base, markers);
+    return;
+  }
+  // The Align at the run-in point localised the base a straight docking segment ago: this one
+  // refines the pose when the markers are in view, and is skipped when they are not (from a
+  // pose next to the structure, with a component in the gripper, they often are not).
+  BehaviourParams align = base;
+  align.kind = BehaviourKind::ALIGN;
+  align.waypoints.clear();
+  align.markers = markers;
+  task.addChild(buildOptionalAlign(align));
 }
 
 std::vector<int> TaskTemplate::withLandmarks(const std::vector<int>& markers) const
@@ -279,9 +293,9 @@ std::unique_ptr<Task> TaskTemplate::lookAgain(const BehaviourParams& base, const
   const ExecutiveConfig& cfg = *context_.config;
   if (!cfg.dock_align || cfg.look_back_distance <= 0.0)
     return nullptr;
-  // Back along the approach (the way the base came, or its straight extension behind the run-in
-  // point), look at whatever is in view, drive back. The retry's Align then sees the markers
-  // from where the plan meant it to.
+  // Back along the straight extension of the docking segment behind the run-in point, look at
+  // whatever is in view, drive back. The retry's Align then sees the markers from where the
+  // plan meant it to.
   BehaviourParams out = base;
   out.kind = BehaviourKind::GOTO;
   out.waypoints = {back};

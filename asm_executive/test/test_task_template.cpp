@@ -291,9 +291,9 @@ TEST_F(TemplateTest, DockAlignCorrectsDriftBeforeTheLastSegment)
 TEST_F(TemplateTest, BlindDockingAlignBacksOutAndLooksAgain)
 {
   // c1's install drive: (6, -3) -> run-in (2, 1) -> end (1, 1). The Align at the run-in point
-  // sees nothing once: the base backs out 0.4 m along the approach line, looks at any marker,
-  // drives back, and the Align runs again. Then the Align at the end sees nothing once: back to
-  // the run-in point, look, drive to the end, Align again.
+  // sees nothing once: the base backs out 0.4 m along the docking line, looks at any marker,
+  // drives back, and the Align runs again. The Align at the end then sees nothing: after the
+  // run-in point's Align it is optional, and the install follows.
   ExecutiveConfig on;
   on.dock_align = true;
   on.look_back_distance = 0.4;
@@ -309,9 +309,9 @@ TEST_F(TemplateTest, BlindDockingAlignBacksOutAndLooksAgain)
   std::vector<BehaviourParams> gotos;
   const std::vector<std::string> install = installBehaviours(factory_, "c1", &gotos);
   const std::string GO = "InstallComponent/Goto", LOOK = "InstallComponent/Align";
-  EXPECT_EQ(install, (std::vector<std::string>{GO, LOOK, GO, LOOK, GO, LOOK, GO, LOOK, GO, LOOK,
-                                               GO, LOOK, "InstallComponent/Manipulate"}));
-  ASSERT_EQ(gotos.size(), 6u);
+  EXPECT_EQ(install, (std::vector<std::string>{GO, LOOK, GO, LOOK, GO, LOOK, GO, LOOK,
+                                               "InstallComponent/Manipulate"}));
+  ASSERT_EQ(gotos.size(), 4u);
   auto at = [](const BehaviourParams& g, double x, double y)
   {
     return g.waypoints.size() == 1u && std::fabs(g.waypoints[0].x - x) < 1e-9 &&
@@ -320,20 +320,18 @@ TEST_F(TemplateTest, BlindDockingAlignBacksOutAndLooksAgain)
   EXPECT_TRUE(at(gotos[1], 2.4, 1.0)) << "0.4 m behind the run-in point, away from the end";
   EXPECT_TRUE(at(gotos[2], 2.0, 1.0)) << "back to the run-in point";
   EXPECT_TRUE(at(gotos[3], 1.0, 1.0)) << "the dock";
-  EXPECT_TRUE(at(gotos[4], 2.0, 1.0)) << "from the end, back to the run-in point";
-  EXPECT_TRUE(at(gotos[5], 1.0, 1.0)) << "and to the end again";
   for (const BehaviourParams& g : gotos)
     EXPECT_TRUE(g.carrying);
-  // The looks ask for every marker of the plan so far, the retries for the step's own.
+  // The look asks for every marker of the plan, the retry for the step's own.
   std::vector<std::size_t> asked;
   for (const BehaviourParams& p : factory_.params)
     if (p.subtask == "InstallComponent" && p.component_id == "c1" && p.kind == BehaviourKind::ALIGN)
       asked.push_back(p.markers.size());
-  ASSERT_EQ(asked.size(), 6u);
+  ASSERT_EQ(asked.size(), 4u);
   EXPECT_GT(asked[1], asked[0]);
   EXPECT_EQ(asked[2], asked[0]);
-  EXPECT_GT(asked[4], asked[3]);
-  EXPECT_EQ(ex.world().recoveries.contingency, 2);
+  EXPECT_EQ(ex.world().recoveries.contingency, 1);
+  EXPECT_EQ(ex.world().installed, (std::set<int>{0, 1, 2}));
 
   // Off: the retry Aligns on the spot.
   factory_.started.clear();
@@ -346,6 +344,7 @@ TEST_F(TemplateTest, BlindDockingAlignBacksOutAndLooksAgain)
   runToEnd(plain, clock_);
   EXPECT_EQ(plain.status(), NodeStatus::SUCCEEDED);
   EXPECT_EQ(factory_.count("InstallComponent/Goto/c1"), 2);
+  EXPECT_EQ(factory_.count("InstallComponent/Align/c1"), 3);  // run-in, its retry, the end
 }
 
 TEST_F(TemplateTest, AlignsOnTheWayAreOptionalAndLongLastSegmentsAreNoRunIn)

@@ -62,12 +62,11 @@ struct ExecutiveConfig
   /// and the retry (and a repair after it) then starts from where it really is. Off in the
   /// core's defaults; executive_node turns it on.
   bool relocalise_on_retry = false;
-  /// With dock_align: before each retry of a docking Align (at the run-in point, or at the end
-  /// of a docked drive) that saw none of its markers, the base backs out along its approach
-  /// (this far (m) behind the run-in point; from the end, to the run-in point), Aligns on any
-  /// marker in view there (optional) and drives back. A base that drifted too close to its
-  /// markers, or beside them, has them out of its camera's view. <= 0: off (the retry Aligns on
-  /// the spot, after relocalise_on_retry's Align).
+  /// With dock_align: before each retry of the Align at a run-in point that saw none of its
+  /// markers, the base backs out this far (m) along the docking line, Aligns on any marker in
+  /// view there (optional) and drives back to the run-in point. A base that drifted too close
+  /// to its markers, or beside them, has them out of its camera's view. <= 0: off (the retry
+  /// Aligns on the spot, after relocalise_on_retry's Align).
   double look_back_distance = 0.0;
 
   /// The retry limits of `kind`.

@@ -14,7 +14,6 @@
 #pragma once
 
 #include <memory>
-#include <optional>
 #include <set>
 #include <vector>
 
@@ -56,17 +55,15 @@ class TaskTemplate
   std::unique_ptr<Task> buildSubTask(const StepParams& step, int index, SubTaskKind kind);
   /// One setup task.
   std::unique_ptr<Task> buildSetupTask(const SetupTaskParams& setup);
-  /// The last leg of a docked drive: its run-in point and its end.
-  struct Dock
-  {
-    Pose2D run_in, end;
-  };
   /// Adds a drive to `task`: one Goto, or with ExecutiveConfig::dock_align (three or more
-  /// waypoints and markers to see) Goto to the run-in point, Align on `markers`, Goto to the end;
-  /// with ExecutiveConfig::pre_align_distance also an optional Align on the way (on `markers` and
-  /// landmarks()). Returns the dock when it docked.
-  std::optional<Dock> addDrive(SubTask& task, const BehaviourParams& go,
-                               const std::vector<int>& markers);
+  /// waypoints and markers to see) Goto to the run-in point, Align on `markers` (with
+  /// lookAgain), Goto to the end; with ExecutiveConfig::pre_align_distance also an optional
+  /// Align on the way (on `markers` and landmarks()). True when it docked.
+  bool addDrive(SubTask& task, const BehaviourParams& go, const std::vector<int>& markers);
+  /// The Align at the end of a drive (before the grasp or the install): addAlign, or after a
+  /// docked drive (`docked`) an optional Align: the run-in point's Align localised the base.
+  void addFinalAlign(SubTask& task, const BehaviourParams& base, const std::vector<int>& markers,
+                     bool docked);
   /// Adds an Align on `markers` to `task` (the other parameters from `base`; carrying, with the
   /// pickUpAgain fallback). `look_again` (if any) runs before each retry after
   /// MARKERS_NOT_VISIBLE, instead of the relocalising Align.
@@ -102,7 +99,7 @@ class TaskTemplate
   /// `markers` and landmarks(), sorted, without repeats.
   std::vector<int> withLandmarks(const std::vector<int>& markers) const;
   /// With ExecutiveConfig::look_back_distance: Goto `back`, an optional Align on withLandmarks
-  /// (`markers`), Goto `here` (a docking Align's prepare: a base too close to its markers, or
+  /// (`markers`), Goto `here` (the run-in Align's prepare: a base too close to its markers, or
   /// beside them, sees them from further back); nullptr when off.
   std::unique_ptr<Task> lookAgain(const BehaviourParams& base, const Pose2D& back,
                                   const Pose2D& here, const std::vector<int>& markers);
