@@ -175,7 +175,7 @@ std::unique_ptr<Task> TaskTemplate::buildSubTask(const StepParams& step, int ind
 }
 
 bool TaskTemplate::addDrive(SubTask& task, const BehaviourParams& go,
-                            const std::vector<int>& markers)
+                            const std::vector<int>& markers, bool put_back)
 {
   const ExecutiveConfig& cfg = *context_.config;
   const std::vector<Pose2D>& w = go.waypoints;
@@ -247,6 +247,15 @@ bool TaskTemplate::addDrive(SubTask& task, const BehaviourParams& go,
     return false;
   }
   driveTo(n - 2);
+  if (put_back)
+  {
+    BehaviourParams look = go;
+    look.kind = BehaviourKind::ALIGN;
+    look.waypoints.clear();
+    look.markers = markers;
+    task.addChild(buildOptionalAlign(look));
+    return true;  // the put-back drives the last segment
+  }
   const Pose2D& run_in = w[n - 2];
   const Pose2D& end = w[n - 1];
   const double len = length(n - 1);
@@ -405,12 +414,24 @@ std::unique_ptr<Task> TaskTemplate::buildSetupTask(const SetupTaskParams& setup)
     p.slot = setup.slot;
     p.carrying = true;
     const int c = setup.component;
-    return buildBehaviour(p,
-                          [c](WorldState& w, const BehaviourResult&)
-                          {
-                            if (w.carried == c || c < 0)
-                              w.carried = -1;
-                          });
+    auto put_back = [c](WorldState& w, const BehaviourResult&)
+    {
+      if (w.carried == c || c < 0)
+        w.carried = -1;
+    };
+    if (!context_.config->dock_align || setup.path.size() < 2 || c < 0 || landmarks_.empty())
+      return buildBehaviour(p, put_back);
+    // Driven like every drive: the Aligns on the way and at the run-in point (on any marker in
+    // view, all optional: the slot's neighbours may be gone) correct the drift of a drive that
+    // often crosses the room, before the slot must be within the gripper's reach. The put-back
+    // then drives the last bit from wherever the drive ended, also when it is retried.
+    auto t = std::make_unique<SubTask>(p.subtask, setup.component_id + " to its slot");
+    BehaviourParams go = p;
+    go.kind = BehaviourKind::GOTO;
+    addDrive(*t, go, landmarks(), true);
+    p.waypoints = {setup.path.back()};
+    t->addChild(buildBehaviour(p, put_back));
+    return t;
   }
   p.kind = BehaviourKind::RELEASE_BRACE;
   p.crane.needed = true;

@@ -579,3 +579,48 @@ TEST_F(TemplateTest, RestartedExecutiveResumesByReplanning)
   runToEnd(fourth, clock_);
   EXPECT_EQ(fourth.world().installed, (std::set<int>{0, 1, 2}));
 }
+
+TEST_F(TemplateTest, DockedReturnComponentAlignsBeforeThePutBack)
+{
+  // A re-plan while carrying c1 returns it along a 4-waypoint path: with dock_align the setup
+  // task is a sub-task: Goto to the run-in point, an optional Align on every marker (here out
+  // of view: ignored), then the put-back from the end of the path.
+  ExecutiveConfig on;
+  on.dock_align = true;
+  const PlanData plan = makePlan(3);
+  planner_.on_replan = [&](const ReplanQuery& q)
+  {
+    ReplanAnswer a = completeFrom(plan, q);
+    a.setup[0].path = {Pose2D{3.0, -3.0, 0.0}, Pose2D{6.0, -3.0, 0.0}, Pose2D{11.0, -3.0, 0.0},
+                       Pose2D{11.0, -3.6, -1.57}};
+    return a;
+  };
+  Progress saved = makeProgress(WorldState(), plan.steps, 1);
+  saved.installed = {0};
+  saved.carried = 1;
+  Executive ex(on, factory_, planner_, &operator_, clock_);
+  factory_.add("ReturnComponent/Align/c1", Script::fail(FailureType::MARKERS_NOT_VISIBLE));
+  ASSERT_EQ(ex.resume(saved), OutcomeCode::SUCCESS);
+  ASSERT_GE(ex.tree()->childCount(), 1u);
+  EXPECT_EQ(ex.tree()->child(0).name(), "ReturnComponent");
+  EXPECT_EQ(ex.tree()->child(0).kind(), "SubTask");
+  runToEnd(ex, clock_);
+  EXPECT_EQ(ex.status(), NodeStatus::SUCCEEDED);
+  std::vector<std::string> ret;
+  std::vector<BehaviourParams> params;
+  for (std::size_t i = 0; i < factory_.started.size(); ++i)
+    if (factory_.started[i].rfind("ReturnComponent/", 0) == 0)
+    {
+      ret.push_back(factory_.started[i]);
+      params.push_back(factory_.params[i]);
+    }
+  ASSERT_EQ(ret, (std::vector<std::string>{"ReturnComponent/Goto/c1", "ReturnComponent/Align/c1",
+                                           "ReturnComponent/ReturnComponent/c1"}));
+  EXPECT_EQ(params[0].waypoints.size(), 3u);  // to the run-in point
+  EXPECT_TRUE(params[0].carrying);
+  EXPECT_GT(params[1].markers.size(), 4u);  // every marker of the plan
+  ASSERT_EQ(params[2].waypoints.size(), 1u);
+  EXPECT_EQ(params[2].waypoints[0].y, -3.6);
+  EXPECT_EQ(ex.world().installed, (std::set<int>{0, 1, 2}));
+  EXPECT_EQ(factory_.count("RetrieveComponent/Goto/c1"), 1);  // fetched again after the return
+}

@@ -133,7 +133,10 @@ void SimWorld::updateFaults()
       duration = 3.0;
     if (f.type == FaultType::DROP_IN_TRANSIT)
     {
-      if (carried_ >= 0 && (f.target.empty() || f.target == model_->component(carried_).id) &&
+      // In transit: while a Goto carries it. A drop between behaviours (just after the grasp)
+      // would end no behaviour, and the executive would drive on believing it holds it.
+      if (carried_ >= 0 && goto_ && state_.running() &&
+          (f.target.empty() || f.target == model_->component(carried_).id) &&
           time_ >= r.fire_time + param(f, "delay", 0.0) - 1e-9)
         applyDrop(r);
       continue;

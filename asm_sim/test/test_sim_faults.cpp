@@ -178,6 +178,27 @@ TEST_F(FaultTest, DropInTransitPutsItOnTheFloor)
   EXPECT_EQ(sim.collision().group(sim.component(c).body), GROUP_COMPONENT);
 }
 
+TEST_F(FaultTest, DropWaitsForTheRobotToDrive)
+{
+  // Due while the robot holds the component but stands still (between the grasp and the next
+  // drive): nothing falls until a Goto runs, which then ends DROPPED.
+  const int c = sim.model().indexOf("n1_0");
+  sim.resetRobot(sim.model().component(c).pick);
+  ManipulateRequest g;
+  g.component = c;
+  sim.startManipulate(g);
+  ASSERT_EQ(test::run(sim), ResultCode::SUCCESS);
+  sim.resetRobot(corridorStart(sim));
+  sim.injectFault(fault(FaultType::DROP_IN_TRANSIT, FaultTrigger::NOW));
+  for (int i = 0; i < 100; ++i)
+    sim.step(0.02);
+  EXPECT_EQ(sim.carried(), c);
+  EXPECT_EQ(sim.component(c).location, ComponentLocation::CARRIED);
+  sim.startGoto(eastward(sim));
+  EXPECT_EQ(test::run(sim), ResultCode::DROPPED);
+  EXPECT_EQ(sim.component(c).location, ComponentLocation::DROPPED);
+}
+
 TEST_F(FaultTest, MisalignedPlacementIsOffset)
 {
   const int c = sim.model().indexOf("n0_0");

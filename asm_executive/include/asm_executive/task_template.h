@@ -53,13 +53,17 @@ class TaskTemplate
   std::unique_ptr<AssembleComponent> buildStep(const StepParams& step, int index);
   /// One sub-task of a step.
   std::unique_ptr<Task> buildSubTask(const StepParams& step, int index, SubTaskKind kind);
-  /// One setup task.
+  /// One setup task: ReleaseBrace; ReturnComponent, with dock_align a sub-task (the drive as
+  /// addDrive, its run-in Align optional, then the put-back from the end of the path).
   std::unique_ptr<Task> buildSetupTask(const SetupTaskParams& setup);
   /// Adds a drive to `task`: one Goto, or with ExecutiveConfig::dock_align (three or more
   /// waypoints and markers to see) Goto to the run-in point, Align on `markers` (with
   /// lookAgain), Goto to the end; with ExecutiveConfig::pre_align_distance also an optional
-  /// Align on the way (on `markers` and landmarks()). True when it docked.
-  bool addDrive(SubTask& task, const BehaviourParams& go, const std::vector<int>& markers);
+  /// Align on the way (on `markers` and landmarks()). With `put_back` (ReturnComponent) the
+  /// Align at the run-in point is optional too (the slot's neighbours may be gone) and the last
+  /// segment is left to the put-back. True when it docked.
+  bool addDrive(SubTask& task, const BehaviourParams& go, const std::vector<int>& markers,
+                bool put_back = false);
   /// The Align at the end of a drive (before the grasp or the install): addAlign, or after a
   /// docked drive (`docked`) an optional Align: the run-in point's Align localised the base.
   void addFinalAlign(SubTask& task, const BehaviourParams& base, const std::vector<int>& markers,
