@@ -236,9 +236,7 @@ bool TaskTemplate::addDrive(SubTask& task, const BehaviourParams& go,
     BehaviourParams look = go;
     look.kind = BehaviourKind::ALIGN;
     look.waypoints.clear();
-    // On the way the step's own markers are often out of sight (a slot seen from across the
-    // room): any marker of the plan in view corrects the drift of a long drive.
-    look.markers = withLandmarks(markers);
+    look.markers = markers;
     task.addChild(buildOptionalAlign(look));
   }
   if (!dock)
