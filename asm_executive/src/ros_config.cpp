@@ -112,8 +112,10 @@ bool loadConfig(const ros::NodeHandle& pnh, ExecutiveConfig& config, std::string
   pnh.param("look_back_distance", config.look_back_distance, 0.4);
   if (!std::isfinite(config.look_back_distance) || config.look_back_distance > 1.5)
   {
-    error = "~look_back_distance: must be a number <= 1.5 m (the base's longest reverse; <= 0: "
-            "off), not " + std::to_string(config.look_back_distance);
+    error =
+        "~look_back_distance: must be a number <= 1.5 m (the base's longest reverse; <= 0: "
+        "off), not " +
+        std::to_string(config.look_back_distance);
     return false;
   }
   if (config.retry_delay < 0.0)

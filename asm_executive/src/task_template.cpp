@@ -85,7 +85,7 @@ std::unique_ptr<Task> TaskTemplate::buildSubTask(const StepParams& step, int ind
       go.waypoints = step.retrieve_path;
       const bool docked = addDrive(*t, go, step.retrieve_markers);
       if (context_.config->align_before_grasp)
-        addFinalAlign(*t, base, step.retrieve_markers, docked);
+        addFinalAlign(*t, base, step.retrieve_markers, docked, go.waypoints);
       BehaviourParams grasp = base;
       grasp.kind = BehaviourKind::MANIPULATE;
       grasp.mode = ManipulateMode::GRASP;
@@ -136,7 +136,7 @@ std::unique_ptr<Task> TaskTemplate::buildSubTask(const StepParams& step, int ind
       go.waypoints = step.install_path;
       go.carrying = true;
       const bool docked = addDrive(*t, go, step.install_markers);
-      addFinalAlign(*t, go, step.install_markers, docked);
+      addFinalAlign(*t, go, step.install_markers, docked, go.waypoints);
       BehaviourParams put = base;
       put.kind = BehaviourKind::MANIPULATE;
       put.mode = ManipulateMode::INSTALL;
@@ -270,11 +270,22 @@ bool TaskTemplate::addDrive(SubTask& task, const BehaviourParams& go,
 }
 
 void TaskTemplate::addFinalAlign(SubTask& task, const BehaviourParams& base,
-                                 const std::vector<int>& markers, bool docked)
+                                 const std::vector<int>& markers, bool docked,
+                                 const std::vector<Pose2D>& path)
 {
   if (!docked)
   {
-    addAlign(task, base, markers);
+    // No run-in point (the drive ends with a long segment): a base that drifted along it and
+    // sees nothing backs straight away from what it faces, looks, and drives back.
+    std::unique_ptr<Task> look_again;
+    if (!path.empty())
+    {
+      const Pose2D& end = path.back();
+      const double d = context_.config->look_back_distance;
+      const Pose2D behind{end.x - d * std::cos(end.yaw), end.y - d * std::sin(end.yaw), end.yaw};
+      look_again = lookAgain(base, behind, end, markers);
+    }
+    addAlign(task, base, markers, std::move(look_again));
     return;
   }
   // The Align at the run-in point localised the base a straight docking segment ago: this one
@@ -463,7 +474,7 @@ std::unique_ptr<Task> TaskTemplate::buildBehaviour(const BehaviourParams& params
                       std::set<FailureType>{FailureType::MARKERS_NOT_VISIBLE});
   }
   else if ((drives || params.kind == BehaviourKind::ALIGN) && cfg.relocalise_on_retry &&
-      !landmarks_.empty())
+           !landmarks_.empty())
   {
     // A blocked base, or one whose markers are out of view, is often not where it believes:
     // the retry (and a repair after it) then starts from where it is.

@@ -347,6 +347,34 @@ TEST_F(TemplateTest, BlindDockingAlignBacksOutAndLooksAgain)
   EXPECT_EQ(factory_.count("InstallComponent/Align/c1"), 3);  // run-in, its retry, the end
 }
 
+TEST_F(TemplateTest, BlindAlignAtTheEndOfADriveWithoutRunInBacksStraightOut)
+{
+  // c0's retrieve drive is one segment (0, 0) -> (5, -3, yaw 1.57): no run-in point. Its
+  // Align before the grasp sees nothing once: the base backs 0.4 m straight away from what it
+  // faces (to (5, -3.4)), looks, drives back to the end, and the Align runs again.
+  ExecutiveConfig on;
+  on.dock_align = true;
+  on.look_back_distance = 0.4;
+  Executive ex(on, factory_, planner_, nullptr, clock_);
+  const PlanData plan = makePlan(3);
+  factory_.add("RetrieveComponent/Align/c0", Script::fail(FailureType::MARKERS_NOT_VISIBLE));
+  ex.load(plan);
+  runToEnd(ex, clock_);
+  EXPECT_EQ(ex.status(), NodeStatus::SUCCEEDED);
+  std::vector<BehaviourParams> gotos;
+  for (std::size_t i = 0; i < factory_.started.size(); ++i)
+    if (factory_.started[i] == "RetrieveComponent/Goto/c0")
+      gotos.push_back(factory_.params[i]);
+  ASSERT_EQ(gotos.size(), 3u);
+  ASSERT_EQ(gotos[1].waypoints.size(), 1u);
+  EXPECT_NEAR(gotos[1].waypoints[0].x, 5.0, 1e-3);
+  EXPECT_NEAR(gotos[1].waypoints[0].y, -3.4, 1e-3);
+  EXPECT_NEAR(gotos[1].waypoints[0].yaw, 1.57, 1e-9);
+  EXPECT_NEAR(gotos[2].waypoints[0].y, -3.0, 1e-9);
+  EXPECT_FALSE(gotos[1].carrying);
+  EXPECT_EQ(factory_.count("RetrieveComponent/Align/c0"), 3);  // blind, the look, the retry
+}
+
 TEST_F(TemplateTest, AlignsOnTheWayAreOptionalAndLongLastSegmentsAreNoRunIn)
 {
   ExecutiveConfig on;

@@ -55,9 +55,9 @@ std::vector<Pose2D> retracePath(const Pose2D& from, const std::vector<Pose2D>& d
     const Pose2D& b = drive[i + 1];
     const double dx = b.x - a.x, dy = b.y - a.y;
     const double len2 = dx * dx + dy * dy;
-    const double t =
-        len2 > 1e-12 ? std::clamp(((from.x - a.x) * dx + (from.y - a.y) * dy) / len2, 0.0, 1.0)
-                     : 0.0;
+    const double t = len2 > 1e-12
+                         ? std::clamp(((from.x - a.x) * dx + (from.y - a.y) * dy) / len2, 0.0, 1.0)
+                         : 0.0;
     const double d = std::hypot(a.x + t * dx - from.x, a.y + t * dy - from.y);
     if (d < best - 1e-9)
     {

@@ -154,13 +154,15 @@ EdgeCost MotionEdgeEvaluator::evaluateRetrace(const Word* state, const Pose2D& f
   std::unique_ptr<Worker> w = impl_->acquire();
   const std::vector<Word> words(state, state + wordsFor(impl_->model));
   WorldScene scene{words.data(), carried, {}};
-  scene.carried = CarriedComponent{carried, MotionWorld::carriedYaw(impl_->model, carried, approach)};
+  scene.carried =
+      CarriedComponent{carried, MotionWorld::carriedYaw(impl_->model, carried, approach)};
   w->world->setScene(scene);
   std::size_t bad = 0;
   for (std::size_t i = 1; i < path.size() && bad == 0; ++i)
     if (!w->planner->motionFree(path[i - 1], path[i]))
       bad = i;
-  const double clearance = bad ? 0.0 : w->planner->pathClearance(path, impl_->options.drive.clearance_cap);
+  const double clearance =
+      bad ? 0.0 : w->planner->pathClearance(path, impl_->options.drive.clearance_cap);
   impl_->release(std::move(w));
   if (bad)
   {

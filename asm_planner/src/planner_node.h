@@ -107,7 +107,6 @@ class PlannerNode
   uint64_t next_id_ = 1;
 };
 
-
 template <typename Response, typename Work>
 bool PlannerNode::serve(const char* service, Response& res, Work work)
 {
@@ -131,7 +130,6 @@ bool PlannerNode::serve(const char* service, Response& res, Work work)
     ROS_WARN("%s: %s: %s", service, statusName(outcome.code), outcome.message.c_str());
   return true;
 }
-
 
 }  // namespace node
 }  // namespace asm_planner

@@ -220,8 +220,8 @@ std::vector<Word> stateWords(const AssemblyGraph& graph, const std::vector<int>&
 TEST(Retrace, BacksAlongTheDriveWithTheHeadingsItWasDrivenWith)
 {
   // Backed out of the slot (driven backwards), turned left, 3 m north, turned right, 2 m east.
-  const std::vector<Pose2D> drive{{0.0, 0.0, 0.0}, {-0.6, 0.0, 0.0}, {-0.6, 3.0, M_PI / 2},
-                                  {1.4, 3.0, 0.0}};
+  const std::vector<Pose2D> drive{
+      {0.0, 0.0, 0.0}, {-0.6, 0.0, 0.0}, {-0.6, 3.0, M_PI / 2}, {1.4, 3.0, 0.0}};
   const Pose2D from{-0.58, 1.5, M_PI / 2 + 0.02};  // halfway north, drifted 2 cm
   const std::vector<Pose2D> back = retracePath(from, drive, 1.5, 1.0);
   ASSERT_EQ(back.size(), 5u);
@@ -260,9 +260,8 @@ TEST(Retrace, MotionEvaluatorChecksTheWayBack)
   ASSERT_NE(step, nullptr);
   const std::vector<Word> state = stateWords(f.graph, step->source);
   const Pose2D from = step->install_path.back();
-  const EdgeCost back =
-      f.motion.evaluateRetrace(state.data(), from, step->install_path, step->component,
-                               step->approach);
+  const EdgeCost back = f.motion.evaluateRetrace(state.data(), from, step->install_path,
+                                                 step->component, step->approach);
   ASSERT_TRUE(back.feasible) << back.reason;
   EXPECT_NEAR(back.retrieve_path.back().x, step->install_path.front().x, 1e-9);
   EXPECT_NEAR(back.retrieve_path.back().y, step->install_path.front().y, 1e-9);
@@ -271,9 +270,8 @@ TEST(Retrace, MotionEvaluatorChecksTheWayBack)
   // An obstacle observed on the way back: refused, naming the motion.
   const Pose2D mid = back.retrieve_path[back.retrieve_path.size() / 2];
   f.motion.addObstacle(ObstacleSpec{"box", {{mid.x, mid.y}}, {{0.3, 0.3}}, 0.0, 1.0});
-  const EdgeCost blocked =
-      f.motion.evaluateRetrace(state.data(), from, step->install_path, step->component,
-                               step->approach);
+  const EdgeCost blocked = f.motion.evaluateRetrace(state.data(), from, step->install_path,
+                                                    step->component, step->approach);
   EXPECT_FALSE(blocked.feasible);
   EXPECT_NE(blocked.reason.find("collides"), std::string::npos) << blocked.reason;
 }

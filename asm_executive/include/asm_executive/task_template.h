@@ -64,10 +64,11 @@ class TaskTemplate
   /// segment is left to the put-back. True when it docked.
   bool addDrive(SubTask& task, const BehaviourParams& go, const std::vector<int>& markers,
                 bool put_back = false);
-  /// The Align at the end of a drive (before the grasp or the install): addAlign, or after a
-  /// docked drive (`docked`) an optional Align: the run-in point's Align localised the base.
+  /// The Align at the end of a drive `path` (before the grasp or the install): after a docked
+  /// drive (`docked`) an optional Align, since the run-in point's Align localised the base;
+  /// else addAlign with lookAgain from look_back_distance straight behind the end pose.
   void addFinalAlign(SubTask& task, const BehaviourParams& base, const std::vector<int>& markers,
-                     bool docked);
+                     bool docked, const std::vector<Pose2D>& path);
   /// Adds an Align on `markers` to `task` (the other parameters from `base`; carrying, with the
   /// pickUpAgain fallback). `look_again` (if any) runs before each retry after
   /// MARKERS_NOT_VISIBLE, instead of the relocalising Align.

@@ -79,8 +79,8 @@ class MotionEdgeEvaluator : public EdgeCostModel
                          int carried) override;
   /// Checks the retraced path with the drive planner's motion model at true size (no margin:
   /// the robot drove it, and drifted off it); see EdgeCostModel::evaluateRetrace.
-  EdgeCost evaluateRetrace(const Word* state, const Pose2D& from,
-                           const std::vector<Pose2D>& drive, int carried, int approach) override;
+  EdgeCost evaluateRetrace(const Word* state, const Pose2D& from, const std::vector<Pose2D>& drive,
+                           int carried, int approach) override;
   uint64_t computedEvaluations() const override { return evaluations(); }
   uint64_t reusedEvaluations() const override { return cacheHits(); }
 
