@@ -72,6 +72,24 @@ class RecoveryTest : public ::testing::Test
   {
     planner_.on_replan = [this](const ReplanQuery& q) { return completeFrom(plan_, q); };
   }
+  /// The modes of every Manipulate started under `key`, in order.
+  std::vector<ManipulateMode> modesOf(const std::string& key) const
+  {
+    std::vector<ManipulateMode> modes;
+    for (const BehaviourParams& p : factory_.params)
+      if (FakeFactory::keyOf(p) == key)
+        modes.push_back(p.mode);
+    return modes;
+  }
+  /// The behaviours started under `subtask` for component `id`, in order.
+  std::vector<std::string> startedFor(const std::string& subtask, const std::string& id) const
+  {
+    std::vector<std::string> keys;
+    for (const std::string& k : factory_.started)
+      if (k.rfind(subtask + "/", 0) == 0 && k.find("/" + id) != std::string::npos)
+        keys.push_back(k);
+    return keys;
+  }
   static void expectNothingRunning(const Executive& ex)
   {
     EXPECT_EQ(countStatus(ex.snapshot(), NodeStatus::RUNNING), 0) << snapshotToText(ex.snapshot());

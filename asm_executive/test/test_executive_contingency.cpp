@@ -38,12 +38,9 @@ TEST_F(RecoveryTest, MisalignedInstallIsGraspedAgainAndReinstalled)
   factory_.add("InstallComponent/Manipulate/c1", Script::fail(FailureType::MISALIGNED), 1);
   EXPECT_EQ(run(*ex), NodeStatus::SUCCEEDED);
   // INSTALL (misaligned), then the Reinstall fallback: GRASP where it lies, INSTALL.
-  std::vector<ManipulateMode> modes;
-  for (const BehaviourParams& p : factory_.params)
-    if (FakeFactory::keyOf(p) == "InstallComponent/Manipulate/c1")
-      modes.push_back(p.mode);
-  EXPECT_EQ(modes, (std::vector<ManipulateMode>{ManipulateMode::INSTALL, ManipulateMode::GRASP,
-                                                ManipulateMode::INSTALL}));
+  EXPECT_EQ(modesOf("InstallComponent/Manipulate/c1"),
+            (std::vector<ManipulateMode>{ManipulateMode::INSTALL, ManipulateMode::GRASP,
+                                         ManipulateMode::INSTALL}));
   EXPECT_EQ(planner_.repair_calls + planner_.replan_calls, 0);
   EXPECT_EQ(ex->world().recoveries.contingency, 1);
   EXPECT_NE(ex->world().recoveries.last_failure.find("MISALIGNED"), std::string::npos);
@@ -58,10 +55,7 @@ TEST_F(RecoveryTest, DroppedComponentIsGraspedAgainWhereItFell)
   EXPECT_EQ(run(*ex), NodeStatus::SUCCEEDED);
   EXPECT_EQ(planner_.repair_calls + planner_.replan_calls, 0);
   // The drive, GRASP where it fell, the drive again, then the install.
-  std::vector<std::string> c1;
-  for (const std::string& k : factory_.started)
-    if (k.rfind("InstallComponent/", 0) == 0 && k.find("/c1") != std::string::npos)
-      c1.push_back(k);
+  const std::vector<std::string> c1 = startedFor("InstallComponent", "c1");
   ASSERT_GE(c1.size(), 4u);
   EXPECT_EQ(c1[0], INSTALL_GOTO_C1);
   EXPECT_EQ(c1[1], "InstallComponent/Manipulate/c1");
@@ -79,10 +73,7 @@ TEST_F(RecoveryTest, DropNoticedByTheAlignBeforeTheInstallIsGraspedAgain)
   factory_.add("InstallComponent/Align/c1", Script::fail(FailureType::DROPPED));
   EXPECT_EQ(run(*ex), NodeStatus::SUCCEEDED);
   EXPECT_EQ(planner_.repair_calls + planner_.replan_calls, 0);
-  std::vector<std::string> c1;
-  for (const std::string& k : factory_.started)
-    if (k.rfind("InstallComponent/", 0) == 0 && k.find("/c1") != std::string::npos)
-      c1.push_back(k);
+  const std::vector<std::string> c1 = startedFor("InstallComponent", "c1");
   EXPECT_EQ(c1, (std::vector<std::string>{
                     INSTALL_GOTO_C1, "InstallComponent/Align/c1", "InstallComponent/Manipulate/c1",
                     "InstallComponent/Align/c1", "InstallComponent/Manipulate/c1"}));
@@ -97,12 +88,9 @@ TEST_F(RecoveryTest, DropDuringTheInstallIsGraspedAgainAndReinstalled)
   auto ex = make();
   factory_.add("InstallComponent/Manipulate/c1", Script::fail(FailureType::DROPPED), 1);
   EXPECT_EQ(run(*ex), NodeStatus::SUCCEEDED);
-  std::vector<ManipulateMode> modes;
-  for (const BehaviourParams& p : factory_.params)
-    if (FakeFactory::keyOf(p) == "InstallComponent/Manipulate/c1")
-      modes.push_back(p.mode);
-  EXPECT_EQ(modes, (std::vector<ManipulateMode>{ManipulateMode::INSTALL, ManipulateMode::GRASP,
-                                                ManipulateMode::INSTALL}));
+  EXPECT_EQ(modesOf("InstallComponent/Manipulate/c1"),
+            (std::vector<ManipulateMode>{ManipulateMode::INSTALL, ManipulateMode::GRASP,
+                                         ManipulateMode::INSTALL}));
   EXPECT_EQ(planner_.repair_calls + planner_.replan_calls, 0);
   EXPECT_EQ(ex->world().installed, (std::set<int>{0, 1, 2}));
 }
