@@ -2,7 +2,9 @@
 /// Fault injection: triggers, the change each fault makes to the world, expiry.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
+#include <stdexcept>
 
 #include "asm_planner/plan.h"
 #include "sim_internal.h"
@@ -11,6 +13,8 @@ namespace asm_sim
 {
 namespace
 {
+constexpr double AHEAD_CLEAR = 0.3;  ///< an obstacle ahead: never closer to the robot or its load
+
 const char* const FAULT_NAMES[] = {"TRANSIENT_OBSTACLE",   "PERMANENT_OBSTACLE", "WHEEL_STALL",
                                    "MARKERS_OCCLUDED",     "GRASP_FAILURE",      "DROP_IN_TRANSIT",
                                    "MISALIGNED_PLACEMENT", "BRACE_FAILURE",      "ESTOP"};
@@ -96,8 +100,11 @@ void SimWorld::fireWhenReady(FaultRecord& r)
       (f.type == FaultType::TRANSIENT_OBSTACLE || f.type == FaultType::PERMANENT_OBSTACLE) &&
       !(f.params.count("x") && f.params.count("y"));
   // An obstacle "on the path ahead" needs a path: ahead of a robot at rest it would test nothing
-  // (or stand where the next drive turns, blocking the step for good).
-  if (placed_ahead && !(goto_ && state_.running()))
+  // (or stand where the next drive turns, blocking the step for good). A path whose rest is
+  // shorter than the distance has no room for it: its goal is under or beside the robot (in
+  // truth, which may be off the goal the robot believes it has reached), and an obstacle there
+  // would overlap the robot itself.
+  if (placed_ahead && !(goto_ && state_.running() && obstacleAhead(f)))
     r.armed = true;
   else
     fire(r);
@@ -178,42 +185,45 @@ double SimWorld::reachAhead() const
 
 double SimWorld::aheadDistance(double distance) const
 {
-  constexpr double CLEAR = 0.3;  // never closer to the robot or what it carries
-  return std::max(distance, reachAhead() + CLEAR);
+  return std::max(distance, reachAhead() + AHEAD_CLEAR);
 }
 
-Pose2D SimWorld::pointAhead(double distance) const
+std::optional<Pose2D> SimWorld::obstacleAhead(const Fault& f) const
 {
-  distance = aheadDistance(distance);
-  if (goto_)
+  const double size = param(f, "size", 0.4);
+  const double distance = aheadDistance(param(f, "distance", 1.2) + size / 2);
+  if (!goto_)
+    return Pose2D{truth_.x + distance * std::cos(truth_.yaw),
+                  truth_.y + distance * std::sin(truth_.yaw), truth_.yaw};
+  const Goto& g = *goto_;
+  auto at = [&g](double s)
   {
-    const Goto& g = *goto_;
-    auto at = [&g](double s)
-    {
-      for (size_t i = 1; i < g.path.size(); ++i)
-        if (s <= g.cumulative[i] + 1e-9)
-        {
-          const double seg = g.cumulative[i] - g.cumulative[i - 1];
-          const double t = seg > 1e-9 ? (s - g.cumulative[i - 1]) / seg : 1.0;
-          return Pose2D{g.path[i - 1].x + t * (g.path[i].x - g.path[i - 1].x),
-                        g.path[i - 1].y + t * (g.path[i].y - g.path[i - 1].y),
-                        std::atan2(g.path[i].y - g.path[i - 1].y, g.path[i].x - g.path[i - 1].x)};
-        }
-      return g.path.back();
-    };
-    // `distance` along the path and as the crow flies: a path that backs out and turns comes
-    // back past the robot (past the end of a short path: the obstacle stands on the goal).
-    Pose2D p = at(g.length);  // past the end: on the goal
-    for (double s = g.s + distance; s <= g.length + 1e-9; s += 0.05)
-    {
-      p = at(s);
-      if (std::hypot(p.x - truth_.x, p.y - truth_.y) >= distance)
-        break;
-    }
-    return p;
-  }
-  return {truth_.x + distance * std::cos(truth_.yaw), truth_.y + distance * std::sin(truth_.yaw),
-          truth_.yaw};
+    for (size_t i = 1; i < g.path.size(); ++i)
+      if (s <= g.cumulative[i] + 1e-9)
+      {
+        const double seg = g.cumulative[i] - g.cumulative[i - 1];
+        const double t = seg > 1e-9 ? (s - g.cumulative[i - 1]) / seg : 1.0;
+        return Pose2D{g.path[i - 1].x + t * (g.path[i].x - g.path[i - 1].x),
+                      g.path[i - 1].y + t * (g.path[i].y - g.path[i - 1].y),
+                      std::atan2(g.path[i].y - g.path[i - 1].y, g.path[i].x - g.path[i - 1].x)};
+      }
+    return g.path.back();
+  };
+  auto from_robot = [this](const Pose2D& p) { return std::hypot(p.x - truth_.x, p.y - truth_.y); };
+  // `distance` along the path and as the crow flies: a path that backs out and turns comes
+  // back past the robot.
+  for (double s = g.s + distance; s <= g.length + 1e-9; s += 0.05)
+    if (from_robot(at(s)) >= distance)
+      return at(s);
+  // Past the end of a short path: on the goal, unless the goal is so near the robot (in truth,
+  // which may be off the goal it believes it has reached) that the box would overlap it or what
+  // it carries, whichever way it turns.
+  const auto& fp = model_->goal().manipulator.footprint;
+  const double around = std::max(std::hypot(fp[0], fp[1]) / 2, reachAhead());
+  const Pose2D goal = at(g.length);
+  if (from_robot(goal) >= around + AHEAD_CLEAR + size / 2)
+    return goal;
+  return std::nullopt;
 }
 
 void SimWorld::fire(FaultRecord& r)
@@ -229,17 +239,19 @@ void SimWorld::fire(FaultRecord& r)
     case FaultType::PERMANENT_OBSTACLE:
     {
       const double size = param(f, "size", 0.4), height = param(f, "height", 1.0);
-      Pose2D at;
+      std::optional<Pose2D> at;
       if (f.params.count("x") && f.params.count("y"))
-        at = {f.params.at("x"), f.params.at("y"), 0.0};
+        at = Pose2D{f.params.at("x"), f.params.at("y"), 0.0};
       else
-        at = pointAhead(param(f, "distance", 1.2) + size / 2);  // roomAhead: on the path
+        at = obstacleAhead(f);  // fireWhenReady() waits until there is room for it
+      if (!at)
+        throw std::logic_error("fault " + std::to_string(r.id) + ": no room ahead to place it");
       const int body =
           collision_->addBox("fault obstacle " + std::to_string(r.id), {{size, size, height}},
-                             {at.x, at.y, height / 2, at.yaw}, GROUP_STATIC);
+                             {at->x, at->y, height / 2, at->yaw}, GROUP_STATIC);
       if (f.type == FaultType::TRANSIENT_OBSTACLE)
         fault_bodies_.emplace_back(r.id, body);
-      eff << "obstacle " << size << " m at (" << at.x << ", " << at.y << ")";
+      eff << "obstacle " << size << " m at (" << at->x << ", " << at->y << ")";
       r.applied = true;
       break;
     }

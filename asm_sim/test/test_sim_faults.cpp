@@ -85,6 +85,47 @@ TEST_F(FaultTest, ObstacleDueWhileTheRobotStandsWaitsForTheNextGoto)
   EXPECT_NE(sim.behaviour().message.find("fault obstacle 0"), std::string::npos);
 }
 
+TEST_F(FaultTest, ObstacleWaitsForAPathWithRoomForIt)
+{
+  // The rest of this Goto is a 0.3 m creep: its goal is under the robot. An obstacle there
+  // would overlap the robot (a run stood inside one and no planner could free it).
+  sim.injectFault(fault(FaultType::PERMANENT_OBSTACLE));
+  const int bodies = sim.collision().bodyCount();
+  GotoRequest creep;
+  const Pose2D start = corridorStart(sim);
+  creep.waypoints = {{start.x + 0.3, start.y, 0.0}};
+  sim.startGoto(creep);
+  EXPECT_EQ(test::run(sim), ResultCode::SUCCESS) << sim.behaviour().message;
+  EXPECT_FALSE(sim.faults()[0].fired);
+  EXPECT_TRUE(sim.faults()[0].armed);
+  EXPECT_EQ(sim.collision().bodyCount(), bodies);
+  sim.startGoto(eastward(sim));
+  EXPECT_EQ(test::run(sim), ResultCode::BLOCKED) << sim.behaviour().message;
+  EXPECT_TRUE(sim.faults()[0].fired);
+}
+
+TEST_F(FaultTest, ObstacleBeyondAShortPathStandsOnItsGoal)
+{
+  Fault f = fault(FaultType::PERMANENT_OBSTACLE);
+  f.params["distance"] = 3.0;
+  sim.injectFault(f);
+  GotoRequest r;
+  const Pose2D start = corridorStart(sim);
+  r.waypoints = {{start.x + 2.0, start.y, 0.0}};
+  sim.startGoto(r);
+  ASSERT_TRUE(sim.faults()[0].fired);
+  int found = 0;
+  for (int b : sim.collision().bodies())
+    if (sim.collision().name(b) == "fault obstacle 0")
+    {
+      ++found;
+      EXPECT_NEAR(sim.collision().pose(b).x, start.x + 2.0, 1e-6);
+      EXPECT_NEAR(sim.collision().pose(b).y, start.y, 1e-6);
+    }
+  EXPECT_EQ(found, 1);
+  EXPECT_EQ(test::run(sim), ResultCode::BLOCKED) << sim.behaviour().message;
+}
+
 TEST_F(FaultTest, PermanentObstacleStays)
 {
   Fault f = fault(FaultType::PERMANENT_OBSTACLE);

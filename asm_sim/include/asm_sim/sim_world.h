@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -172,7 +173,10 @@ class SimWorld
   bool faultActive(FaultType type) const;
   void applyDrop(FaultRecord& record);
   void addOccluders(FaultRecord& record, const std::vector<int>& markers);
-  Pose2D pointAhead(double distance) const;
+  /// Where an obstacle fault without x, y goes: its `distance` ahead on the running Goto's path
+  /// (straight ahead without one), or on the goal of a path too short for that; none when even
+  /// the goal is so near that the box would overlap the robot or its load.
+  std::optional<Pose2D> obstacleAhead(const Fault& fault) const;
   /// Reach of the robot ahead of its centre: half its length, or the carried component's far
   /// edge.
   double reachAhead() const;
