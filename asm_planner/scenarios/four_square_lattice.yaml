@@ -32,40 +32,40 @@ structure:
     - {id: by0_1, nodes: [n0_1, n0_2]}
     - {id: by1_1, nodes: [n1_1, n1_2]}
     - {id: by2_1, nodes: [n2_1, n2_2]}
-placement: {x: 2.15, y: 12.85, yaw: 0}
+placement: {x: 2.15, y: 13, yaw: 0}
 environment:
-  bounds: {min: [0, 0], max: [8.3, 19]}
+  bounds: {min: [0, 0], max: [8.3, 19.15]}
   wall_thickness: 0.2
   wall_height: 2
   obstacles:
-    - {id: crate, center: [0.6, 18.4], size: [0.8, 0.6], yaw: 0, height: 0.8}
-    - {id: pillar, center: [8, 12], size: [0.3, 0.3], yaw: 0, height: 2}
-    - {id: pallet, center: [7.6, 18.5], size: [1, 0.6], yaw: 0, height: 0.3}
-    - {id: cabinet, center: [0.35, 11.9], size: [0.4, 1], yaw: 0, height: 1.8}
+    - {id: crate, center: [0.6, 18.55], size: [0.8, 0.6], yaw: 0, height: 0.8}
+    - {id: pillar, center: [8, 12.15], size: [0.3, 0.3], yaw: 0, height: 2}
+    - {id: pallet, center: [7.6, 18.65], size: [1, 0.6], yaw: 0, height: 0.3}
+    - {id: cabinet, center: [0.35, 12.05], size: [0.4, 1], yaw: 0, height: 1.8}
   storage:
-    area: {min: [0, 0], max: [8.3, 10.7]}
+    area: {min: [0, 0], max: [8.3, 10.85]}
     slots:
-      - {component: n0_0, pose: {x: 7.85, y: 0.65, yaw: 1.570796}}
-      - {component: n1_0, pose: {x: 7.85, y: 1.25, yaw: 1.570796}}
-      - {component: n2_0, pose: {x: 7.85, y: 1.85, yaw: 1.570796}}
-      - {component: n0_1, pose: {x: 7.85, y: 2.45, yaw: 1.570796}}
-      - {component: n1_1, pose: {x: 7.85, y: 3.05, yaw: 1.570796}}
-      - {component: n2_1, pose: {x: 7.85, y: 3.65, yaw: 1.570796}}
-      - {component: n0_2, pose: {x: 7.85, y: 4.25, yaw: 1.570796}}
-      - {component: n1_2, pose: {x: 7.85, y: 4.85, yaw: 1.570796}}
-      - {component: n2_2, pose: {x: 7.85, y: 5.45, yaw: 1.570796}}
-      - {component: bx0_0, pose: {x: 7.85, y: 6.75, yaw: 1.570796}}
-      - {component: bx1_0, pose: {x: 7.85, y: 8.75, yaw: 1.570796}}
-      - {component: bx0_1, pose: {x: 4.169965, y: 1.35, yaw: -1.570796}}
-      - {component: bx1_1, pose: {x: 4.169965, y: 3.35, yaw: -1.570796}}
-      - {component: bx0_2, pose: {x: 4.169965, y: 5.35, yaw: -1.570796}}
-      - {component: bx1_2, pose: {x: 4.169965, y: 7.35, yaw: -1.570796}}
-      - {component: by0_0, pose: {x: 4.169965, y: 9.35, yaw: -1.570796}}
-      - {component: by1_0, pose: {x: 3.569965, y: 1.35, yaw: 1.570796}}
-      - {component: by2_0, pose: {x: 3.569965, y: 3.35, yaw: 1.570796}}
-      - {component: by0_1, pose: {x: 3.569965, y: 5.35, yaw: 1.570796}}
-      - {component: by1_1, pose: {x: 3.569965, y: 7.35, yaw: 1.570796}}
-      - {component: by2_1, pose: {x: 3.569965, y: 9.35, yaw: 1.570796}}
+      - {component: n0_0, pose: {x: 7.85, y: 0.8, yaw: 1.570796}}
+      - {component: n1_0, pose: {x: 7.85, y: 1.4, yaw: 1.570796}}
+      - {component: n2_0, pose: {x: 7.85, y: 2, yaw: 1.570796}}
+      - {component: n0_1, pose: {x: 7.85, y: 2.6, yaw: 1.570796}}
+      - {component: n1_1, pose: {x: 7.85, y: 3.2, yaw: 1.570796}}
+      - {component: n2_1, pose: {x: 7.85, y: 3.8, yaw: 1.570796}}
+      - {component: n0_2, pose: {x: 7.85, y: 4.4, yaw: 1.570796}}
+      - {component: n1_2, pose: {x: 7.85, y: 5, yaw: 1.570796}}
+      - {component: n2_2, pose: {x: 7.85, y: 5.6, yaw: 1.570796}}
+      - {component: bx0_0, pose: {x: 7.85, y: 6.9, yaw: 1.570796}}
+      - {component: bx1_0, pose: {x: 7.85, y: 8.9, yaw: 1.570796}}
+      - {component: bx0_1, pose: {x: 4.169965, y: 1.5, yaw: -1.570796}}
+      - {component: bx1_1, pose: {x: 4.169965, y: 3.5, yaw: -1.570796}}
+      - {component: bx0_2, pose: {x: 4.169965, y: 5.5, yaw: -1.570796}}
+      - {component: bx1_2, pose: {x: 4.169965, y: 7.5, yaw: -1.570796}}
+      - {component: by0_0, pose: {x: 4.169965, y: 9.5, yaw: -1.570796}}
+      - {component: by1_0, pose: {x: 3.569965, y: 1.5, yaw: 1.570796}}
+      - {component: by2_0, pose: {x: 3.569965, y: 3.5, yaw: 1.570796}}
+      - {component: by0_1, pose: {x: 3.569965, y: 5.5, yaw: 1.570796}}
+      - {component: by1_1, pose: {x: 3.569965, y: 7.5, yaw: 1.570796}}
+      - {component: by2_1, pose: {x: 3.569965, y: 9.5, yaw: 1.570796}}
 robots:
   manipulator:
     footprint: [1, 0.8]
@@ -73,9 +73,9 @@ robots:
     approach_standoff: 1
     approach_positions: 2
     max_speed: 0.5
-    start: {x: 4.15, y: 11.7, yaw: 0}
+    start: {x: 4.15, y: 11.85, yaw: 0}
   crane:
-    workspace: {min: [0.3, 11], max: [8, 18.7]}
+    workspace: {min: [0.3, 11.15], max: [8, 18.85]}
     max_reposition: 0.5
 planner:
   graph: extended

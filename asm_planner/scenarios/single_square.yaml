@@ -19,25 +19,25 @@ structure:
     - {id: bx0_1, nodes: [n0_1, n1_1]}
     - {id: by0_0, nodes: [n0_0, n0_1]}
     - {id: by1_0, nodes: [n1_0, n1_1]}
-placement: {x: 2.15, y: 8.85, yaw: 0}
+placement: {x: 2.15, y: 9, yaw: 0}
 environment:
-  bounds: {min: [0, 0], max: [6.3, 13]}
+  bounds: {min: [0, 0], max: [6.3, 13.15]}
   wall_thickness: 0.2
   wall_height: 2
   obstacles:
-    - {id: crate, center: [0.6, 12.4], size: [0.8, 0.6], yaw: 0, height: 0.8}
-    - {id: pillar, center: [6, 8], size: [0.3, 0.3], yaw: 0, height: 2}
+    - {id: crate, center: [0.6, 12.55], size: [0.8, 0.6], yaw: 0, height: 0.8}
+    - {id: pillar, center: [6, 8.15], size: [0.3, 0.3], yaw: 0, height: 2}
   storage:
-    area: {min: [0, 0], max: [6.3, 6.7]}
+    area: {min: [0, 0], max: [6.3, 6.85]}
     slots:
-      - {component: n0_0, pose: {x: 5.85, y: 0.65, yaw: 1.570796}}
-      - {component: n1_0, pose: {x: 5.85, y: 1.25, yaw: 1.570796}}
-      - {component: n0_1, pose: {x: 5.85, y: 1.85, yaw: 1.570796}}
-      - {component: n1_1, pose: {x: 5.85, y: 2.45, yaw: 1.570796}}
-      - {component: bx0_0, pose: {x: 5.85, y: 3.75, yaw: 1.570796}}
-      - {component: bx0_1, pose: {x: 2.169965, y: 1.35, yaw: -1.570796}}
-      - {component: by0_0, pose: {x: 2.169965, y: 3.35, yaw: -1.570796}}
-      - {component: by1_0, pose: {x: 2.169965, y: 5.35, yaw: -1.570796}}
+      - {component: n0_0, pose: {x: 5.85, y: 0.8, yaw: 1.570796}}
+      - {component: n1_0, pose: {x: 5.85, y: 1.4, yaw: 1.570796}}
+      - {component: n0_1, pose: {x: 5.85, y: 2, yaw: 1.570796}}
+      - {component: n1_1, pose: {x: 5.85, y: 2.6, yaw: 1.570796}}
+      - {component: bx0_0, pose: {x: 5.85, y: 3.9, yaw: 1.570796}}
+      - {component: bx0_1, pose: {x: 2.169965, y: 1.5, yaw: -1.570796}}
+      - {component: by0_0, pose: {x: 2.169965, y: 3.5, yaw: -1.570796}}
+      - {component: by1_0, pose: {x: 2.169965, y: 5.5, yaw: -1.570796}}
 robots:
   manipulator:
     footprint: [1, 0.8]
@@ -45,9 +45,9 @@ robots:
     approach_standoff: 1
     approach_positions: 2
     max_speed: 0.5
-    start: {x: 3.15, y: 7.7, yaw: 0}
+    start: {x: 3.15, y: 7.85, yaw: 0}
   crane:
-    workspace: {min: [0.3, 7], max: [6, 12.7]}
+    workspace: {min: [0.3, 7.15], max: [6, 12.85]}
     max_reposition: 0.5
 planner:
   graph: extended

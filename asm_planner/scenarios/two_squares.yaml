@@ -24,31 +24,31 @@ structure:
     - {id: by0_0, nodes: [n0_0, n0_1]}
     - {id: by1_0, nodes: [n1_0, n1_1]}
     - {id: by2_0, nodes: [n2_0, n2_1]}
-placement: {x: 2.15, y: 8.85, yaw: 0}
+placement: {x: 2.15, y: 9, yaw: 0}
 environment:
-  bounds: {min: [0, 0], max: [8.3, 13]}
+  bounds: {min: [0, 0], max: [8.3, 13.15]}
   wall_thickness: 0.2
   wall_height: 2
   obstacles:
-    - {id: crate, center: [0.6, 12.4], size: [0.8, 0.6], yaw: 0, height: 0.8}
-    - {id: pillar, center: [8, 8], size: [0.3, 0.3], yaw: 0, height: 2}
-    - {id: cabinet, center: [4.15, 12.75], size: [1, 0.4], yaw: 0, height: 1.8}
+    - {id: crate, center: [0.6, 12.55], size: [0.8, 0.6], yaw: 0, height: 0.8}
+    - {id: pillar, center: [8, 8.15], size: [0.3, 0.3], yaw: 0, height: 2}
+    - {id: cabinet, center: [4.15, 12.9], size: [1, 0.4], yaw: 0, height: 1.8}
   storage:
-    area: {min: [0, 0], max: [8.3, 6.7]}
+    area: {min: [0, 0], max: [8.3, 6.85]}
     slots:
-      - {component: n0_0, pose: {x: 7.85, y: 0.65, yaw: 1.570796}}
-      - {component: n1_0, pose: {x: 7.85, y: 1.25, yaw: 1.570796}}
-      - {component: n2_0, pose: {x: 7.85, y: 1.85, yaw: 1.570796}}
-      - {component: n0_1, pose: {x: 7.85, y: 2.45, yaw: 1.570796}}
-      - {component: n1_1, pose: {x: 7.85, y: 3.05, yaw: 1.570796}}
-      - {component: n2_1, pose: {x: 7.85, y: 3.65, yaw: 1.570796}}
-      - {component: bx0_0, pose: {x: 7.85, y: 4.95, yaw: 1.570796}}
-      - {component: bx1_0, pose: {x: 4.169965, y: 1.35, yaw: -1.570796}}
-      - {component: bx0_1, pose: {x: 4.169965, y: 3.35, yaw: -1.570796}}
-      - {component: bx1_1, pose: {x: 4.169965, y: 5.35, yaw: -1.570796}}
-      - {component: by0_0, pose: {x: 3.569965, y: 1.35, yaw: 1.570796}}
-      - {component: by1_0, pose: {x: 3.569965, y: 3.35, yaw: 1.570796}}
-      - {component: by2_0, pose: {x: 3.569965, y: 5.35, yaw: 1.570796}}
+      - {component: n0_0, pose: {x: 7.85, y: 0.8, yaw: 1.570796}}
+      - {component: n1_0, pose: {x: 7.85, y: 1.4, yaw: 1.570796}}
+      - {component: n2_0, pose: {x: 7.85, y: 2, yaw: 1.570796}}
+      - {component: n0_1, pose: {x: 7.85, y: 2.6, yaw: 1.570796}}
+      - {component: n1_1, pose: {x: 7.85, y: 3.2, yaw: 1.570796}}
+      - {component: n2_1, pose: {x: 7.85, y: 3.8, yaw: 1.570796}}
+      - {component: bx0_0, pose: {x: 7.85, y: 5.1, yaw: 1.570796}}
+      - {component: bx1_0, pose: {x: 4.169965, y: 1.5, yaw: -1.570796}}
+      - {component: bx0_1, pose: {x: 4.169965, y: 3.5, yaw: -1.570796}}
+      - {component: bx1_1, pose: {x: 4.169965, y: 5.5, yaw: -1.570796}}
+      - {component: by0_0, pose: {x: 3.569965, y: 1.5, yaw: 1.570796}}
+      - {component: by1_0, pose: {x: 3.569965, y: 3.5, yaw: 1.570796}}
+      - {component: by2_0, pose: {x: 3.569965, y: 5.5, yaw: 1.570796}}
 robots:
   manipulator:
     footprint: [1, 0.8]
@@ -56,9 +56,9 @@ robots:
     approach_standoff: 1
     approach_positions: 2
     max_speed: 0.5
-    start: {x: 4.15, y: 7.7, yaw: 0}
+    start: {x: 4.15, y: 7.85, yaw: 0}
   crane:
-    workspace: {min: [0.3, 7], max: [8, 12.7]}
+    workspace: {min: [0.3, 7.15], max: [8, 12.85]}
     max_reposition: 0.5
 planner:
   graph: extended

@@ -29,6 +29,7 @@ constexpr double LANE_CLEARANCE = 0.25;      // spare width of a storage lane (m
 constexpr double BACK_GAP = 0.3;             // between two storage columns back to back (m)
 constexpr double WALL_CLEARANCE = 0.3;       // between a storage column and a wall (m)
 constexpr double STORAGE_EDGE = 0.35;        // between the south wall and the first slot (m)
+constexpr double TURN_CLEARANCE = 0.15;      // round the base turning at the first slot's pick pose
 constexpr double STRUCTURE_CLEARANCE = 1.5;  // obstacle-free floor around the structure
 constexpr double STORAGE_CLEARANCE = 1.0;    // obstacle-free floor around the storage area
 constexpr double START_CLEARANCE = 0.5;      // obstacle-free floor around the robot start
@@ -111,6 +112,15 @@ double layOutSlots(GoalSpec& goal, double& room_width, double beam_length)
   const double turn_radius =
       std::max(carry_radius, std::hypot(0.5 * m.footprint[0], 0.5 * m.footprint[1]));
   const double lane = 2.0 * d + turn_radius + LANE_CLEARANCE;
+  // The pick pose of a column's first slot is level with it: the base turns in place there (to
+  // face the slot, and back out of the lane), so the slot stands far enough from the south wall
+  // for the base to turn with TURN_CLEARANCE to spare (a real base drifts by centimetres).
+  double shortest = st.node_size[1] + SLOT_GAP;
+  if (!st.beams.empty())
+    shortest = std::min(shortest, beam_length + SLOT_GAP);
+  const double turn_edge =
+      0.5 * std::hypot(m.footprint[0], m.footprint[1]) + TURN_CLEARANCE - 0.5 * shortest;
+  const double edge = std::max(STORAGE_EDGE, std::ceil(turn_edge * 100.0 - 1e-9) / 100.0);
   const double half = 0.5 * std::max(st.beam_section[0], st.node_size[0]);
   // Column x positions, east to west: A (picked from the west), then B across the lane
   // (picked from the east), then the next pair back to back with B.
@@ -169,11 +179,11 @@ double layOutSlots(GoalSpec& goal, double& room_width, double beam_length)
       used = 0.0;
     }
     slots.push_back({id,
-                     {tidy(columns[column].first), tidy(STORAGE_EDGE + used + 0.5 * length),
+                     {tidy(columns[column].first), tidy(edge + used + 0.5 * length),
                       tidy(columns[column].second)}});
     used += length;
   }
-  return tidy(depth + 2.0 * STORAGE_EDGE);
+  return tidy(depth + edge + STORAGE_EDGE);
 }
 
 }  // namespace

@@ -446,7 +446,8 @@ TEST(Lattice, StorageGrowsWhenTheSlotsNeedIt)
   ASSERT_TRUE(makeLatticeGoal(latticeOptions(1, 1), small).ok());
   ASSERT_TRUE(makeLatticeGoal(latticeOptions(10, 10), big).ok());
   // 1x1 (8.3 m wide room): three columns; 4 nodes and 4 beams fill 4.0 m of column.
-  EXPECT_NEAR(small.environment.storage.area.max[1], 4.7, 1e-9);
+  // The first slot of a column stands 0.8 m from the south wall (see below), the rest follow.
+  EXPECT_NEAR(small.environment.storage.area.max[1], 4.85, 1e-9);
   EXPECT_GT(big.environment.storage.area.max[1], small.environment.storage.area.max[1]);
   // Every slot can be emptied by a skid-steer base: at the pick pose backed out by
   // approach_standoff, the robot turns round with the component (a disc of the carried beam's
@@ -464,6 +465,11 @@ TEST(Lattice, StorageGrowsWhenTheSlotsNeedIt)
       const double ux = -std::sin(a.pose.yaw), uy = std::cos(a.pose.yaw);  // slot +y: the lane
       const double bx = a.pose.x + 2.0 * d * ux, by = a.pose.y + 2.0 * d * uy;
       EXPECT_GE(bx - reach, g->environment.bounds.min[0]) << a.component;
+      // The base turns in place level with the slot (to face it, and to leave the lane): its
+      // half-diagonal clears the south wall by 0.15 m.
+      const double base_radius =
+          0.5 * std::hypot(g->manipulator.footprint[0], g->manipulator.footprint[1]);
+      EXPECT_GE(a.pose.y - base_radius, g->environment.bounds.min[1] + 0.15 - 1e-9) << a.component;
       EXPECT_LE(bx + reach, g->environment.bounds.max[0]) << a.component;
       for (const auto& b : slots)
       {
