@@ -130,6 +130,19 @@ EdgeCost MotionEdgeEvaluator::evaluateDrive(const Word* state, const Pose2D& fro
   return e;
 }
 
+bool MotionEdgeEvaluator::pickReachable(const Word* state, const Pose2D& from, int component)
+{
+  std::shared_lock<std::shared_mutex> world_lock(impl_->world_mutex);
+  std::unique_ptr<Worker> w = impl_->acquire();
+  const std::vector<Word> words(state, state + wordsFor(impl_->model));
+  WorldScene scene{words.data(), component, {}};
+  scene.stored = false;
+  w->world->setScene(scene);
+  const bool reachable = w->planner->connected(from, impl_->model.component(component).pick);
+  impl_->release(std::move(w));
+  return reachable;
+}
+
 EdgeCost MotionEdgeEvaluator::evaluateRetrace(const Word* state, const Pose2D& from,
                                               const std::vector<Pose2D>& drive, int carried,
                                               int approach)

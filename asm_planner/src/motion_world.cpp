@@ -209,7 +209,7 @@ void MotionWorld::setScene(const WorldScene& scene)
     switch (o.kind)
     {
       case WorldObjectKind::STORED:
-        active_[i] = !installed && o.component != scene.handled;
+        active_[i] = scene.stored && !installed && o.component != scene.handled;
         break;
       case WorldObjectKind::INSTALLED:
         active_[i] = installed && o.component != scene.handled;

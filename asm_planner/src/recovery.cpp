@@ -304,6 +304,21 @@ ReplanResult RecoveryPlanner::replan(const ReplanRequest& request)
     setup_plan.setup.push_back(
         SetupTask{"ReleaseBrace", request.braced, model.component(request.braced).id, {}, {}, 0.0});
 
+  // A component whose slot the base cannot reach even with the storage empty is out of every
+  // plan: say so now rather than search every order of the others until the time limit.
+  for (int c = 0; c < n; ++c)
+    if (!testBit(s.data(), c) && !costs_.pickReachable(s.data(), robot, c))
+    {
+      const Component& comp = model.component(c);
+      return done(Outcome::failure(
+          StatusCode::INFEASIBLE,
+          "no plan can install " + comp.id + ": its pick pose " +
+              drive_detail::formatPose(comp.pick) + " cannot be reached from " +
+              drive_detail::formatPose(robot) +
+              " (no corridor wide enough for the base between the walls, the obstacles, the "
+              "observed obstacles and the structure, even with the storage emptied)"));
+    }
+
   SearchOptions options = options_;
   options.impassable.insert(options.impassable.end(), request.impassable.begin(),
                             request.impassable.end());

@@ -178,6 +178,46 @@ TEST(Replan, RejectsBadStates)
   EXPECT_EQ(recovery.replan(req).outcome.code, StatusCode::INVALID_REQUEST);
 }
 
+TEST(Replan, ASlotWalledOffByAnObservedObstacleIsInfeasibleAtOnce)
+{
+  Fixture f("single_square.yaml");
+  ASSERT_TRUE(f.result.outcome.ok()) << f.result.outcome.message;
+  ReplanRequest req;
+  req.installed = f.result.plan.steps[2].source;
+  // Across the storage strip from wall to wall, 3 m from the south wall: the slots south of it
+  // (n0_0 first) are cut off from the robot standing north of it. No search could install
+  // them; the re-plan says so without evaluating an edge.
+  ObstacleSpec wall;
+  wall.id = "fallen_shelf";
+  wall.center = {{3.15, 3.0}};
+  wall.size = {{6.3, 0.2}};
+  req.obstacles = {wall};
+  RecoveryPlanner recovery(f.graph, f.motion, &f.proxy, f.options);
+  const ReplanResult r = recovery.replan(req);
+  ASSERT_EQ(r.outcome.code, StatusCode::INFEASIBLE) << r.outcome.message;
+  EXPECT_NE(r.outcome.message.find("no plan can install"), std::string::npos) << r.outcome.message;
+  EXPECT_NE(r.outcome.message.find("cannot be reached"), std::string::npos) << r.outcome.message;
+  EXPECT_EQ(r.search.expansions, 0u);
+}
+
+TEST(Replan, AnObservedObstacleThatLeavesEverySlotReachableIsPlannedRound)
+{
+  Fixture f("single_square.yaml");
+  ASSERT_TRUE(f.result.outcome.ok()) << f.result.outcome.message;
+  ReplanRequest req;
+  req.installed = f.result.plan.steps[2].source;
+  // The same shelf, but only across the empty floor west of the western column.
+  ObstacleSpec shelf;
+  shelf.id = "fallen_shelf";
+  shelf.center = {{0.9, 3.0}};
+  shelf.size = {{1.6, 0.2}};
+  req.obstacles = {shelf};
+  RecoveryPlanner recovery(f.graph, f.motion, &f.proxy, f.options);
+  const ReplanResult r = recovery.replan(req);
+  ASSERT_EQ(r.outcome.code, StatusCode::SUCCESS) << r.outcome.message;
+  EXPECT_TRUE(validatePlan(f.graph, r.plan).ok());
+}
+
 TEST(Replan, SameRequestSamePlan)
 {
   Fixture a("single_square.yaml");

@@ -93,6 +93,14 @@ class EdgeCostModel
   /// The default accepts it unchecked.
   virtual EdgeCost evaluateRetrace(const Word* state, const Pose2D& from,
                                    const std::vector<Pose2D>& drive, int carried, int approach);
+  /// A necessary condition for any edge that installs `component` from now on: the robot's
+  /// base can reach its pick pose from `from` with the partial structure `state`, whatever is
+  /// stored (installing only adds obstacles and emptying the storage is ignored, so false is a
+  /// proof that no plan from here installs it). The default assumes it can.
+  virtual bool pickReachable(const Word* /*state*/, const Pose2D& /*from*/, int /*component*/)
+  {
+    return true;
+  }
   /// True when evaluate() is thread-safe and costly enough to run several at once (the lazy
   /// search then evaluates SearchOptions::threads edges together).
   virtual bool parallelSafe() const { return false; }

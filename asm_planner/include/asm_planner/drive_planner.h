@@ -139,6 +139,10 @@ class DrivePlanner
   Pose2D interpolate(const Pose2D& a, const Pose2D& b, double t) const;
   /// Poses checked along the motion a -> b so that no footprint point moves more than `step`.
   int steps(const Pose2D& a, const Pose2D& b, double step) const;
+  /// Necessary condition for any path a -> b in the current scene: the centres of the base's
+  /// inscribed disc connect them on a grid of DriveOptions::grid_resolution that
+  /// over-approximates the free space (false is a proof that no path exists).
+  bool connected(const Pose2D& a, const Pose2D& b) const;
   /// Sum of the planar segment lengths.
   static double pathLength(const std::vector<Pose2D>& path);
 
@@ -147,7 +151,6 @@ class DrivePlanner
 
   /// plan() from a start pose without the escape (DriveOptions::escape_distance).
   DriveResult planFrom(const Pose2D& start, const Pose2D& goal, uint32_t seed);
-  bool connected(const Pose2D& a, const Pose2D& b) const;
   std::vector<Pose2D> candidatePath(const Pose2D& start, const Pose2D& goal, bool detours) const;
   std::vector<Pose2D> sampledPath(const Pose2D& start, const Pose2D& goal, uint32_t seed,
                                   std::string& reason);

@@ -81,6 +81,9 @@ class MotionEdgeEvaluator : public EdgeCostModel
   /// the robot drove it, and drifted off it); see EdgeCostModel::evaluateRetrace.
   EdgeCost evaluateRetrace(const Word* state, const Pose2D& from, const std::vector<Pose2D>& drive,
                            int carried, int approach) override;
+  /// The drive planner's grid corridor check (DrivePlanner::connected) for the base's inscribed
+  /// disc, in the scene of `state` without stored components; see EdgeCostModel::pickReachable.
+  bool pickReachable(const Word* state, const Pose2D& from, int component) override;
   uint64_t computedEvaluations() const override { return evaluations(); }
   uint64_t reusedEvaluations() const override { return cacheHits(); }
 

@@ -72,6 +72,7 @@ struct WorldScene
   const Word* installed = nullptr;  ///< the partial structure (nullptr: empty); must outlive use
   int handled = -1;                 ///< the component being retrieved / carried: never an obstacle
   CarriedComponent carried;
+  bool stored = true;  ///< false: stored components never count (an optimistic world for proofs)
 };
 
 /// FCL world of one goal. Threading rule: a MotionWorld holds one FCL manager and the robot's
