@@ -17,6 +17,44 @@ std::string markersText(const std::vector<int>& markers)
     s << (i ? "," : "") << markers[i];
   return s.str();
 }
+
+/// `w` with waypoints added on its long straight segments up to w[core], so that the Aligns on
+/// the way have somewhere to stop: one `before` ahead of w[core] on the segment that ends
+/// there, and pieces of at least `interval` elsewhere (0: none of either). Only segments longer
+/// than 2 m are split, which a skid-steer base drives forwards (it reverses 1.5 m at most), so
+/// the added waypoints face along their segment; the path the base follows is unchanged.
+std::vector<Pose2D> withAlignPoints(const std::vector<Pose2D>& w, std::size_t core, double interval,
+                                    double before)
+{
+  constexpr double MIN_SPLIT = 2.0;
+  constexpr double MIN_PIECE = 0.5;
+  std::vector<Pose2D> out;
+  for (std::size_t i = 0; i < w.size(); ++i)
+  {
+    if (i > 0 && i <= core)
+    {
+      const double dx = w[i].x - w[i - 1].x, dy = w[i].y - w[i - 1].y;
+      const double len = std::hypot(dx, dy);
+      if (len > MIN_SPLIT)
+      {
+        const double yaw = std::atan2(dy, dx);
+        auto at = [&](double s) {
+          return Pose2D{w[i - 1].x + dx * s / len, w[i - 1].y + dy * s / len, yaw};
+        };
+        const double last = i == core && before > 0.0 && len > before + MIN_PIECE ? before : 0.0;
+        const double body = len - last;
+        const int pieces =
+            interval > 0.0 ? std::max(1, static_cast<int>(std::floor(body / interval + 1e-9))) : 1;
+        for (int k = 1; k < pieces; ++k)
+          out.push_back(at(body * k / pieces));
+        if (last > 0.0)
+          out.push_back(at(body));
+      }
+    }
+    out.push_back(w[i]);
+  }
+  return out;
+}
 }  // namespace
 
 TaskTemplate::TaskTemplate(const ExecutiveContext& context) : context_(context)
@@ -174,26 +212,34 @@ std::unique_ptr<Task> TaskTemplate::buildSubTask(const StepParams& step, int ind
   return t;
 }
 
-bool TaskTemplate::addDrive(SubTask& task, const BehaviourParams& go,
+bool TaskTemplate::addDrive(SubTask& task, const BehaviourParams& planned,
                             const std::vector<int>& markers, bool put_back)
 {
   const ExecutiveConfig& cfg = *context_.config;
-  const std::vector<Pose2D>& w = go.waypoints;
-  const std::size_t n = w.size();
-  if (n < 2)
+  if (planned.waypoints.size() < 2)
   {
-    task.addChild(buildDrive(go));  // nothing to split (an empty path fails in the Goto)
+    task.addChild(buildDrive(planned));  // nothing to split (an empty path fails in the Goto)
     return false;
   }
-  auto length = [&w](std::size_t i)
+  auto lengthOf = [](const std::vector<Pose2D>& w, std::size_t i)
   { return std::hypot(w[i].x - w[i - 1].x, w[i].y - w[i - 1].y); };
   // A run-in segment is short (the planner's are 0.6 m); a drive that ends with a long one has
   // none (no room to run in straight).
   constexpr double MAX_RUN_IN = 1.0;
-  const bool dock = cfg.dock_align && n >= 3 && !markers.empty() && length(n - 1) <= MAX_RUN_IN;
+  const std::size_t planned_n = planned.waypoints.size();
+  const bool dock = cfg.dock_align && planned_n >= 3 && !markers.empty() &&
+                    lengthOf(planned.waypoints, planned_n - 1) <= MAX_RUN_IN;
   // The stretch before the run-in point (or the whole drive) ends at `core`. Optional Aligns at
   // its waypoints: every align_interval of path, and the last one at least pre_align_distance
-  // before `core` (never at the start or at `core` itself).
+  // before `core` (never at the start or at `core` itself). A long straight segment gets
+  // waypoints for them: without, a 15 m segment drifted 0.9 m and no Align saw it.
+  BehaviourParams go = planned;
+  if (cfg.dock_align && !markers.empty())
+    go.waypoints = withAlignPoints(planned.waypoints, dock ? planned_n - 2 : planned_n - 1,
+                                   cfg.align_interval, cfg.pre_align_distance);
+  const std::vector<Pose2D>& w = go.waypoints;
+  const std::size_t n = w.size();
+  auto length = [&](std::size_t i) { return lengthOf(w, i); };
   const std::size_t core = dock ? n - 2 : n - 1;
   std::set<std::size_t> looks;
   if (cfg.dock_align && !markers.empty())
@@ -202,7 +248,7 @@ bool TaskTemplate::addDrive(SubTask& task, const BehaviourParams& go,
     for (std::size_t i = 1; cfg.align_interval > 0.0 && i < core; ++i)
     {
       since += length(i);
-      if (since >= cfg.align_interval)
+      if (since >= cfg.align_interval - 1e-6)
       {
         looks.insert(i);
         since = 0.0;
@@ -212,7 +258,7 @@ bool TaskTemplate::addDrive(SubTask& task, const BehaviourParams& go,
     for (std::size_t i = core; cfg.pre_align_distance > 0.0 && i >= 2; --i)
     {
       before += length(i);
-      if (before >= cfg.pre_align_distance)
+      if (before >= cfg.pre_align_distance - 1e-6)
       {
         looks.insert(i - 1);
         break;
