@@ -143,6 +143,19 @@ bool MotionEdgeEvaluator::pickReachable(const Word* state, const Pose2D& from, i
   return reachable;
 }
 
+std::string MotionEdgeEvaluator::installBlocked(int component)
+{
+  std::shared_lock<std::shared_mutex> world_lock(impl_->world_mutex);
+  std::unique_ptr<Worker> w = impl_->acquire();
+  WorldScene scene{nullptr, component, {}};
+  scene.stored = false;
+  w->world->setScene(scene);
+  const int hit = w->world->boxCollision(w->world->installedBox(component), false);
+  const std::string what = hit >= 0 ? w->world->objects()[hit].name : std::string();
+  impl_->release(std::move(w));
+  return hit >= 0 ? "where it is installed it collides with " + what : std::string();
+}
+
 EdgeCost MotionEdgeEvaluator::evaluateRetrace(const Word* state, const Pose2D& from,
                                               const std::vector<Pose2D>& drive, int carried,
                                               int approach)

@@ -28,6 +28,38 @@ bool samePath(const std::vector<Pose2D>& a, const std::vector<Pose2D>& b)
   return true;
 }
 
+/// The crane keeps its last brace until the next one, and a RepositionStructure moves the
+/// structure it holds. A re-plan starts with the crane free (the setup released the brace), so a
+/// reposition before the plan's first brace would have nothing to move: that step braces first,
+/// at an installed end node of the closing beam (its cost, the evaluator's brace_cost, is not
+/// added to the step's).
+void braceBeforeFirstReposition(const AssemblyModel& model, Plan& plan)
+{
+  const Rect& workspace = model.goal().crane.workspace;
+  for (PlanStep& step : plan.steps)
+  {
+    if (step.brace.needed)
+      return;
+    if (!step.reposition.needed)
+      continue;
+    for (int node : model.neighbours(step.reposition.component))
+    {
+      const Component& c = model.component(node);
+      const Pose2D hook{c.center[0], c.center[1], c.yaw};
+      const bool in_reach = hook.x >= workspace.min[0] && hook.x <= workspace.max[0] &&
+                            hook.y >= workspace.min[1] && hook.y <= workspace.max[1];
+      if (in_reach && std::binary_search(step.source.begin(), step.source.end(), node))
+      {
+        step.brace.needed = true;
+        step.brace.component = node;
+        step.brace.hook = hook;
+        return;
+      }
+    }
+    return;
+  }
+}
+
 std::vector<Word> stateOf(const std::vector<int>& comps, int words)
 {
   std::vector<Word> s(words, 0);
@@ -304,10 +336,18 @@ ReplanResult RecoveryPlanner::replan(const ReplanRequest& request)
     setup_plan.setup.push_back(
         SetupTask{"ReleaseBrace", request.braced, model.component(request.braced).id, {}, {}, 0.0});
 
-  // A component whose slot the base cannot reach even with the storage empty is out of every
-  // plan: say so now rather than search every order of the others until the time limit.
+  // A component with an obstacle where it is to be installed, or whose slot the base cannot
+  // reach even with the storage empty, is out of every plan: say so now rather than search
+  // every order of the others until the time limit.
   for (int c = 0; c < n; ++c)
-    if (!testBit(s.data(), c) && !costs_.pickReachable(s.data(), robot, c))
+  {
+    if (testBit(s.data(), c))
+      continue;
+    const std::string blocked = costs_.installBlocked(c);
+    if (!blocked.empty())
+      return done(Outcome::failure(
+          StatusCode::INFEASIBLE, "no plan can install " + model.component(c).id + ": " + blocked));
+    if (!costs_.pickReachable(s.data(), robot, c))
     {
       const Component& comp = model.component(c);
       return done(Outcome::failure(
@@ -318,6 +358,7 @@ ReplanResult RecoveryPlanner::replan(const ReplanRequest& request)
               " (no corridor wide enough for the base between the walls, the obstacles, the "
               "observed obstacles and the structure, even with the storage emptied)"));
     }
+  }
 
   SearchOptions options = options_;
   options.impassable.insert(options.impassable.end(), request.impassable.begin(),
@@ -331,6 +372,7 @@ ReplanResult RecoveryPlanner::replan(const ReplanRequest& request)
   if (!searched.outcome.ok())
     return done(searched.outcome);
   result.plan = searched.plan;
+  braceBeforeFirstReposition(model, result.plan);
   result.plan.setup = setup_plan.setup;
   for (const SetupTask& t : result.plan.setup)
     result.plan.cost += t.cost;

@@ -1,6 +1,7 @@
 // Repair and re-plan: typed outcomes, end states kept, impassable edges avoided, setup tasks.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "asm_planner/drive_planner.h"
@@ -200,6 +201,29 @@ TEST(Replan, ASlotWalledOffByAnObservedObstacleIsInfeasibleAtOnce)
   EXPECT_EQ(r.search.expansions, 0u);
 }
 
+TEST(Replan, AnObservedObstacleWhereAComponentGoesIsInfeasibleAtOnce)
+{
+  Fixture f("single_square.yaml");
+  ASSERT_TRUE(f.result.outcome.ok()) << f.result.outcome.message;
+  ReplanRequest req;
+  req.installed = f.result.plan.steps[2].source;
+  const int beam = f.model.indexOf("bx0_1");
+  ASSERT_FALSE(std::binary_search(req.installed.begin(), req.installed.end(), beam));
+  ObstacleSpec box;
+  box.id = "crate";
+  box.center = {{f.model.component(beam).center[0], f.model.component(beam).center[1]}};
+  box.size = {{0.3, 0.3}};
+  req.obstacles = {box};
+  RecoveryPlanner recovery(f.graph, f.motion, &f.proxy, f.options);
+  const ReplanResult r = recovery.replan(req);
+  ASSERT_EQ(r.outcome.code, StatusCode::INFEASIBLE) << r.outcome.message;
+  EXPECT_NE(r.outcome.message.find("no plan can install bx0_1: where it is installed it collides "
+                                   "with observed obstacle crate"),
+            std::string::npos)
+      << r.outcome.message;
+  EXPECT_EQ(r.search.expansions, 0u);
+}
+
 TEST(Replan, AnObservedObstacleThatLeavesEverySlotReachableIsPlannedRound)
 {
   Fixture f("single_square.yaml");
@@ -215,6 +239,33 @@ TEST(Replan, AnObservedObstacleThatLeavesEverySlotReachableIsPlannedRound)
   RecoveryPlanner recovery(f.graph, f.motion, &f.proxy, f.options);
   const ReplanResult r = recovery.replan(req);
   ASSERT_EQ(r.outcome.code, StatusCode::SUCCESS) << r.outcome.message;
+  EXPECT_TRUE(validatePlan(f.graph, r.plan).ok());
+}
+
+TEST(Replan, ARepositionBeforeTheFirstBraceBracesFirst)
+{
+  // Everything of the single square but a beam of the cell: the re-plan's one step closes the
+  // cell (a reposition), and no beam hangs (no brace by the rule). The setup released the
+  // brace, so the crane holds nothing to move: the step braces an end node of the beam first.
+  Fixture f("single_square.yaml");
+  const int beam = f.model.indexOf("bx0_1");
+  ReplanRequest req;
+  for (int c = 0; c < f.model.size(); ++c)
+    if (c != beam)
+      req.installed.push_back(c);
+  req.braced = f.model.indexOf("by0_0");
+  RecoveryPlanner recovery(f.graph, f.motion, &f.proxy, f.options);
+  const ReplanResult r = recovery.replan(req);
+  ASSERT_EQ(r.outcome.code, StatusCode::SUCCESS) << r.outcome.message;
+  ASSERT_EQ(r.plan.setup.size(), 1u);
+  EXPECT_EQ(r.plan.setup[0].type, "ReleaseBrace");
+  ASSERT_EQ(r.plan.steps.size(), 1u);
+  const PlanStep& step = r.plan.steps[0];
+  ASSERT_TRUE(step.reposition.needed);
+  ASSERT_TRUE(step.brace.needed);
+  const std::vector<int>& ends = f.model.neighbours(beam);
+  EXPECT_NE(std::find(ends.begin(), ends.end(), step.brace.component), ends.end());
+  EXPECT_TRUE(std::binary_search(step.source.begin(), step.source.end(), step.brace.component));
   EXPECT_TRUE(validatePlan(f.graph, r.plan).ok());
 }
 

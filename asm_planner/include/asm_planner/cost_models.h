@@ -101,6 +101,10 @@ class EdgeCostModel
   {
     return true;
   }
+  /// Why `component` can never be installed, whatever the order: where it is installed it
+  /// collides with a wall, an obstacle or an observed obstacle (only an operator can clear
+  /// that). Empty when nothing is known against it; the default knows nothing.
+  virtual std::string installBlocked(int /*component*/) { return {}; }
   /// True when evaluate() is thread-safe and costly enough to run several at once (the lazy
   /// search then evaluates SearchOptions::threads edges together).
   virtual bool parallelSafe() const { return false; }

@@ -84,6 +84,9 @@ class MotionEdgeEvaluator : public EdgeCostModel
   /// The drive planner's grid corridor check (DrivePlanner::connected) for the base's inscribed
   /// disc, in the scene of `state` without stored components; see EdgeCostModel::pickReachable.
   bool pickReachable(const Word* state, const Pose2D& from, int component) override;
+  /// The installed box against the walls, the obstacles and the observed obstacles; see
+  /// EdgeCostModel::installBlocked.
+  std::string installBlocked(int component) override;
   uint64_t computedEvaluations() const override { return evaluations(); }
   uint64_t reusedEvaluations() const override { return cacheHits(); }
 
