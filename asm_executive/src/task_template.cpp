@@ -231,10 +231,12 @@ bool TaskTemplate::addDrive(SubTask& task, const BehaviourParams& planned,
                     lengthOf(planned.waypoints, planned_n - 1) <= MAX_RUN_IN;
   // The stretch before the run-in point (or the whole drive) ends at `core`. Optional Aligns at
   // its waypoints: every align_interval of path, and the last one at least pre_align_distance
-  // before `core` (never at the start or at `core` itself). A long straight segment gets
-  // waypoints for them: without, a 15 m segment drifted 0.9 m and no Align saw it.
+  // before `core` (never at the start or at `core` itself). A long straight segment of a drive
+  // without a load gets waypoints for them: without, a 15 m segment drifted 0.9 m and no Align
+  // saw it. Not while carrying: each Goto starts by turning onto its path, and a beam held
+  // across the heading swept into the cabinet beside the structure (demo, sim seeds 0 and 1).
   BehaviourParams go = planned;
-  if (cfg.dock_align && !markers.empty())
+  if (cfg.dock_align && !markers.empty() && !planned.carrying)
     go.waypoints = withAlignPoints(planned.waypoints, dock ? planned_n - 2 : planned_n - 1,
                                    cfg.align_interval, cfg.pre_align_distance);
   const std::vector<Pose2D>& w = go.waypoints;

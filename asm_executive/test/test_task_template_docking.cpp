@@ -147,12 +147,11 @@ TEST_F(TemplateTest, AlignsOnTheWayAreOptionalAndLongLastSegmentsAreNoRunIn)
   on.dock_align = true;
   on.pre_align_distance = 1.5;
   PlanData plan = makePlan(3);
-  // Step 2: the segment to the run-in point is 2.8 m long; the (optional) Align happens on it
-  // 1.5 m before the run-in point, at a waypoint added there.
+  // Step 2: a waypoint 2.8 m before the run-in point, where the (optional) Align happens.
   plan.steps[1].install_path = {Pose2D{6.0, -3.0, 1.57}, Pose2D{4.0, -1.0, 0.78},
                                 Pose2D{2.0, 1.0, 0.0}, Pose2D{1.0, 1.0, 0.0}};
   // Step 3: its last segment is 3 m long: no run-in point (no dock Align), but the optional
-  // Align 1.5 m before the end.
+  // Align 3 m before the end.
   plan.steps[2].install_path = {Pose2D{7.0, -3.0, 1.57}, Pose2D{4.0, 2.0, 0.0},
                                 Pose2D{1.0, 2.0, 0.0}};
   factory_.add("InstallComponent/Align/c1", Script::fail(FailureType::MARKERS_NOT_VISIBLE), 1);
@@ -168,24 +167,16 @@ TEST_F(TemplateTest, AlignsOnTheWayAreOptionalAndLongLastSegmentsAreNoRunIn)
                                                "InstallComponent/Goto", "InstallComponent/Align",
                                                "InstallComponent/Manipulate"}));
   ASSERT_EQ(gotos.size(), 3u);
-  ASSERT_EQ(gotos[0].waypoints.size(), 3u);
+  ASSERT_EQ(gotos[0].waypoints.size(), 2u);
   EXPECT_EQ(gotos[0].waypoints[1].x, 4.0);
-  const Pose2D added = gotos[0].waypoints[2];  // on the segment, 1.5 m before the run-in point
-  EXPECT_NEAR(std::hypot(added.x - 2.0, added.y - 1.0), 1.5, 1e-9);
-  EXPECT_NEAR(std::hypot(added.x - 4.0, added.y + 1.0), std::hypot(2.0, 2.0) - 1.5, 1e-9);
-  EXPECT_NEAR(added.yaw, std::atan2(2.0, -2.0), 1e-9);  // facing along it
   ASSERT_EQ(gotos[1].waypoints.size(), 2u);
-  EXPECT_EQ(gotos[1].waypoints[0].x, added.x);
+  EXPECT_EQ(gotos[1].waypoints[0].x, 4.0);
   EXPECT_EQ(gotos[1].waypoints[1].x, 2.0);
   EXPECT_EQ(ex.world().recoveries.contingency, 0);
-  std::vector<BehaviourParams> step3;
-  EXPECT_EQ(installBehaviours(factory_, "c2", &step3),
+  EXPECT_EQ(installBehaviours(factory_, "c2"),
             (std::vector<std::string>{"InstallComponent/Goto", "InstallComponent/Align",
                                       "InstallComponent/Goto", "InstallComponent/Align",
                                       "InstallComponent/Manipulate"}));
-  ASSERT_EQ(step3.size(), 2u);
-  EXPECT_NEAR(step3[0].waypoints.back().x, 2.5, 1e-9);
-  EXPECT_NEAR(step3[0].waypoints.back().y, 2.0, 1e-9);
 
   // Every align_interval of path too: step 2's 2.8 m segments each end at an Align point.
   factory_.started.clear();
@@ -207,35 +198,51 @@ TEST_F(TemplateTest, AlignsOnTheWayAreOptionalAndLongLastSegmentsAreNoRunIn)
 
 TEST_F(TemplateTest, ALongStraightSegmentGetsWaypointsForTheAlignsOnTheWay)
 {
-  // A 12 m straight segment to the run-in point: Aligns every 3 m of it and 1.5 m before the
-  // run-in point. The base follows the same straight line, stopping to look.
+  // A 12 m straight segment to the run-in point of a retrieve drive (no load): Aligns every
+  // 3 m of it and 1.5 m before the run-in point. The base follows the same straight line,
+  // stopping to look. A carrying drive keeps its waypoints (see the test above).
   ExecutiveConfig on;
   on.dock_align = true;
   on.pre_align_distance = 1.5;
   on.align_interval = 3.0;
   PlanData plan = makePlan(2);
-  plan.steps[1].install_path = {Pose2D{10.0, 0.0, M_PI}, Pose2D{-2.0, 0.0, M_PI},
-                                Pose2D{-3.0, 0.0, M_PI}};
+  plan.steps[1].retrieve_path = {Pose2D{10.0, 0.0, M_PI}, Pose2D{-2.0, 0.0, M_PI},
+                                 Pose2D{-3.0, 0.0, M_PI}};
+  auto retrieve = [this](std::vector<BehaviourParams>& gotos)
+  {
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < factory_.started.size(); ++i)
+    {
+      const std::string& k = factory_.started[i];
+      if (k.rfind("RetrieveComponent/", 0) != 0 || k.find("/c1") == std::string::npos)
+        continue;
+      names.push_back(k.substr(0, k.find("/c1")));
+      if (factory_.params[i].kind == BehaviourKind::GOTO)
+        gotos.push_back(factory_.params[i]);
+    }
+    return names;
+  };
   Executive ex(on, factory_, planner_, nullptr, clock_);
   ex.load(plan);
   runToEnd(ex, clock_);
   EXPECT_EQ(ex.status(), NodeStatus::SUCCEEDED);
   std::vector<BehaviourParams> gotos;
-  const std::vector<std::string> install = installBehaviours(factory_, "c1", &gotos);
+  const std::vector<std::string> names = retrieve(gotos);
   // 10.5 m in three pieces of 3.5 m, then the last 1.5 m, then the run-in segment.
   const std::vector<double> ends{6.5, 3.0, -0.5, -2.0, -3.0};
   ASSERT_EQ(gotos.size(), ends.size());
   for (std::size_t i = 0; i < ends.size(); ++i)
   {
+    EXPECT_FALSE(gotos[i].carrying);
     EXPECT_NEAR(gotos[i].waypoints.back().x, ends[i], 1e-9) << i;
     EXPECT_NEAR(gotos[i].waypoints.back().y, 0.0, 1e-9) << i;
     EXPECT_NEAR(std::fabs(gotos[i].waypoints.back().yaw), M_PI, 1e-9) << i;
   }
-  // Three optional Aligns on the way, the run-in point's, the final one; then the install.
-  EXPECT_EQ(std::count(install.begin(), install.end(), "InstallComponent/Align"), 5);
-  EXPECT_EQ(install.back(), "InstallComponent/Manipulate");
-  for (std::size_t i = 0; i + 1 < install.size(); i += 2)
-    EXPECT_EQ(install[i], "InstallComponent/Goto") << i;
+  // Three optional Aligns on the way, the run-in point's, the final one; then the grasp.
+  EXPECT_EQ(std::count(names.begin(), names.end(), "RetrieveComponent/Align"), 5);
+  EXPECT_EQ(names.back(), "RetrieveComponent/Manipulate");
+  for (std::size_t i = 0; i + 1 < names.size(); i += 2)
+    EXPECT_EQ(names[i], "RetrieveComponent/Goto") << i;
 
   // Without Aligns on the way the segment stays whole.
   factory_.started.clear();
@@ -247,11 +254,10 @@ TEST_F(TemplateTest, ALongStraightSegmentGetsWaypointsForTheAlignsOnTheWay)
   plain.load(plan);
   runToEnd(plain, clock_);
   gotos.clear();
-  installBehaviours(factory_, "c1", &gotos);
+  retrieve(gotos);
   ASSERT_EQ(gotos.size(), 2u);
   EXPECT_EQ(gotos[0].waypoints.size(), 2u);
 }
-
 TEST_F(TemplateTest, DockedReturnComponentAlignsBeforeThePutBack)
 {
   // A re-plan while carrying c1 returns it along a 4-waypoint path: with dock_align the setup

@@ -7,7 +7,7 @@ faults:
   # Level 2 (repair): from sim step 6000 (120 s) a box stands for good in the first cell of the
   # structure, where later drives to the east cell's approach poses pass: their retries are
   # BLOCKED, the planner repairs the step round the reported obstacle.
-  - {type: PERMANENT_OBSTACLE, step: 6000, params: {x: 4.44, y: 13.9, size: 0.3}}
+  - {type: PERMANENT_OBSTACLE, step: 6000, params: {x: 4.44, y: 14.05, size: 0.3}}
   # Level 3 (re-plan with setup tasks): from sim step 75000 (1500 s, about two thirds through)
   # the wheels stall for 30 s. The retries and both repairs of the step run out while the base
   # is stuck; the re-plan starts with its setup tasks (ReleaseBrace, ReturnComponent when
