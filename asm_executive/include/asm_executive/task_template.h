@@ -58,8 +58,9 @@ class TaskTemplate
   std::unique_ptr<Task> buildSetupTask(const SetupTaskParams& setup);
   /// Adds a drive to `task`: one Goto, or with ExecutiveConfig::dock_align (three or more
   /// waypoints and markers to see) Goto to the run-in point, Align on `markers` (with
-  /// lookAgain), Goto to the end; with ExecutiveConfig::pre_align_distance also an optional
-  /// Align on the way. With `put_back` (ReturnComponent) the
+  /// lookAgain), Goto to the end; with ExecutiveConfig::pre_align_distance and align_interval
+  /// also optional Aligns on the way (a drive without a load gets waypoints for them on its long
+  /// straight segments). With `put_back` (ReturnComponent) the
   /// Align at the run-in point is optional too (the slot's neighbours may be gone) and the last
   /// segment is left to the put-back. True when it docked.
   bool addDrive(SubTask& task, const BehaviourParams& go, const std::vector<int>& markers,
