@@ -24,23 +24,32 @@ inline int runToEnd(Executive& ex, ManualClock& clock, int max = 1000)
   return n;
 }
 
-/// The InstallComponent behaviours started for component `id`, in order ("InstallComponent/Goto",
-/// ...); the parameters of its Gotos in `gotos` when given.
-inline std::vector<std::string> installBehaviours(const FakeFactory& factory, const std::string& id,
+/// The behaviours of sub-task `subtask` started for component `id`, in order
+/// ("InstallComponent/Goto", ...); the parameters of its Gotos in `gotos` when given.
+inline std::vector<std::string> subTaskBehaviours(const FakeFactory& factory,
+                                                  const std::string& subtask, const std::string& id,
                                                   std::vector<BehaviourParams>* gotos = nullptr)
 {
+  const std::string head = subtask + "/";
   const std::string tail = "/" + id;
   std::vector<std::string> names;
   for (std::size_t i = 0; i < factory.started.size(); ++i)
   {
     const std::string& k = factory.started[i];
-    if (k.rfind("InstallComponent/", 0) != 0 || k.find(tail) == std::string::npos)
+    if (k.rfind(head, 0) != 0 || k.find(tail) == std::string::npos)
       continue;
     names.push_back(k.substr(0, k.find(tail)));
     if (gotos && factory.params[i].kind == BehaviourKind::GOTO)
       gotos->push_back(factory.params[i]);
   }
   return names;
+}
+
+/// subTaskBehaviours of InstallComponent.
+inline std::vector<std::string> installBehaviours(const FakeFactory& factory, const std::string& id,
+                                                  std::vector<BehaviourParams>* gotos = nullptr)
+{
+  return subTaskBehaviours(factory, "InstallComponent", id, gotos);
 }
 
 class TemplateTest : public ::testing::Test

@@ -15,6 +15,7 @@ using asm_executive::test::installBehaviours;
 using asm_executive::test::makePlan;
 using asm_executive::test::runToEnd;
 using asm_executive::test::Script;
+using asm_executive::test::subTaskBehaviours;
 using asm_executive::test::TemplateTest;
 
 TEST_F(TemplateTest, DockAlignCorrectsDriftBeforeTheLastSegment)
@@ -209,19 +210,7 @@ TEST_F(TemplateTest, ALongStraightSegmentGetsWaypointsForTheAlignsOnTheWay)
   plan.steps[1].retrieve_path = {Pose2D{10.0, 0.0, M_PI}, Pose2D{-2.0, 0.0, M_PI},
                                  Pose2D{-3.0, 0.0, M_PI}};
   auto retrieve = [this](std::vector<BehaviourParams>& gotos)
-  {
-    std::vector<std::string> names;
-    for (std::size_t i = 0; i < factory_.started.size(); ++i)
-    {
-      const std::string& k = factory_.started[i];
-      if (k.rfind("RetrieveComponent/", 0) != 0 || k.find("/c1") == std::string::npos)
-        continue;
-      names.push_back(k.substr(0, k.find("/c1")));
-      if (factory_.params[i].kind == BehaviourKind::GOTO)
-        gotos.push_back(factory_.params[i]);
-    }
-    return names;
-  };
+  { return subTaskBehaviours(factory_, "RetrieveComponent", "c1", &gotos); };
   Executive ex(on, factory_, planner_, nullptr, clock_);
   ex.load(plan);
   runToEnd(ex, clock_);
