@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "asm_planner/drive_planner.h"
@@ -48,6 +49,22 @@ bool pathTouches(const std::vector<Pose2D>& path, const ObstacleSpec& o, double 
         return true;
     }
   return false;
+}
+
+/// Re-plan of `f`'s plan from the state before its step 3, the robot at its start pose, with
+/// one observed obstacle (a box `size` at `center`).
+ReplanResult replanWithObstacle(Fixture& f, const std::string& id, std::array<double, 2> center,
+                                std::array<double, 2> size)
+{
+  ReplanRequest req;
+  req.installed = f.result.plan.steps[2].source;
+  ObstacleSpec o;
+  o.id = id;
+  o.center = center;
+  o.size = size;
+  req.obstacles = {o};
+  RecoveryPlanner recovery(f.graph, f.motion, &f.proxy, f.options);
+  return recovery.replan(req);
 }
 }  // namespace
 
@@ -183,18 +200,10 @@ TEST(Replan, ASlotWalledOffByAnObservedObstacleIsInfeasibleAtOnce)
 {
   Fixture f("single_square.yaml");
   ASSERT_TRUE(f.result.outcome.ok()) << f.result.outcome.message;
-  ReplanRequest req;
-  req.installed = f.result.plan.steps[2].source;
   // Across the storage strip from wall to wall, 3 m from the south wall: the slots south of it
   // (n0_0 first) are cut off from the robot standing north of it. No search could install
   // them; the re-plan says so without evaluating an edge.
-  ObstacleSpec wall;
-  wall.id = "fallen_shelf";
-  wall.center = {{3.15, 3.0}};
-  wall.size = {{6.3, 0.2}};
-  req.obstacles = {wall};
-  RecoveryPlanner recovery(f.graph, f.motion, &f.proxy, f.options);
-  const ReplanResult r = recovery.replan(req);
+  const ReplanResult r = replanWithObstacle(f, "fallen_shelf", {{3.15, 3.0}}, {{6.3, 0.2}});
   ASSERT_EQ(r.outcome.code, StatusCode::INFEASIBLE) << r.outcome.message;
   EXPECT_NE(r.outcome.message.find("no plan can install"), std::string::npos) << r.outcome.message;
   EXPECT_NE(r.outcome.message.find("cannot be reached"), std::string::npos) << r.outcome.message;
@@ -205,17 +214,11 @@ TEST(Replan, AnObservedObstacleWhereAComponentGoesIsInfeasibleAtOnce)
 {
   Fixture f("single_square.yaml");
   ASSERT_TRUE(f.result.outcome.ok()) << f.result.outcome.message;
-  ReplanRequest req;
-  req.installed = f.result.plan.steps[2].source;
   const int beam = f.model.indexOf("bx0_1");
-  ASSERT_FALSE(std::binary_search(req.installed.begin(), req.installed.end(), beam));
-  ObstacleSpec box;
-  box.id = "crate";
-  box.center = {{f.model.component(beam).center[0], f.model.component(beam).center[1]}};
-  box.size = {{0.3, 0.3}};
-  req.obstacles = {box};
-  RecoveryPlanner recovery(f.graph, f.motion, &f.proxy, f.options);
-  const ReplanResult r = recovery.replan(req);
+  const std::vector<int>& before = f.result.plan.steps[2].source;
+  ASSERT_FALSE(std::binary_search(before.begin(), before.end(), beam));
+  const auto& at = f.model.component(beam).center;
+  const ReplanResult r = replanWithObstacle(f, "crate", {{at[0], at[1]}}, {{0.3, 0.3}});
   ASSERT_EQ(r.outcome.code, StatusCode::INFEASIBLE) << r.outcome.message;
   EXPECT_NE(r.outcome.message.find("no plan can install bx0_1: where it is installed it collides "
                                    "with observed obstacle crate"),
@@ -228,16 +231,8 @@ TEST(Replan, AnObservedObstacleThatLeavesEverySlotReachableIsPlannedRound)
 {
   Fixture f("single_square.yaml");
   ASSERT_TRUE(f.result.outcome.ok()) << f.result.outcome.message;
-  ReplanRequest req;
-  req.installed = f.result.plan.steps[2].source;
   // The same shelf, but only across the empty floor west of the western column.
-  ObstacleSpec shelf;
-  shelf.id = "fallen_shelf";
-  shelf.center = {{0.9, 3.0}};
-  shelf.size = {{1.6, 0.2}};
-  req.obstacles = {shelf};
-  RecoveryPlanner recovery(f.graph, f.motion, &f.proxy, f.options);
-  const ReplanResult r = recovery.replan(req);
+  const ReplanResult r = replanWithObstacle(f, "fallen_shelf", {{0.9, 3.0}}, {{1.6, 0.2}});
   ASSERT_EQ(r.outcome.code, StatusCode::SUCCESS) << r.outcome.message;
   EXPECT_TRUE(validatePlan(f.graph, r.plan).ok());
 }
