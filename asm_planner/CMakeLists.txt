@@ -9,7 +9,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
 # The ROS components serve planner_node only; asm_planner_core never links them.
-find_package(catkin REQUIRED COMPONENTS roscpp tf2_ros geometry_msgs visualization_msgs asm_msgs)
+find_package(catkin REQUIRED COMPONENTS roscpp tf2_ros geometry_msgs visualization_msgs asm_msgs std_msgs)
 find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 REQUIRED)
 find_package(ompl REQUIRED)
@@ -18,7 +18,7 @@ find_package(fcl REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES asm_planner_core
-  CATKIN_DEPENDS roscpp tf2_ros geometry_msgs visualization_msgs asm_msgs
+  CATKIN_DEPENDS roscpp tf2_ros geometry_msgs visualization_msgs asm_msgs std_msgs
 )
 
 include_directories(include)

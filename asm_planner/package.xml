@@ -18,6 +18,7 @@
   <depend>geometry_msgs</depend>
   <depend>visualization_msgs</depend>
   <depend>asm_msgs</depend>
+  <depend>std_msgs</depend>
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
 </package>

@@ -12,7 +12,7 @@ add_compile_options(-Wall -Wextra)
 # through its core library target (its exported catkin dependencies are ROS packages that the
 # simulator libraries must not link).
 find_package(catkin REQUIRED COMPONENTS roscpp actionlib tf2_ros asm_msgs geometry_msgs
-  visualization_msgs rosgraph_msgs)
+  visualization_msgs rosgraph_msgs std_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 # CMake's own FindBullet module (Bullet's CONFIG file has broken relative paths); single precision.
@@ -48,7 +48,7 @@ add_custom_target(asm_sim_lcm_types DEPENDS ${ASM_LCM_HEADERS})
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES asm_sim_core asm_sim_faults
-  CATKIN_DEPENDS roscpp actionlib tf2_ros asm_msgs geometry_msgs visualization_msgs rosgraph_msgs
+  CATKIN_DEPENDS roscpp actionlib tf2_ros asm_msgs geometry_msgs visualization_msgs rosgraph_msgs std_msgs
 )
 
 add_library(asm_sim_core
@@ -110,7 +110,7 @@ if(CATKIN_ENABLE_TESTING)
 
   # rostests of sim_node (Python drivers with rospy / actionlib; faults over udpm ttl=0).
   find_package(rostest REQUIRED)
-  foreach(t sim_actions sim_faults)
+  foreach(t sim_actions sim_faults sim_pause)
     add_rostest(test/${t}.test DEPENDENCIES sim_node inject_fault)
   endforeach()
 endif()

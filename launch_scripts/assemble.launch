@@ -14,6 +14,7 @@
   <arg name="rviz" default="false" doc="also start rviz with launch_scripts/asm.rviz"/>
   <arg name="seed" default="0" doc="simulator seed (slip, placement noise)"/>
   <arg name="real_time_factor" default="0" doc="simulator pacing while a behaviour runs (0: as fast as possible)"/>
+  <arg name="pause_while_planning" default="true" doc="the simulated clock stands still while the planner answers a request (runs do not depend on how fast it plans)"/>
   <arg name="cost_model" default="motion" doc="planner edge cost: motion (OMPL drives the robot can follow) or proxy"/>
   <arg name="weight" default="2" doc="planner weighted A* (1: optimal; with the drive margin the four-square search takes 30 s at 2 with 2 threads)"/>
   <arg name="threads" default="2" doc="planner: edges evaluated at once (one thread each; the plan does not depend on it)"/>
@@ -33,6 +34,8 @@
     <rosparam command="load" file="$(arg sim_config)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
+    <param name="pause_while_planning" value="$(arg pause_while_planning)"/>
+    <param name="planner_busy_topic" value="/planner_node/busy"/>
     <param name="lcm_url" value="$(arg lcm_url)"/>
     <param name="fault_channel" value="$(arg fault_channel)"/>
     <!-- One square fiducial gives the full pose: a carried component shows the camera one face,

@@ -117,10 +117,14 @@ bool PlannerNode::init()
                 o.message.c_str());
     }
   }
-  services_.push_back(pnh_.advertiseService("plan", &PlannerNode::onPlan, this));
-  services_.push_back(pnh_.advertiseService("repair", &PlannerNode::onRepair, this));
-  services_.push_back(pnh_.advertiseService("replan", &PlannerNode::onReplan, this));
-  services_.push_back(pnh_.advertiseService("graph_stats", &PlannerNode::onGraphStats, this));
+  busy_pub_ = pnh_.advertise<std_msgs::Bool>("busy", 1, true);
+  std_msgs::Bool idle;
+  idle.data = false;
+  busy_pub_.publish(idle);
+  services_.push_back(advertiseBusy("plan", &PlannerNode::onPlan));
+  services_.push_back(advertiseBusy("repair", &PlannerNode::onRepair));
+  services_.push_back(advertiseBusy("replan", &PlannerNode::onReplan));
+  services_.push_back(advertiseBusy("graph_stats", &PlannerNode::onGraphStats));
   ROS_INFO("planner_node: ready (services %s/{plan,repair,replan,graph_stats})",
            pnh_.getNamespace().c_str());
   return true;

@@ -8,6 +8,7 @@
 #include <asm_msgs/RepairStep.h>
 #include <asm_msgs/Replan.h>
 #include <ros/ros.h>
+#include <std_msgs/Bool.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 
 #include <deque>
@@ -56,6 +57,39 @@ class PlannerNode
   template <typename Response, typename Work>
   bool serve(const char* service, Response& res, Work work);
 
+  /// Advertises `handler` as service `name`, with ~busy true while it runs.
+  template <class Request, class Response>
+  ros::ServiceServer advertiseBusy(const std::string& name,
+                                   bool (PlannerNode::*handler)(Request&, Response&))
+  {
+    return pnh_.advertiseService<Request, Response>(name,
+                                                    [this, handler](Request& req, Response& res)
+                                                    {
+                                                      const BusyFlag busy(busy_pub_);
+                                                      return (this->*handler)(req, res);
+                                                    });
+  }
+
+  /// ~busy (latched std_msgs/Bool): true from the start of a request to its response, so that
+  /// a simulator can hold its clock while the planner works (asm_sim's ~pause_while_planning).
+  class BusyFlag
+  {
+   public:
+    explicit BusyFlag(ros::Publisher& pub) : pub_(pub) { publish(true); }
+    ~BusyFlag() { publish(false); }
+    BusyFlag(const BusyFlag&) = delete;
+    BusyFlag& operator=(const BusyFlag&) = delete;
+
+   private:
+    void publish(bool busy)
+    {
+      std_msgs::Bool m;
+      m.data = busy;
+      pub_.publish(m);
+    }
+    ros::Publisher& pub_;
+  };
+
   bool onPlan(asm_msgs::PlanAssembly::Request& req, asm_msgs::PlanAssembly::Response& res);
   bool onRepair(asm_msgs::RepairStep::Request& req, asm_msgs::RepairStep::Response& res);
   bool onReplan(asm_msgs::Replan::Request& req, asm_msgs::Replan::Response& res);
@@ -83,7 +117,7 @@ class PlannerNode
 
   ros::NodeHandle nh_, pnh_;
   std::vector<ros::ServiceServer> services_;
-  ros::Publisher markers_pub_;
+  ros::Publisher markers_pub_, busy_pub_;
   tf2_ros::StaticTransformBroadcaster frames_;
 
   // Parameters (see config/planner.yaml).

@@ -10,7 +10,8 @@ namespace asm_sim
 {
 namespace
 {
-const char* const TRIGGER_NAMES[] = {"NOW", "NEXT_BEHAVIOUR", "AT_STEP", "AFTER_TIME"};
+const char* const TRIGGER_NAMES[] = {"NOW", "NEXT_BEHAVIOUR", "AT_STEP", "AFTER_TIME",
+                                     "AT_BEHAVIOUR_STEP"};
 
 std::string lower(std::string s)
 {
@@ -36,7 +37,7 @@ const char* triggerName(FaultTrigger trigger)
 
 bool triggerFromName(const std::string& name, FaultTrigger& trigger)
 {
-  for (int i = 0; i <= static_cast<int>(FaultTrigger::AFTER_TIME); ++i)
+  for (int i = 0; i <= static_cast<int>(FaultTrigger::AT_BEHAVIOUR_STEP); ++i)
     if (name == TRIGGER_NAMES[i])
     {
       trigger = static_cast<FaultTrigger>(i);
@@ -104,6 +105,8 @@ std::string checkFault(const Fault& fault, const asm_planner::AssemblyModel* mod
     return "duration: must be a number >= 0 (s)";
   if (fault.trigger == FaultTrigger::AT_STEP && fault.at_step < 1)
     return "step: must be >= 1 (sim steps are counted from 1)";
+  if (fault.trigger == FaultTrigger::AT_BEHAVIOUR_STEP && fault.at_step < 1)
+    return "behaviour_step: must be >= 1 (behaviour steps are counted from 1)";
   if (fault.trigger == FaultTrigger::AFTER_TIME && (!std::isfinite(fault.after) || fault.after < 0))
     return "after: must be a number >= 0 (s)";
   if (fault.trigger == FaultTrigger::NEXT_BEHAVIOUR && fault.behaviour == BehaviourKind::NONE)
@@ -160,8 +163,8 @@ bool fromLcm(const asm_lcm::fault_command_t& m, FaultCommand& command, std::stri
     f.trigger = FaultTrigger::NOW;
   else if (!triggerFromName(m.trigger, f.trigger))
   {
-    error =
-        "trigger: unknown trigger '" + m.trigger + "' (NOW, AT_STEP, NEXT_BEHAVIOUR, AFTER_TIME)";
+    error = "trigger: unknown trigger '" + m.trigger +
+            "' (NOW, AT_STEP, AT_BEHAVIOUR_STEP, NEXT_BEHAVIOUR, AFTER_TIME)";
     return false;
   }
   if (f.trigger == FaultTrigger::NEXT_BEHAVIOUR && !behaviourFromName(m.behaviour, f.behaviour))
@@ -200,7 +203,8 @@ asm_lcm::fault_record_t toLcm(const FaultRecord& record, int request_id)
   m.trigger = triggerName(record.fault.trigger);
   if (record.fault.trigger == FaultTrigger::NEXT_BEHAVIOUR)
     m.trigger += std::string(":") + behaviourName(record.fault.behaviour);
-  else if (record.fault.trigger == FaultTrigger::AT_STEP)
+  else if (record.fault.trigger == FaultTrigger::AT_STEP ||
+           record.fault.trigger == FaultTrigger::AT_BEHAVIOUR_STEP)
     m.trigger += ":" + std::to_string(record.fault.at_step);
   else if (record.fault.trigger == FaultTrigger::AFTER_TIME)
     m.trigger += ":" + number(record.fault.after);

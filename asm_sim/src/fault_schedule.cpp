@@ -84,12 +84,12 @@ FaultCommand readEntry(const YAML::Node& entry, const std::string& where)
     }
     else if (key == "target")
       f.target = text(v, field);
-    else if (key == "step")
+    else if (key == "step" || key == "behaviour_step")
     {
       const double s = number(v, field);
       if (s < 1 || s != std::floor(s))
         throw ScheduleError{field, "must be an integer >= 1"};
-      f.trigger = FaultTrigger::AT_STEP;
+      f.trigger = key == "step" ? FaultTrigger::AT_STEP : FaultTrigger::AT_BEHAVIOUR_STEP;
       f.at_step = static_cast<long>(s);
       ++triggers;
     }
@@ -126,12 +126,13 @@ FaultCommand readEntry(const YAML::Node& entry, const std::string& where)
     }
     else
       throw ScheduleError{field,
-                          "unknown key (type, target, step, next, after, duration, params, delay)"};
+                          "unknown key (type, target, step, behaviour_step, next, after, duration, "
+                          "params, delay)"};
   }
   if (!has_type)
     throw ScheduleError{where + ".type", "missing"};
   if (triggers > 1)
-    throw ScheduleError{where, "give at most one of step, next, after (none: now)"};
+    throw ScheduleError{where, "give at most one of step, behaviour_step, next, after (none: now)"};
   if (!command.clear_estop)
   {
     const std::string problem = checkFault(f);
@@ -214,7 +215,8 @@ bool parseFaultScheduleFile(const std::string& path, std::vector<FaultCommand>& 
 
 std::string injectUsage()
 {
-  return "usage: inject_fault [TYPE] [--target C] [--step N | --next BEHAVIOUR | --after T]\n"
+  return "usage: inject_fault [TYPE] [--target C]\n"
+         "                    [--step N | --behaviour-step N | --next BEHAVIOUR | --after T]\n"
          "                    [--duration S] [--param k=v ...] [--schedule FILE.yaml]\n"
          "                    [--url URL] [--channel ASM_...] [--wait-status] [--timeout S]\n"
          "  TYPE: TRANSIENT_OBSTACLE PERMANENT_OBSTACLE WHEEL_STALL MARKERS_OCCLUDED\n"
@@ -302,16 +304,17 @@ bool parseInjectArgs(const std::vector<std::string>& args, InjectOptions& option
         return false;
       have_fault_option = true;
     }
-    else if (a == "--step")
+    else if (a == "--step" || a == "--behaviour-step")
     {
       if (!numberArg(x))
         return false;
       if (x < 1 || x != std::floor(x))
       {
-        error = "--step: must be an integer >= 1";
+        error = a + ": must be an integer >= 1";
         return false;
       }
-      command.fault.trigger = FaultTrigger::AT_STEP;
+      command.fault.trigger =
+          a == "--step" ? FaultTrigger::AT_STEP : FaultTrigger::AT_BEHAVIOUR_STEP;
       command.fault.at_step = static_cast<long>(x);
       have_fault_option = true;
       ++triggers;
@@ -393,7 +396,7 @@ bool parseInjectArgs(const std::vector<std::string>& args, InjectOptions& option
     return true;
   if (triggers > 1)
   {
-    error = "--step, --next, --after: give at most one";
+    error = "--step, --behaviour-step, --next, --after: give at most one";
     return false;
   }
   if (have_fault_option && !have_type)

@@ -127,6 +127,7 @@ void SimWorld::updateFaults()
     const Fault& f = r.fault;
     if (r.armed || f.trigger == FaultTrigger::NOW ||
         (f.trigger == FaultTrigger::AT_STEP && step_count_ >= f.at_step) ||
+        (f.trigger == FaultTrigger::AT_BEHAVIOUR_STEP && behaviour_steps_ >= f.at_step) ||
         (f.trigger == FaultTrigger::AFTER_TIME && time_ >= r.injected + f.after - 1e-9))
       fireWhenReady(r);
   }

@@ -12,6 +12,7 @@
 #include <actionlib/server/simple_action_server.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
+#include <std_msgs/Bool.h>
 #include <tf2_ros/transform_broadcaster.h>
 #include <lcm/lcm-cpp.hpp>
 
@@ -76,6 +77,10 @@ bool SimNode::start()
     lcm_->subscribe(params_.fault_channel, &SimNode::onFault, this);
   }
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  if (params_.pause_while_planning)
+    planner_busy_sub_ = nh_.subscribe<std_msgs::Bool>(params_.planner_busy_topic, 1,
+                                                      [this](const std_msgs::Bool::ConstPtr& m)
+                                                      { planner_busy_ = m->data; });
   state_pub_ = pnh_.advertise<asm_msgs::SimState>("state", 1, true);
   markers_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 1, true);
   faults_pub_ = pnh_.advertise<asm_msgs::SimFaultStatus>("faults", 1, true);
@@ -311,6 +316,12 @@ void SimNode::afterStep(double now)
   }
 }
 
+bool SimNode::plannerHolds() const
+{
+  // A planner that died while busy leaves its last "true" behind: only a live publisher holds.
+  return planner_busy_ && planner_busy_sub_ && planner_busy_sub_.getNumPublishers() > 0;
+}
+
 int SimNode::run()
 {
   while (ros::ok())
@@ -322,6 +333,11 @@ int SimNode::run()
       pollIo();
       last_io_ = now;
       busy = world_.behaviour().running();
+    }
+    if (!busy && plannerHolds())
+    {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      continue;
     }
     const double rate = busy ? params_.real_time_factor : params_.idle_real_time_factor;
     const double at = pacer_.next(now, params_.dt, rate);
@@ -360,6 +376,8 @@ int main(int argc, char** argv)
   pnh.param<std::string>("fault_channel", p.fault_channel, asm_sim::FAULT_CHANNEL);
   pnh.param("align_min_visible", p.align_min_visible, 2);
   pnh.param("state_sim_period", p.state_sim_period, 0.0);
+  pnh.param("pause_while_planning", p.pause_while_planning, false);
+  pnh.param<std::string>("planner_busy_topic", p.planner_busy_topic, p.planner_busy_topic);
   if (p.align_min_visible < 1)
   {
     ROS_FATAL("sim: ~align_min_visible: %d must be >= 1", p.align_min_visible);

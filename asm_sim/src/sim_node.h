@@ -31,6 +31,11 @@ struct SimNodeParams
   SimConfig config;                           ///< with the ~config/NAME overrides
   int align_min_visible = 2;                  ///< Align: requested markers that must be seen
   double state_sim_period = 0.0;  ///< > 0: also publish sim/state every this many simulated s
+  /// While no behaviour runs and the planner says it is busy (a std_msgs/Bool on
+  /// planner_busy_topic, from a live publisher), the clock stands still: planning takes no
+  /// simulated time, so faults and timeouts do not depend on how fast the planner was.
+  bool pause_while_planning = false;
+  std::string planner_busy_topic = "/planner_node/busy";
 };
 
 class SimNode;
@@ -76,6 +81,8 @@ class SimNode
       std::function<bool(const typename ActionT::_action_goal_type::_goal_type&, std::string&)>
           start);
   void pollIo();
+  /// True when the clock stands still (SimNodeParams::pause_while_planning).
+  bool plannerHolds() const;
   void afterStep(double wall_now);
   void publishClock();
   void publishFrames();
@@ -88,6 +95,8 @@ class SimNode
   SimWorld world_;
   ros::NodeHandle nh_, pnh_{"~"};
   ros::Publisher clock_pub_, state_pub_, markers_pub_, faults_pub_;
+  ros::Subscriber planner_busy_sub_;
+  bool planner_busy_ = false;  ///< the last planner_busy_topic message
   tf2_ros::TransformBroadcaster tf_;
   std::unique_ptr<lcm::LCM> lcm_;
   std::vector<std::unique_ptr<ServerBase>> servers_;

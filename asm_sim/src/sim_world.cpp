@@ -273,6 +273,8 @@ void SimWorld::step(double dt)
   if (!(dt > 0.0))
     return;
   ++step_count_;
+  if (state_.running())
+    ++behaviour_steps_;
   const int n = std::max(1, static_cast<int>(std::ceil(dt / config_.max_substep - 1e-9)));
   const double h = dt / n;
   for (int i = 0; i < n; ++i)

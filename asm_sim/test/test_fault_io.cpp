@@ -81,6 +81,15 @@ TEST(FaultIo, TriggersAndClearEstop)
   ASSERT_TRUE(fromLcm(toLcm(c, 1), d, error)) << error;
   EXPECT_EQ(d.fault.trigger, FaultTrigger::AT_STEP);
   EXPECT_EQ(d.fault.at_step, 123);
+  c.fault.trigger = FaultTrigger::AT_BEHAVIOUR_STEP;
+  EXPECT_EQ(toLcm(c, 1).trigger, "AT_BEHAVIOUR_STEP");
+  ASSERT_TRUE(fromLcm(toLcm(c, 1), d, error)) << error;
+  EXPECT_EQ(d.fault.trigger, FaultTrigger::AT_BEHAVIOUR_STEP);
+  EXPECT_EQ(d.fault.at_step, 123);
+  c.fault.at_step = 0;
+  EXPECT_FALSE(fromLcm(toLcm(c, 1), d, error));
+  EXPECT_NE(error.find("behaviour_step: must be >= 1"), std::string::npos) << error;
+  c.fault.at_step = 123;
   c.fault.trigger = FaultTrigger::AFTER_TIME;
   c.fault.after = 4.5;
   ASSERT_TRUE(fromLcm(toLcm(c, 1), d, error)) << error;
@@ -167,6 +176,12 @@ TEST(FaultSchedule, BadFieldsAreNamed)
             std::string::npos);
   EXPECT_NE(scheduleError("faults: [{type: ESTOP, step: 3, next: goto}]").find("at most one"),
             std::string::npos);
+  EXPECT_NE(scheduleError("faults: [{type: ESTOP, behaviour_step: 2.5}]")
+                .find("faults[0].behaviour_step: must be an integer >= 1"),
+            std::string::npos);
+  EXPECT_NE(
+      scheduleError("faults: [{type: ESTOP, step: 3, behaviour_step: 3}]").find("at most one"),
+      std::string::npos);
   EXPECT_NE(scheduleError("faults: [{type: ESTOP, next: fly}]").find("faults[0].next: unknown"),
             std::string::npos);
   EXPECT_NE(scheduleError("faults: [{type: ESTOP, colour: red}]").find("faults[0].colour"),
@@ -207,6 +222,13 @@ TEST(InjectArgs, OptionsBuildTheCommand)
   ASSERT_TRUE(parseInjectArgs({"ESTOP", "--step", "10", "--schedule", SCHEDULE}, o, error));
   EXPECT_EQ(o.commands.size(), 7u);
   EXPECT_EQ(o.commands[0].fault.at_step, 10);
+  ASSERT_TRUE(parseInjectArgs({"ESTOP", "--behaviour-step", "40"}, o, error)) << error;
+  EXPECT_EQ(o.commands[0].fault.trigger, FaultTrigger::AT_BEHAVIOUR_STEP);
+  EXPECT_EQ(o.commands[0].fault.at_step, 40);
+  EXPECT_FALSE(parseInjectArgs({"ESTOP", "--behaviour-step", "0"}, o, error));
+  EXPECT_NE(error.find("--behaviour-step: must be an integer >= 1"), std::string::npos) << error;
+  EXPECT_FALSE(parseInjectArgs({"ESTOP", "--behaviour-step", "4", "--step", "4"}, o, error));
+  EXPECT_NE(error.find("at most one"), std::string::npos) << error;
   ASSERT_TRUE(parseInjectArgs({"CLEAR_ESTOP"}, o, error));
   EXPECT_TRUE(o.commands[0].clear_estop);
 }

@@ -85,6 +85,29 @@ TEST_F(FaultTest, ObstacleDueWhileTheRobotStandsWaitsForTheNextGoto)
   EXPECT_NE(sim.behaviour().message.find("fault obstacle 0"), std::string::npos);
 }
 
+TEST_F(FaultTest, BehaviourStepsCountOnlyStepsWithABehaviour)
+{
+  // AT_BEHAVIOUR_STEP: idling (the executive thinking, the planner planning) does not count,
+  // so the stall meets the drive at the same moment however long the robot stood first.
+  Fault f = fault(FaultType::WHEEL_STALL, FaultTrigger::AT_BEHAVIOUR_STEP);
+  f.at_step = 20;
+  f.duration = 100.0;
+  sim.injectFault(f);
+  for (int i = 0; i < 200; ++i)
+    sim.step(0.02);
+  EXPECT_FALSE(sim.faults()[0].fired);
+  EXPECT_EQ(sim.behaviourStepCount(), 0);
+  sim.startGoto(eastward(sim));
+  for (int i = 0; i < 19; ++i)
+    sim.step(0.02);
+  EXPECT_FALSE(sim.faults()[0].fired);
+  EXPECT_EQ(sim.behaviourStepCount(), 19);
+  sim.step(0.02);
+  EXPECT_TRUE(sim.faults()[0].fired);
+  EXPECT_EQ(sim.stepCount(), 220);
+  EXPECT_EQ(test::run(sim), ResultCode::STALLED) << sim.behaviour().message;
+}
+
 TEST_F(FaultTest, ObstacleWaitsForAPathWithRoomForIt)
 {
   // The rest of this Goto is a 0.3 m creep: its goal is under the robot. An obstacle there

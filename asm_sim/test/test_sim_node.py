@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""rostest driver for sim_node on single_square (~case: actions or faults).
+"""rostest driver for sim_node on single_square (~case: actions, faults or pause).
 
 actions: every action server answers (Goto, Align, Manipulate GRASP / INSTALL / PLACE, Brace,
          Reposition, release), cancel and cross-server preemption, /sim/state, /clock and tf.
@@ -7,6 +7,9 @@ faults:  faults sent over LCM with `rosrun asm_sim inject_fault` make the next b
          the right code (TRANSIENT_OBSTACLE -> BLOCKED, then the same Goto succeeds once it is
          gone; GRASP_FAILURE -> GRASP_FAILED; MARKERS_OCCLUDED -> MARKERS_NOT_VISIBLE;
          ESTOP -> ESTOP until CLEAR_ESTOP); bad faults, arguments and goal files are refused.
+pause:   ~pause_while_planning: the clock stands still while a live publisher of
+         ~planner_busy_topic says true and no behaviour runs; a behaviour still runs; a
+         publisher that goes away (a planner that died busy) no longer holds it.
 """
 import math
 import os
@@ -26,6 +29,7 @@ from asm_msgs.msg import (AlignAction, AlignGoal, BehaviourOutcome, BraceAction,
                           RepositionAction, RepositionGoal, SimComponentState, SimFaultStatus,
                           SimState)
 from geometry_msgs.msg import Pose2D
+from std_msgs.msg import Bool
 
 PKG = 'asm_sim'
 NODES = ['n0_0', 'n1_0', 'n0_1', 'n1_1']
@@ -303,6 +307,42 @@ class SimNodeTest(unittest.TestCase):
                            stderr=subprocess.STDOUT, universal_newlines=True, timeout=30)
         self.assertNotEqual(p.returncode, 0)
         self.assertIn('/nonexistent/goal.yaml', p.stdout)
+
+    def clock_advance(self, wall=1.0):
+        """Simulated seconds that pass in `wall` seconds of wall time."""
+        t0 = rospy.get_time()
+        time.sleep(wall)
+        return rospy.get_time() - t0
+
+    def test_pause(self):
+        if rospy.get_param('~case') != 'pause':
+            return
+        topic = rospy.get_param('/sim/planner_busy_topic')
+        busy = rospy.Publisher(topic, Bool, queue_size=1, latch=True)
+        end = time.time() + 10
+        while busy.get_num_connections() == 0 and time.time() < end:
+            time.sleep(0.05)
+        self.assertGreater(busy.get_num_connections(), 0, 'sim_node did not subscribe ' + topic)
+        busy.publish(Bool(data=False))
+        self.assertGreater(self.clock_advance(), 0.3, 'idle clock stands still while not busy')
+        busy.publish(Bool(data=True))
+        time.sleep(0.3)
+        self.assertLess(self.clock_advance(), 0.05, 'the clock ran while the planner was busy')
+        # A behaviour runs whatever the planner does, and takes simulated time.
+        t0 = rospy.get_time()
+        self.goto([self.at.view])
+        self.assertGreater(rospy.get_time(), t0)
+        time.sleep(0.3)
+        self.assertLess(self.clock_advance(), 0.05, 'the clock ran after the Goto, still busy')
+        busy.publish(Bool(data=False))
+        self.assertGreater(self.clock_advance(), 0.3)
+        # A planner that dies busy: its last word is true, but with no publisher it holds nothing.
+        busy.publish(Bool(data=True))
+        time.sleep(0.3)
+        self.assertLess(self.clock_advance(), 0.05)
+        busy.unregister()
+        time.sleep(0.5)
+        self.assertGreater(self.clock_advance(), 0.3, 'a dead publisher still holds the clock')
 
 
 if __name__ == '__main__':

@@ -4,12 +4,13 @@ faults:
   # Level 1 (contingency retry): a box 1 m ahead on the first Goto's path, gone after 3 s: that
   # Goto ends BLOCKED, its retry succeeds.
   - {type: TRANSIENT_OBSTACLE, next: goto, duration: 3.0, params: {distance: 1.0}}
-  # Level 2 (repair): from sim step 6000 (120 s) a box stands for good in the first cell of the
-  # structure, where later drives to the east cell's approach poses pass: their retries are
+  # Level 2 (repair): from behaviour step 4400 (88 simulated s of behaviours; planning and
+  # idling do not count, so every run with the same sim seed meets it at the same moment) a box
+  # stands for good in the first cell of the structure, where later drives to the east cell's approach poses pass: their retries are
   # BLOCKED, the planner repairs the step round the reported obstacle.
-  - {type: PERMANENT_OBSTACLE, step: 6000, params: {x: 4.44, y: 14.05, size: 0.3}}
-  # Level 3 (re-plan with setup tasks): from sim step 75000 (1500 s, about two thirds through)
+  - {type: PERMANENT_OBSTACLE, behaviour_step: 4400, params: {x: 4.44, y: 14.05, size: 0.3}}
+  # Level 3 (re-plan with setup tasks): from behaviour step 73000 (1460 s, about two thirds through)
   # the wheels stall for 30 s. The retries and both repairs of the step run out while the base
   # is stuck; the re-plan starts with its setup tasks (ReleaseBrace, ReturnComponent when
   # carrying) and goes on.
-  - {type: WHEEL_STALL, step: 75000, duration: 30.0}
+  - {type: WHEEL_STALL, behaviour_step: 73000, duration: 30.0}

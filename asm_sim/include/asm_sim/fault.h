@@ -35,6 +35,10 @@ enum class FaultTrigger
   NEXT_BEHAVIOUR,  ///< when the next behaviour of kind `behaviour` starts
   AT_STEP,         ///< at the step(dt) call number `at_step` (counted from 1)
   AFTER_TIME,      ///< `after` simulated seconds after injection
+  /// At the `at_step`-th step during which a behaviour runs (counted from 1): unlike AT_STEP it
+  /// does not depend on how long the simulator idled between behaviours (startup, planning,
+  /// the executive's reaction), so the same goals and seed meet it at the same moment.
+  AT_BEHAVIOUR_STEP,
 };
 
 /// One fault.
@@ -45,7 +49,7 @@ struct Fault
   std::string target;
   FaultTrigger trigger = FaultTrigger::NOW;
   BehaviourKind behaviour = BehaviourKind::GOTO;  ///< NEXT_BEHAVIOUR
-  long at_step = 0;                               ///< AT_STEP
+  long at_step = 0;                               ///< AT_STEP, AT_BEHAVIOUR_STEP
   double after = 0.0;                             ///< AFTER_TIME (s)
   double duration = 0.0;                          ///< s the effect lasts (0: type default, README)
   /// Type parameters (README): obstacles "distance", "size", "height", "x", "y";

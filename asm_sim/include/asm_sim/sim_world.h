@@ -87,6 +87,8 @@ class SimWorld
   double time() const { return time_; }
   /// Number of step() calls so far.
   long stepCount() const { return step_count_; }
+  /// step(dt) calls that began while a behaviour ran (FaultTrigger::AT_BEHAVIOUR_STEP).
+  long behaviourStepCount() const { return behaviour_steps_; }
   /// The goal's components and geometry.
   const asm_planner::AssemblyModel& model() const { return *model_; }
   /// The model constants in use (max_speed filled in from the goal).
@@ -192,6 +194,7 @@ class SimWorld
   std::unique_ptr<CollisionWorld> collision_;
   double time_ = 0.0;
   long step_count_ = 0;
+  long behaviour_steps_ = 0;
   // base
   Pose2D truth_, odom_;
   double v_cmd_ = 0.0, w_cmd_ = 0.0;  ///< commanded (after acceleration limits)
