@@ -455,8 +455,9 @@ DriveResult DrivePlanner::planFrom(const Pose2D& start, const Pose2D& goal, uint
   const bool back_out = room && poseFree(start) && poseFree(backed) && motionFree(start, backed);
   const bool run_in = room && poseFree(goal) && poseFree(before) && motionFree(before, goal);
   // Between the docking segments the robot keeps DRIVE_MARGIN of clearance, except near the
-  // ends of that stretch; a drive that cannot keep it is planned again at true size.
-  auto attempt = [&](bool framed, bool wide)
+  // ends of that stretch; a drive that cannot keep it is planned again keeping it from walls and
+  // obstacles only (`fixed_only`).
+  auto attempt = [&](bool framed, bool wide, bool fixed_only)
   {
     const Pose2D& from = framed ? backed : start;
     const Pose2D& to = framed ? before : goal;
@@ -474,6 +475,7 @@ DriveResult DrivePlanner::planFrom(const Pose2D& start, const Pose2D& goal, uint
     exempt_ = {start, goal, from, to};
     r = DriveResult();
     world_.setWide(wide);
+    world_.setWideFixedOnly(fixed_only);
     if (!poseFree(start))
       r.reason = why("start pose", start);
     else if (!poseFree(goal))
@@ -502,15 +504,19 @@ DriveResult DrivePlanner::planFrom(const Pose2D& start, const Pose2D& goal, uint
       r.sampling_failed = r.sampled;
       r.path.clear();
     }
+    world_.setWideFixedOnly(false);
     exempt_.clear();
   };
   // Both ends docked straight when both have room, else a plain drive. (Docking one end alone
   // makes drives longer than their lower bounds far more often: the four-square search then
   // expands ten times as many states.)
   const bool framed_both = back_out && run_in;
-  attempt(framed_both, options_.drive_margin);
+  attempt(framed_both, options_.drive_margin, false);
+  // Tight against the structure or the storage (the corridors between them, the last cell of
+  // a row) is how drives dock; tight against a wall or an obstacle is where a drifting base
+  // gets BLOCKED (the simulator stops 3 cm short), so the margin from those is never given up.
   if (!r.found && options_.drive_margin && poseFree(start) && poseFree(goal))
-    attempt(framed_both, false);
+    attempt(framed_both, true, true);
   if (r.found)
   {
     r.length = std::max(pathLength(r.path), distance(start, goal));

@@ -183,6 +183,9 @@ void MotionWorld::addObject(const WorldObject& object)
   impl_->registered.push_back(0);
   active_.push_back(1);
   carried_active_.push_back(1);
+  fixed_.push_back(object.kind == WorldObjectKind::WALL ||
+                   object.kind == WorldObjectKind::OBSTACLE ||
+                   object.kind == WorldObjectKind::OBSERVED);
 }
 
 int MotionWorld::addObstacle(const ObstacleSpec& o)
@@ -266,16 +269,32 @@ WorldBox MotionWorld::installedBox(int component) const
 
 int MotionWorld::robotHit(const Pose2D& pose, bool carried, bool first_only) const
 {
+  const char* counted = carried ? carried_active_.data() : active_.data();
+  if (!(wide_ && wide_fixed_only_))
+    return robotHitWith(pose, carried, wide_, counted, first_only);
+  const int exact = robotHitWith(pose, carried, false, counted, first_only);
+  if (exact >= 0 && first_only)
+    return exact;
+  // Walls and obstacles are always counted, so fixed_ needs no intersection with `counted`.
+  const int margin = robotHitWith(pose, carried, true, fixed_.data(), first_only);
+  if (exact < 0 || margin < 0)
+    return std::max(exact, margin);
+  return std::min(exact, margin);
+}
+
+int MotionWorld::robotHitWith(const Pose2D& pose, bool carried, bool wide, const char* mask,
+                              bool first_only) const
+{
   if (!carried)
   {
-    Object& r = wide_ ? *impl_->robot_wide : *impl_->robot;
+    Object& r = wide ? *impl_->robot_wide : *impl_->robot;
     place(r, robotBox(pose));
-    return collide(impl_->manager, r, active_.data(), first_only);
+    return collide(impl_->manager, r, mask, first_only);
   }
-  Object& o = wide_ ? *impl_->carried_wide[scene_.carried.component]
-                    : *impl_->carried[scene_.carried.component];
+  Object& o = wide ? *impl_->carried_wide[scene_.carried.component]
+                   : *impl_->carried[scene_.carried.component];
   place(o, carriedBox(pose, scene_.carried));
-  return collide(impl_->manager, o, carried_active_.data(), first_only);
+  return collide(impl_->manager, o, mask, first_only);
 }
 
 bool MotionWorld::robotFree(const Pose2D& pose) const

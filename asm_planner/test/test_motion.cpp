@@ -202,6 +202,70 @@ TEST(MotionWorld, WallsObstaclesStorageAndStructure)
   EXPECT_EQ(world.objects()[seen].name, "observed obstacle seen");
 }
 
+TEST(MotionWorld, WideFixedOnlyKeepsTheMarginFromWallsAndObstaclesOnly)
+{
+  GoalSpec g = lattice(1, 1);
+  const AssemblyModel probe(g);
+  const Component& node = probe.component(probe.indexOf("n0_0"));
+  const double half_width = 0.5 * g.manipulator.footprint[1];
+  // A crate 2 m east of n0_0, and the robot (facing east) 4 cm north of each.
+  g.environment.obstacles.push_back(
+      box("crate", node.center[0] + 2.0, node.center[1] - 2.0, 0.3, 0.3));
+  const AssemblyModel m(g);
+  MotionWorld world(m);
+  const std::vector<Word> s = state(m, {"n0_0"});
+  world.setScene({s.data(), -1, {}});
+  const double gap = 0.04;  // below DRIVE_MARGIN
+  const Pose2D by_node{node.center[0], node.center[1] + 0.15 + half_width + gap, 0.0};
+  const Pose2D by_crate{node.center[0] + 2.0, node.center[1] - 2.0 + 0.15 + half_width + gap, 0.0};
+  for (const Pose2D& p : {by_node, by_crate})
+    EXPECT_TRUE(world.robotFree(p));
+  world.setWide(true);
+  EXPECT_FALSE(world.robotFree(by_node));
+  EXPECT_FALSE(world.robotFree(by_crate));
+  world.setWideFixedOnly(true);
+  EXPECT_TRUE(world.robotFree(by_node));  // the structure at true size
+  const int hit = world.robotCollision(by_crate);
+  ASSERT_GE(hit, 0);
+  EXPECT_EQ(world.objects()[hit].name, "obstacle crate");
+  // True size still holds against everything.
+  const Pose2D on_node{node.center[0], node.center[1], 0.0};
+  const int on = world.robotCollision(on_node);
+  ASSERT_GE(on, 0);
+  EXPECT_EQ(world.objects()[on].name, "structure component n0_0");
+  world.setWide(false);
+  world.setWideFixedOnly(false);
+  EXPECT_TRUE(world.robotFree(by_crate));
+}
+
+TEST(DrivePlanner, TheMarginFromObstaclesIsNeverGivenUp)
+{
+  // A barrier across the room with one gap 4 cm wider than the base on each side: a drive that
+  // keeps the margin cannot pass, and with ~drive_margin it is not planned at true size either
+  // (a drifting base stops in such a gap); without the margin it passes.
+  GoalSpec g = lattice(1, 1);
+  const Rect room = g.environment.bounds;
+  const double gap_y = 9.5, gap = g.manipulator.footprint[1] + 2 * 0.04, x = 4.2;
+  const double south = gap_y - 0.5 * gap - room.min[1], north = room.max[1] - gap_y - 0.5 * gap;
+  g.environment.obstacles = {box("barrier_s", x, room.min[1] + 0.5 * south, 0.2, south),
+                             box("barrier_n", x, room.max[1] - 0.5 * north, 0.2, north)};
+  const AssemblyModel m(g);
+  MotionWorld world(m);
+  world.setScene({nullptr, -1, {}});
+  const Pose2D a{1.5, gap_y, 0.0}, b{7.0, gap_y, 0.0};
+  DriveOptions tight;
+  DrivePlanner plain(world, tight);
+  const DriveResult through = plain.plan(a, b, 7);
+  ASSERT_TRUE(through.found) << through.reason;
+  EXPECT_TRUE(pathFreeDense(world, through.path));
+  DriveOptions margin;
+  margin.drive_margin = true;
+  DrivePlanner careful(world, margin);
+  const DriveResult none = careful.plan(a, b, 7);
+  EXPECT_FALSE(none.found);
+  EXPECT_FALSE(none.reason.empty());
+}
+
 TEST(DrivePlanner, PlansAroundAnObstacle)
 {
   GoalSpec g = lattice(1, 1);

@@ -36,7 +36,11 @@ struct DriveOptions
   /// component everywhere but at their ends: the docking segments, and poses whose centre is
   /// within margin_exempt_radius of the ends of the stretch between them (of the start and goal
   /// when there are no docking segments), where the robot must come close to what it docks at.
-  /// A drive that cannot keep the margin is planned at true size.
+  /// A drive that cannot keep the margin is planned again keeping it from walls and obstacles
+  /// (the goal's and observed ones) only, at true size against the structure and the storage;
+  /// one that cannot keep it from a wall or an obstacle either is not found. (It used to be
+  /// planned at true size: such drives passed the four-square cabinet with a beam 1 cm off it,
+  /// and the simulator's base, which stops 3 cm short of anything, was BLOCKED there every time.)
   /// Off by default (the tightest feasible drives); planner_node's ~drive_margin turns it on for
   /// execution in the simulator, whose base drifts off the planned path.
   bool drive_margin = false;

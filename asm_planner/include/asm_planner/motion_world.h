@@ -103,6 +103,11 @@ class MotionWorld
   /// between docking segments) or back to their true size.
   void setWide(bool wide) { wide_ = wide; }
   bool wide() const { return wide_; }
+  /// With setWide(true): the margin is kept from the walls, the goal's obstacles and observed
+  /// obstacles only; the structure and the storage count at true size (what a drive docks at
+  /// and passes close to by design).
+  void setWideFixedOnly(bool fixed_only) { wide_fixed_only_ = fixed_only; }
+  bool wideFixedOnly() const { return wide_fixed_only_; }
 
   /// True when object `i` counts as an obstacle for the robot base in the current scene.
   bool counts(int i) const { return active_[i] != 0; }
@@ -139,6 +144,9 @@ class MotionWorld
 
   /// collide() for the robot base, or for the carried component, at `pose`.
   int robotHit(const Pose2D& pose, bool carried, bool first_only) const;
+  /// robotHit() with the shape `wide` or not, among the objects `mask` marks.
+  int robotHitWith(const Pose2D& pose, bool carried, bool wide, const char* mask,
+                   bool first_only) const;
   void addObject(const WorldObject& object);
   void syncManager();
 
@@ -147,7 +155,9 @@ class MotionWorld
   WorldScene scene_;
   std::vector<char> active_;          ///< per object: counts for the robot base
   std::vector<char> carried_active_;  ///< per object: counts for the carried component
+  std::vector<char> fixed_;           ///< per object: a wall or an obstacle (goal's or observed)
   bool wide_ = false;
+  bool wide_fixed_only_ = false;
   std::unique_ptr<Impl> impl_;
 };
 
