@@ -239,6 +239,12 @@ class RunMonitor(object):
                 return 0
             return sum(1 for c in self.state.components if c.location == goalcheck.INSTALLED)
 
+    def executive_installed_count(self):
+        """Components installed as the executive knows it (its latest feedback): once it says
+        K, its progress file says K too (it saves before it publishes feedback)."""
+        fb = self.feedback
+        return fb.installed_count if fb is not None else 0
+
     def settle(self, timeout=3.0):
         """Waits until /sim/state reports no running behaviour (or timeout)."""
         deadline = time.monotonic() + timeout

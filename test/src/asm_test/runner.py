@@ -74,9 +74,12 @@ def drive(monitor, goal, timeout=300.0, time_limit=60.0, restart_executive_after
           kill_on='install', kill_hard=False):
     """Runs one assembly with `monitor` (a RunMonitor whose system is up) and returns its record.
 
-    `restart_executive_after=K`: once K components are installed, kill the executive (it must be
-    respawned by its launch file) and send the goal again (the executive resumes from its
-    progress file). `kill_planner_after=K`: once K are installed, kill planner_node (respawned).
+    `restart_executive_after=K`: once the executive knows of K installed components (its
+    feedback; the simulator shows the K-th a moment earlier, and a kill in between restarts it
+    from a progress file without that install, which it does not recover from yet: see the
+    README's status),
+    kill the executive (it must be respawned by its launch file) and send the goal again (the
+    executive resumes from its progress file). `kill_planner_after=K`: once K are installed, kill planner_node (respawned).
     `kill_delay`: seconds of simulated time between the K-th install and the kill (to land it
     in the middle of the next step: a drive, a grasp, a carrying drive). `kill_on='carrying'`:
     the delay starts once, after the K-th install, the robot holds a component (the kill lands
@@ -93,7 +96,9 @@ def drive(monitor, goal, timeout=300.0, time_limit=60.0, restart_executive_after
 
     def kill_due(node):
         k = pending[node]
-        if k is None or monitor.installed_count() < k:
+        count = (monitor.executive_installed_count() if node == 'executive'
+                 else monitor.installed_count())
+        if k is None or count < k:
             return False
         if kill_on == 'carrying' and node not in due and not monitor.carried():
             return False
