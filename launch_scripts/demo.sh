@@ -41,7 +41,7 @@ fi
 mkdir -p "$root/results"
 echo "demo: planning $(basename "$goal")"
 rosrun asm_planner plan "$goal" --count --cost motion --weight 2 --threads 2 --drive-margin \
-  --clearance-weight 5 --out "$root/results/plan.yaml" \
+  --clearance-weight 5 --time-limit 240 --out "$root/results/plan.yaml" \
   --svg "$root/results/plan.svg" "${extra[@]}" || echo "demo: the plan CLI failed (see above)"
 
 echo "demo: running the whole loop on $(basename "$goal"), faults: $faults"

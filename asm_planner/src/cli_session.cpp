@@ -23,6 +23,9 @@ const char* SESSION_FLAGS_HELP =
     "  --escalate-after F       a weighted run without a plan after this fraction (0-1) of\n"
     "                           the time left restarts with twice the weight (as\n"
     "                           planner_node's re-plans; default 0: off)\n"
+    "  --base-fallback-after F  extended graph: no plan after this fraction (0-1) of the time\n"
+    "                           limit, the base-graph method gets the rest (a feasible plan,\n"
+    "                           unbounded; as planner_node's re-plans in the loop; 0: off)\n"
     "  --threads N              lazy motion search: evaluate N edges at once (default 1)\n"
     "  --drive-margin           motion: drives keep an 8 cm margin away from their ends (as\n"
     "                           planner_node's ~drive_margin in the whole loop)\n"
@@ -86,6 +89,16 @@ int parseSessionFlag(int argc, char** argv, int& i, SessionFlags& flags, std::st
         !(flags.escalate_after < 1.0))
     {
       error = "--escalate-after takes a number in [0, 1)";
+      return -1;
+    }
+    return 1;
+  }
+  if (arg == "--base-fallback-after")
+  {
+    if (!value(v) || !parseDouble(v, flags.base_fallback_after) ||
+        !(flags.base_fallback_after >= 0.0) || !(flags.base_fallback_after < 1.0))
+    {
+      error = "--base-fallback-after takes a number in [0, 1)";
       return -1;
     }
     return 1;
@@ -193,6 +206,7 @@ bool openSession(const std::string& goal_path, const SessionFlags& flags, bool j
   o.weight = flags.weight;
   o.anytime = flags.anytime;
   o.escalate_after = flags.escalate_after;
+  o.base_fallback_after = flags.base_fallback_after;
   o.threads = flags.threads;
   return true;
 }

@@ -22,13 +22,14 @@ struct SessionFlags
   /// proxy or motion. The proxy stays the default until the motion-evaluated lazy search meets
   /// its speed targets on the four-square lattice (issue 3).
   std::string cost = "proxy";
-  std::string internal_rule;  ///< "" (goal's), unreachable, closed_cell, none
-  long seed = -1;             ///< -1: the goal's
-  double time_limit = -1.0;   ///< <= 0: the goal's
-  double weight = 1.0;        ///< weighted A* (1: optimal)
-  bool anytime = false;       ///< restarting weighted A* down to weight 1 while time is left
-  double escalate_after = 0;  ///< SearchOptions::escalate_after (0: off)
-  int threads = 1;            ///< lazy search: edges evaluated together (one thread each)
+  std::string internal_rule;       ///< "" (goal's), unreachable, closed_cell, none
+  long seed = -1;                  ///< -1: the goal's
+  double time_limit = -1.0;        ///< <= 0: the goal's
+  double weight = 1.0;             ///< weighted A* (1: optimal)
+  bool anytime = false;            ///< restarting weighted A* down to weight 1 while time is left
+  double escalate_after = 0;       ///< SearchOptions::escalate_after (0: off)
+  double base_fallback_after = 0;  ///< SearchOptions::base_fallback_after (0: off)
+  int threads = 1;                 ///< lazy search: edges evaluated together (one thread each)
   bool drive_margin = false;  ///< motion: drives keep DRIVE_MARGIN where they can (as the loop)
   double clearance_weight = -1.0;  ///< motion: cost weight of low clearance; < 0: the goal's
 };

@@ -381,37 +381,6 @@ std::vector<Pose2D> DrivePlanner::sampledPath(const Pose2D& start, const Pose2D&
   return path;
 }
 
-DriveResult DrivePlanner::plan(const Pose2D& start, const Pose2D& goal, uint32_t seed)
-{
-  if (options_.escape_distance <= 0.0 || poseFree(start) || !poseFree(goal))
-    return planFrom(start, goal, seed);
-  // Backwards first: what stopped the robot is usually ahead of it.
-  for (int k = 1; 0.05 * k <= options_.escape_distance + 1e-9; ++k)
-  {
-    for (double dir : {-1.0, 1.0})
-    {
-      const double d = 0.05 * k * dir;
-      const Pose2D p{start.x + d * std::cos(start.yaw), start.y + d * std::sin(start.yaw),
-                     start.yaw};
-      if (!poseFree(p))
-        continue;
-      DriveResult r = planFrom(p, goal, seed);
-      if (r.found)
-      {
-        r.path.insert(r.path.begin(), start);
-        r.length += std::fabs(d);
-      }
-      else
-      {
-        r.reason = "after escaping the start " + formatPose(start) + " to " + formatPose(p) + ": " +
-                   r.reason;
-      }
-      return r;
-    }
-  }
-  return planFrom(start, goal, seed);  // no free pose within reach: refused with the reason
-}
-
 DriveResult DrivePlanner::planOneOff(const Pose2D& start, const Pose2D& goal, uint32_t seed,
                                      int attempts)
 {

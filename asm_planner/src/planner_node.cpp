@@ -44,6 +44,7 @@ bool PlannerNode::init()
   pnh_.param("anytime", anytime_, false);
   pnh_.param("threads", threads_, 1);
   pnh_.param("replan_escalate_after", replan_escalate_after_, 0.0);
+  pnh_.param("replan_base_fallback_after", replan_base_fallback_after_, 0.0);
   if (!std::isfinite(weight_) || weight_ < 1.0 || weight_ > MAX_WEIGHT)
   {
     ROS_FATAL("~weight must be a number between 1 and %g (got %g)", MAX_WEIGHT, weight_);
@@ -52,6 +53,12 @@ bool PlannerNode::init()
   if (!(replan_escalate_after_ >= 0.0 && replan_escalate_after_ < 1.0))
   {
     ROS_FATAL("~replan_escalate_after must be a number in [0, 1) (got %g)", replan_escalate_after_);
+    return false;
+  }
+  if (!(replan_base_fallback_after_ >= 0.0 && replan_base_fallback_after_ < 1.0))
+  {
+    ROS_FATAL("~replan_base_fallback_after must be a number in [0, 1) (got %g)",
+              replan_base_fallback_after_);
     return false;
   }
   if (threads_ < 1 || threads_ > 64)

@@ -129,7 +129,9 @@ class PlannerNode
   double weight_ = 1.0;      ///< ~weight: weighted A* (1: optimal)
   bool anytime_ = false;     ///< ~anytime: restart with smaller weights while time is left
   double replan_escalate_after_ = 0.0;  ///< ~replan_escalate_after (SearchOptions::escalate_after)
-  int threads_ = 1;                     ///< ~threads: lazy motion edges evaluated together
+  /// ~replan_base_fallback_after (SearchOptions::base_fallback_after)
+  double replan_base_fallback_after_ = 0.0;
+  int threads_ = 1;  ///< ~threads: lazy motion edges evaluated together
   bool publish_markers_ = true;
 
   std::map<std::string, std::shared_ptr<GoalSession>> sessions_;

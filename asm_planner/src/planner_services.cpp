@@ -173,6 +173,8 @@ bool PlannerNode::onReplan(asm_msgs::Replan::Request& req, asm_msgs::Replan::Res
         options.time_limit = req.time_limit;
         if (!options.anytime)
           options.escalate_after = replan_escalate_after_;
+        if (options.graph == GraphKind::EXTENDED)
+          options.base_fallback_after = replan_base_fallback_after_;
         RecoveryPlanner recovery(*s->graph, s->costs(), s->optimistic(), options);
         const uint64_t computed = s->computed(), reused = s->reused();
         const ReplanResult result = recovery.replan(r);

@@ -86,12 +86,55 @@ PlanResult AssemblyPlanner::solve(const Word* initial, int start_position)
                                                           std::to_string(options_.threads));
     return result;
   }
+  if (!(options_.base_fallback_after >= 0.0 && options_.base_fallback_after < 1.0))
+  {
+    result.outcome = Outcome::failure(StatusCode::INVALID_REQUEST,
+                                      "base_fallback_after must be in [0, 1), found " +
+                                          std::to_string(options_.base_fallback_after));
+    return result;
+  }
   if (options_.graph == GraphKind::BASE)
-    return solveBase(s.data(), start_position);
+    return solveBase(s.data(), start_position, options_.time_limit);
+  if (options_.base_fallback_after > 0.0)
+    return searchWithFallback(s.data(), start_position);
   return search(s.data(), start_position, options_.time_limit, options_.impassable);
 }
 
-PlanResult AssemblyPlanner::solveBase(const Word* initial, int start_position)
+PlanResult AssemblyPlanner::searchWithFallback(const Word* initial, int start_position)
+{
+  const auto t0 = Clock::now();
+  const double first_s = options_.time_limit * options_.base_fallback_after;
+  PlanResult first = search(initial, start_position, first_s, options_.impassable);
+  if (first.outcome.code != StatusCode::TIMEOUT)
+    return first;
+  // The base-graph plan is not bounded by the weight anyway: its symbolic search gets at least
+  // weight 2, or it meets the optimal search's ties (it times out on a 4 x 4 lattice at 1).
+  const SearchOptions kept = options_;
+  options_.graph = GraphKind::BASE;
+  options_.weight = std::max(options_.weight, 2.0);
+  PlanResult base = solveBase(initial, start_position, options_.time_limit - since(t0));
+  options_ = kept;
+  SearchStats total = first.stats;
+  addWork(total, base.stats);
+  total.iterations = base.stats.iterations;
+  total.cost_bound = first.stats.cost_bound;
+  total.seconds = since(t0);
+  const std::string after = "the extended search found no plan in " + std::to_string(first_s) +
+                            " s (" + first.outcome.message + ")";
+  if (!base.outcome.ok())
+  {
+    first.stats = total;
+    first.outcome.message = after + "; the base-graph method then: " + base.outcome.message;
+    return first;
+  }
+  total.weight = total.cost_bound > 0.0 ? base.plan.cost / total.cost_bound : 0.0;
+  total.cost_bound = std::min(total.cost_bound, base.plan.cost);
+  base.stats = total;
+  base.outcome.message = "base-graph fallback, " + after + ": " + base.outcome.message;
+  return base;
+}
+
+PlanResult AssemblyPlanner::solveBase(const Word* initial, int start_position, double time_limit)
 {
   const auto t0 = Clock::now();
   const int words = graph_.words();
@@ -103,7 +146,7 @@ PlanResult AssemblyPlanner::solveBase(const Word* initial, int start_position)
   while (total.iterations < options_.max_iterations)
   {
     ++total.iterations;
-    const double left = options_.time_limit - since(t0);
+    const double left = time_limit - since(t0);
     PlanResult candidate =
         left > 0 ? search(initial, ANY_POSITION, left, impassable) : PlanResult();
     if (left <= 0)

@@ -322,6 +322,64 @@ TEST(DrivePlanner, PlansAroundAnObstacle)
   EXPECT_NE(none.reason.find("no free corridor"), std::string::npos) << none.reason;
 }
 
+TEST(DrivePlanner, EscapesAStartPoseDriftPutInCollision)
+{
+  // The believed pose 5 cm into a crate at the rear-left corner of the 1.0 x 0.8 m base (at
+  // (3, 9.5) facing east it spans x 2.5 .. 3.5, y 9.1 .. 9.9): the robot stopped short of it,
+  // its odometry did not. Leaving it takes 0.35 m or more, further than the escape went once.
+  GoalSpec g = lattice(1, 1);
+  g.environment.obstacles.push_back(box("crate", 2.65, 9.95, 0.4, 0.2));
+  const AssemblyModel m(g);
+  MotionWorld world(m);
+  world.setScene({nullptr, -1, {}});
+  DrivePlanner planner(world);
+  const Pose2D start{3.0, 9.5, 0.0}, goal{7.0, 9.5, 0.0};
+  ASSERT_FALSE(planner.poseFree(start));
+  const DriveResult r = planner.plan(start, goal, 7);
+  ASSERT_TRUE(r.found) << r.reason;
+  ASSERT_GE(r.path.size(), 3u);
+  EXPECT_EQ(r.path.front().x, start.x);
+  EXPECT_EQ(r.path.front().y, start.y);
+  EXPECT_EQ(r.path.front().yaw, start.yaw);
+  // Straight forward along the crate's side (back would slide along it as deep), just far
+  // enough, then on: free from the escape's end.
+  EXPECT_NEAR(r.path[1].x, 3.35, 1e-9);
+  EXPECT_EQ(r.path[1].y, start.y);
+  EXPECT_EQ(r.path[1].yaw, start.yaw);
+  EXPECT_TRUE(pathFreeDense(world, {r.path.begin() + 1, r.path.end()}));
+  EXPECT_NEAR(r.length, DrivePlanner::pathLength(r.path), 1e-9);
+
+  // A post at the front-left corner and a block 3.5 cm behind: no straight move leaves the
+  // post (forward slides along it, back meets the block), a turn clockwise in place does
+  // (counter-clockwise would swing the corner deeper into the post).
+  g.environment.obstacles.back() = box("post", 3.55, 9.95, 0.2, 0.2);
+  g.environment.obstacles.push_back(box("block", 2.415, 9.5, 0.1, 0.06));
+  const AssemblyModel m2(g);
+  MotionWorld world2(m2);
+  world2.setScene({nullptr, -1, {}});
+  DrivePlanner turner(world2);
+  ASSERT_FALSE(turner.poseFree(start));
+  const DriveResult t = turner.plan(start, goal, 7);
+  ASSERT_TRUE(t.found) << t.reason;
+  EXPECT_EQ(t.path[1].x, start.x);
+  EXPECT_EQ(t.path[1].y, start.y);
+  EXPECT_NEAR(t.path[1].yaw, -M_PI / 12, 1e-9);
+  EXPECT_TRUE(pathFreeDense(world2, {t.path.begin() + 1, t.path.end()}));
+
+  // Flush along a rail: every turn swings a corner deeper into it and no straight drive within
+  // reach leaves it, so the start is refused with what it collides with.
+  g.environment.obstacles = {box("rail", 3.0, 9.95, 3.0, 0.2)};
+  const AssemblyModel m3(g);
+  MotionWorld world3(m3);
+  world3.setScene({nullptr, -1, {}});
+  DrivePlanner stuck(world3);
+  const DriveResult none = stuck.plan(start, goal, 7);
+  EXPECT_FALSE(none.found);
+  EXPECT_NE(none.reason.find("start pose (3.00, 9.50) collides with obstacle rail"),
+            std::string::npos)
+      << none.reason;
+}
+
 TEST(MotionCost, DeterministicAndOrderIndependent)
 {
   GoalSpec g = lattice(1, 1);

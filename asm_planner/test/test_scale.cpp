@@ -184,3 +184,47 @@ TEST(Scale, EscalationAnswersWhereTheOptimalSearchRunsOutOfTime)
   p.setup(both);
   EXPECT_EQ(p.solve().outcome.code, StatusCode::INVALID_REQUEST);
 }
+
+TEST(Scale, BaseFallbackAnswersWhereTheExtendedSearchRunsOutOfTime)
+{
+  // 4 x 4, weight 1: the extended search does not finish (see above); with the fallback it
+  // stops after half the time limit and the base-graph method answers with a valid plan whose
+  // ratio to the extended search's proven bound is reported as its weight.
+  AssemblyModel model(lattice(4, 4));
+  AssemblyGraph graph(model);
+  GeometricProxyCost costs(model);
+  SearchOptions o;
+  o.weight = 1.0;
+  o.time_limit = 2.0;
+  o.base_fallback_after = 0.5;
+  AssemblyPlanner planner(graph, costs);
+  planner.setup(o);
+  const PlanResult r = planner.solve();
+  ASSERT_TRUE(r.outcome.ok()) << r.outcome.message;
+  EXPECT_NE(r.outcome.message.find("base-graph fallback"), std::string::npos) << r.outcome.message;
+  EXPECT_EQ(r.plan.graph, "base");
+  EXPECT_EQ(static_cast<int>(r.plan.steps.size()), model.size());
+  EXPECT_TRUE(validatePlan(graph, r.plan).ok());
+  EXPECT_GE(r.stats.iterations, 1);
+  ASSERT_GT(r.stats.cost_bound, 0.0);
+  EXPECT_LE(r.stats.cost_bound, r.plan.cost + 1e-6);
+  EXPECT_NEAR(r.stats.weight * r.stats.cost_bound, r.plan.cost, 1e-6 * r.plan.cost);
+  EXPECT_LE(r.stats.seconds, o.time_limit + 1.0);
+
+  // A search that answers in time never falls back; bad fractions are refused.
+  SearchOptions quick = o;
+  quick.weight = 1.5;
+  AssemblyPlanner fast(graph, costs);
+  fast.setup(quick);
+  const PlanResult q = fast.solve();
+  ASSERT_TRUE(q.outcome.ok()) << q.outcome.message;
+  EXPECT_EQ(q.plan.graph, "extended");
+  for (double bad : {-0.1, 1.0})
+  {
+    SearchOptions b = o;
+    b.base_fallback_after = bad;
+    AssemblyPlanner p(graph, costs);
+    p.setup(b);
+    EXPECT_EQ(p.solve().outcome.code, StatusCode::INVALID_REQUEST) << bad;
+  }
+}

@@ -8,7 +8,8 @@ that level, and no later one unless `allow_higher`, must have happened); restart
 kill_planner_after (components installed before the kill); kill_delay (simulated s from that
 install to the kill); kill_on (install | carrying: the delay starts once the robot holds a
 component); kill_hard (SIGKILL, not a shutdown request); operator_retry (answer operator
-requests with RETRY after CLEAR_ESTOP); timeout (wall s); log (write the run record there)."""
+requests with RETRY after CLEAR_ESTOP); timeout (wall s); plan_time_limit (wall s of the first
+plan, default 60); log (write the run record there)."""
 import json
 import subprocess
 import sys
@@ -39,7 +40,8 @@ class EndToEnd(unittest.TestCase):
         if operator_retry:
             threading.Thread(target=self._answer_operator, args=(monitor,), daemon=True).start()
         rec = runner.drive(
-            monitor, goal, timeout=timeout, time_limit=60.0,
+            monitor, goal, timeout=timeout,
+            time_limit=rospy.get_param('~plan_time_limit', 60.0),
             restart_executive_after=rospy.get_param('~restart_executive_after', None),
             kill_planner_after=rospy.get_param('~kill_planner_after', None),
             kill_delay=rospy.get_param('~kill_delay', 0.0),

@@ -46,10 +46,16 @@ struct DriveOptions
   bool drive_margin = false;
   /// See drive_margin (m).
   double margin_exempt_radius = 0.4;
-  /// A start pose in collision (the robot stands there: an observed obstacle reported round it,
-  /// drift) is left by driving straight back, else forward, to the nearest free pose at most this
-  /// far (m, in 5 cm steps); the drive is planned from there. 0: such a start is refused.
-  double escape_distance = 0.3;
+  /// A start pose in collision (odometry drift put the believed pose a few centimetres into
+  /// what the robot stopped short of) is left by a short escape: a turn in place of at most 90
+  /// degrees (15 degree steps) and a straight drive back or forward of at most this far (m,
+  /// 5 cm steps), the least motion first. The escape goes no deeper into what the start
+  /// overlaps (the robot shrunk by the start's overlap, found in 1 cm steps up to
+  /// escape_overlap, stays clear of it), touches nothing else and ends free. The drive is
+  /// planned from the escape's end; up to 3 escapes are tried. 0: such a start is refused.
+  double escape_distance = 0.5;
+  /// See escape_distance (m): a start deeper in collision than this is refused.
+  double escape_overlap = 0.1;
 };
 
 /// How the base moves along one waypoint segment a -> b under the skid-steer model (the
@@ -155,6 +161,9 @@ class DrivePlanner
 
   /// plan() from a start pose without the escape (DriveOptions::escape_distance).
   DriveResult planFrom(const Pose2D& start, const Pose2D& goal, uint32_t seed);
+  /// The escapes from a start pose in collision, least motion first, at most `most`: each a
+  /// path start -> (turned in place) -> (driven straight) (see DriveOptions::escape_distance).
+  std::vector<std::vector<Pose2D>> escapes(const Pose2D& start, std::size_t most) const;
   std::vector<Pose2D> candidatePath(const Pose2D& start, const Pose2D& goal, bool detours) const;
   std::vector<Pose2D> sampledPath(const Pose2D& start, const Pose2D& goal, uint32_t seed,
                                   std::string& reason);

@@ -72,6 +72,16 @@ struct SearchOptions
   /// left), reusing the evaluator's cache. 0: off. In [0, 1); not with `anytime`. The result's
   /// weight is the last run's, its cost_bound the best any run proved.
   double escalate_after = 0.0;
+  /// Fallback (for answers that must come in time, e.g. re-plans): an extended-graph search
+  /// with no plan after this fraction of the time limit stops, and the paper's base-graph
+  /// method (GraphKind::BASE: the cheapest symbolic order, instantiated step by step, a failing
+  /// step's edge marked impassable, again; its symbolic search with weight at least 2) gets the
+  /// time left. Its plan is feasible (every edge
+  /// evaluated), not bounded by `weight`: the result's weight is then cost / cost_bound (the
+  /// extended search's bound; 0 when it proved none). A base-graph INFEASIBLE proves nothing
+  /// (it drops whole base edges), so the answer stays the extended search's TIMEOUT. 0: off.
+  /// In [0, 1).
+  double base_fallback_after = 0.0;
   /// Lazy search: how many unevaluated edges at the top of the open list are evaluated together,
   /// one thread each, when the evaluator is expensive (EdgeCostModel::parallelSafe()). A fixed
   /// number, not the machine's core count, so the same inputs give the same plan anywhere.
@@ -173,8 +183,10 @@ class AssemblyPlanner
   /// One A* run over the graph of options_.graph; BASE runs use only the optimistic model.
   PlanResult search(const Word* initial, int start_position, double deadline_s,
                     const std::vector<ImpassableEdge>& impassable);
-  /// BASE: repeat search + instantiate until a candidate instantiates.
-  PlanResult solveBase(const Word* initial, int start_position);
+  /// BASE: repeat search + instantiate until a candidate instantiates, within `time_limit`.
+  PlanResult solveBase(const Word* initial, int start_position, double time_limit);
+  /// SearchOptions::base_fallback_after: the extended search, then the base-graph method.
+  PlanResult searchWithFallback(const Word* initial, int start_position);
   PlanResult extract(uint32_t goal_node, const SearchStats& stats) const;
   bool isImpassable(const Word* source, int component, int approach,
                     const std::vector<ImpassableEdge>& impassable) const;

@@ -1,0 +1,175 @@
+// DrivePlanner::plan(): the way out of a start pose in collision, then planFrom().
+#include <algorithm>
+#include <cmath>
+
+#include "asm_planner/drive_planner.h"
+#include "drive_internal.h"
+#include "geometry2d.h"
+
+namespace asm_planner
+{
+namespace
+{
+constexpr double ESCAPE_STEP = 0.05;         // m
+constexpr double ESCAPE_TURN = M_PI / 12.0;  // rad
+constexpr int ESCAPE_TURNS = 6;              // up to 90 degrees either way
+constexpr std::size_t ESCAPE_TRIES = 3;      // escapes a drive is planned from
+constexpr double ESCAPE_SHRINK = 0.01;       // m, the steps of the start's overlap
+
+/// A world box as a planar box, shrunk by `shrink` on every side.
+geometry::OrientedBox planar(const WorldBox& b, double shrink)
+{
+  return {{b.x, b.y},
+          {std::max(0.0, 0.5 * b.length - shrink), std::max(0.0, 0.5 * b.width - shrink)},
+          b.yaw};
+}
+}  // namespace
+
+std::vector<std::vector<Pose2D>> DrivePlanner::escapes(const Pose2D& start, std::size_t most) const
+{
+  struct Move
+  {
+    double effort;
+    double turn;
+    double drive;
+  };
+  std::vector<Move> moves;
+  const double radius = world_.footprintRadius();
+  const int drives = static_cast<int>(std::floor(options_.escape_distance / ESCAPE_STEP + 1e-9));
+  // Generated turn-free and backwards first: what stopped the robot is usually ahead of it.
+  for (int t = 0; t <= ESCAPE_TURNS; ++t)
+    for (int ts : {1, -1})
+    {
+      if (t == 0 && ts < 0)
+        continue;
+      for (int d = 0; d <= drives; ++d)
+        for (int ds : {-1, 1})
+        {
+          if ((d == 0 && ds > 0) || (t == 0 && d == 0))
+            continue;
+          const double turn = ts * t * ESCAPE_TURN, drive = ds * d * ESCAPE_STEP;
+          moves.push_back({std::fabs(drive) + radius * std::fabs(turn), turn, drive});
+        }
+    }
+  std::stable_sort(moves.begin(), moves.end(),
+                   [](const Move& a, const Move& b) { return a.effort < b.effort - 1e-9; });
+  // The check is planar and per object: what the start overlaps may be overlapped no deeper
+  // than at the start (the robot shrunk by that overlap stays clear of it), anything else not
+  // at all. (Shrinking against everything would let a turn swing a corner into a wall that a
+  // robot standing in truth a few centimetres off would hit.)
+  const MotionWorld& w = world_;
+  const CarriedComponent& held = w.scene().carried;
+  const std::vector<int> joins =
+      held.component >= 0 ? w.model().neighbours(held.component) : std::vector<int>();
+  std::vector<geometry::OrientedBox> boxes;
+  std::vector<char> carried_counts;
+  for (std::size_t i = 0; i < w.objects().size(); ++i)
+  {
+    if (!w.counts(static_cast<int>(i)))
+      continue;
+    const WorldObject& o = w.objects()[i];
+    boxes.push_back(planar(o.box, 0.0));
+    carried_counts.push_back(!(o.kind == WorldObjectKind::INSTALLED &&
+                               std::find(joins.begin(), joins.end(), o.component) != joins.end()));
+  }
+  auto hits = [&](const Pose2D& p, std::size_t i, double shrink)
+  {
+    if (geometry::overlap(planar(w.robotBox(p), shrink), boxes[i]))
+      return true;
+    return held.component >= 0 && carried_counts[i] &&
+           geometry::overlap(planar(w.carriedBox(p, held), shrink + CARRY_MARGIN), boxes[i]);
+  };
+  std::vector<char> stuck(boxes.size(), 0);
+  for (std::size_t i = 0; i < boxes.size(); ++i)
+    stuck[i] = hits(start, i, 0.0);
+  double overlap = 0.0;
+  auto clear_of_stuck = [&](const Pose2D& p, double shrink)
+  {
+    for (std::size_t i = 0; i < boxes.size(); ++i)
+      if (stuck[i] && hits(p, i, shrink))
+        return false;
+    return true;
+  };
+  while (overlap <= options_.escape_overlap + 1e-9 && !clear_of_stuck(start, overlap))
+    overlap += ESCAPE_SHRINK;
+  std::vector<std::vector<Pose2D>> found;
+  if (overlap > options_.escape_overlap + 1e-9)
+    return found;
+  auto clear = [&](const Pose2D& p)
+  {
+    for (std::size_t i = 0; i < boxes.size(); ++i)
+      if (hits(p, i, stuck[i] ? overlap : 0.0))
+        return false;
+    return true;
+  };
+  const Rect& room = w.model().goal().environment.bounds;
+  auto goes_no_deeper = [&](const Pose2D& a, const Pose2D& b)
+  {
+    const double turn = std::remainder(b.yaw - a.yaw, 2.0 * M_PI);
+    const double len = std::hypot(b.x - a.x, b.y - a.y) + std::fabs(turn) * radius;
+    const int n = std::max(1, static_cast<int>(std::ceil(len / options_.resolution)));
+    for (int i = 1; i <= n; ++i)
+    {
+      const double t = static_cast<double>(i) / n;
+      const Pose2D p{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.yaw + t * turn};
+      if (p.x < room.min[0] || p.x > room.max[0] || p.y < room.min[1] || p.y > room.max[1] ||
+          !clear(p))
+        return false;
+    }
+    return true;
+  };
+  for (const Move& m : moves)
+  {
+    if (found.size() >= most)
+      break;
+    const double yaw = std::remainder(start.yaw + m.turn, 2.0 * M_PI);
+    std::vector<Pose2D> path{start};
+    if (m.turn != 0.0)
+      path.push_back({start.x, start.y, yaw});
+    if (m.drive != 0.0)
+      path.push_back({start.x + m.drive * std::cos(yaw), start.y + m.drive * std::sin(yaw), yaw});
+    if (!poseFree(path.back()))
+      continue;
+    bool ok = true;
+    for (std::size_t k = 0; ok && k + 1 < path.size(); ++k)
+      ok = goes_no_deeper(path[k], path[k + 1]);
+    if (ok)
+      found.push_back(std::move(path));
+  }
+  return found;
+}
+
+DriveResult DrivePlanner::plan(const Pose2D& start, const Pose2D& goal, uint32_t seed)
+{
+  if (options_.escape_distance <= 0.0 || poseFree(start) || !poseFree(goal))
+    return planFrom(start, goal, seed);
+  DriveResult first;
+  double seconds = 0.0;
+  const std::vector<std::vector<Pose2D>> ways = escapes(start, ESCAPE_TRIES);
+  for (const std::vector<Pose2D>& way : ways)
+  {
+    DriveResult r = planFrom(way.back(), goal, seed);
+    seconds += r.seconds;
+    if (r.found)
+    {
+      r.path.insert(r.path.begin(), way.begin(), way.end() - 1);
+      r.length += pathLength(way);
+      r.seconds = seconds;
+      return r;
+    }
+    if (&way == &ways.front())
+    {
+      first = r;
+      first.reason = "after escaping the start " + drive_detail::formatPose(start) + " to " +
+                     drive_detail::formatPose(way.back()) + ": " + r.reason;
+    }
+  }
+  if (ways.empty())
+    return planFrom(start, goal, seed);  // no way out within reach: refused with the reason
+  if (ways.size() > 1)
+    first.reason += " (and from " + std::to_string(ways.size() - 1) + " other escapes)";
+  first.seconds = seconds;
+  return first;
+}
+
+}  // namespace asm_planner
