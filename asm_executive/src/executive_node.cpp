@@ -170,6 +170,7 @@ class ExecutiveNode
     req.goal_yaml = goal.goal_yaml;
     req.cost_model = goal.cost_model;
     req.time_limit = goal.time_limit;
+    req.plan_file = goal.plan_file;
     PlanData plan;
     std::string message;
     bool unavailable = false;

@@ -141,13 +141,41 @@ std::vector<std::vector<Pose2D>> DrivePlanner::escapes(const Pose2D& start, std:
 
 DriveResult DrivePlanner::plan(const Pose2D& start, const Pose2D& goal, uint32_t seed)
 {
+  return planEscaping(start, goal, seed, 0, ESCAPE_TRIES);
+}
+
+DriveResult DrivePlanner::planOneOff(const Pose2D& start, const Pose2D& goal, uint32_t seed,
+                                     int attempts)
+{
+  // Every attempt plans once: from the start, or from another escape when the start is in
+  // collision (each try costs up to RRTConnect's budget; a re-plan from a blocked robot would
+  // pay it `attempts` times per escape otherwise).
+  DriveResult r = planEscaping(start, goal, seed, 0, 1);
+  for (int k = 1; k < attempts && !r.found && r.sampling_failed; ++k)
+  {
+    const double seconds = r.seconds;
+    r = planEscaping(start, goal, seed + 0x9e3779b9u * static_cast<uint32_t>(k),
+                     static_cast<std::size_t>(k), 1);
+    r.seconds += seconds;
+    if (!r.found && (k + 1 == attempts || !r.sampling_failed))
+      r.reason += " (" + std::to_string(k + 1) + " seeds tried)";
+  }
+  return r;
+}
+
+DriveResult DrivePlanner::planEscaping(const Pose2D& start, const Pose2D& goal, uint32_t seed,
+                                       std::size_t first, std::size_t tries)
+{
   if (options_.escape_distance <= 0.0 || poseFree(start) || !poseFree(goal))
     return planFrom(start, goal, seed);
-  DriveResult first;
-  double seconds = 0.0;
   const std::vector<std::vector<Pose2D>> ways = escapes(start, ESCAPE_TRIES);
-  for (const std::vector<Pose2D>& way : ways)
+  if (ways.empty())
+    return planFrom(start, goal, seed);  // no way out within reach: refused with the reason
+  DriveResult first_failure;
+  double seconds = 0.0;
+  for (std::size_t t = 0; t < std::min(tries, ways.size()); ++t)
   {
+    const std::vector<Pose2D>& way = ways[(first + t) % ways.size()];
     DriveResult r = planFrom(way.back(), goal, seed);
     seconds += r.seconds;
     if (r.found)
@@ -157,19 +185,18 @@ DriveResult DrivePlanner::plan(const Pose2D& start, const Pose2D& goal, uint32_t
       r.seconds = seconds;
       return r;
     }
-    if (&way == &ways.front())
+    if (t == 0)
     {
-      first = r;
-      first.reason = "after escaping the start " + drive_detail::formatPose(start) + " to " +
-                     drive_detail::formatPose(way.back()) + ": " + r.reason;
+      first_failure = r;
+      first_failure.reason = "after escaping the start " + drive_detail::formatPose(start) +
+                             " to " + drive_detail::formatPose(way.back()) + ": " + r.reason;
     }
   }
-  if (ways.empty())
-    return planFrom(start, goal, seed);  // no way out within reach: refused with the reason
-  if (ways.size() > 1)
-    first.reason += " (and from " + std::to_string(ways.size() - 1) + " other escapes)";
-  first.seconds = seconds;
-  return first;
+  if (std::min(tries, ways.size()) > 1)
+    first_failure.reason +=
+        " (and from " + std::to_string(std::min(tries, ways.size()) - 1) + " other escapes)";
+  first_failure.seconds = seconds;
+  return first_failure;
 }
 
 }  // namespace asm_planner

@@ -381,21 +381,6 @@ std::vector<Pose2D> DrivePlanner::sampledPath(const Pose2D& start, const Pose2D&
   return path;
 }
 
-DriveResult DrivePlanner::planOneOff(const Pose2D& start, const Pose2D& goal, uint32_t seed,
-                                     int attempts)
-{
-  DriveResult r = plan(start, goal, seed);
-  for (int k = 1; k < attempts && !r.found && r.sampling_failed; ++k)
-  {
-    const double seconds = r.seconds;
-    r = plan(start, goal, seed + 0x9e3779b9u * static_cast<uint32_t>(k));
-    r.seconds += seconds;
-    if (!r.found && (k + 1 == attempts || !r.sampling_failed))
-      r.reason += " (" + std::to_string(k + 1) + " seeds tried)";
-  }
-  return r;
-}
-
 DriveResult DrivePlanner::planFrom(const Pose2D& start, const Pose2D& goal, uint32_t seed)
 {
   const auto t0 = std::chrono::steady_clock::now();

@@ -107,6 +107,11 @@ class PlannerNode
   const IssuedPlan* findPlan(const std::string& id, Outcome& error) const;
   /// The session of plan `id` ("": the latest plan's, else the ~goal_file's).
   std::shared_ptr<GoalSession> findSession(const std::string& id, Outcome& error) const;
+  /// PlanAssembly with a plan_file: reads it for the session's goal, checks that it starts from
+  /// the empty structure with the session's cost model, validates its edges and (motion) its
+  /// drives, and issues it (INVALID_REQUEST naming the file and the problem otherwise).
+  Outcome registerPlanFile(const std::string& path, const std::shared_ptr<GoalSession>& session,
+                           const SearchOptions& options, asm_msgs::PlanAssembly::Response& res);
   /// Validates a plan with the core validator, stores it under a new id and shows it.
   Outcome issue(const Plan& plan, const std::shared_ptr<GoalSession>& session,
                 const SearchOptions& options, const std::string& parent_id,

@@ -55,6 +55,8 @@ bool PlannerNode::onPlan(asm_msgs::PlanAssembly::Request& req,
         }
         SearchOptions options = searchOptions(s->goal, req.graph, req.search);
         options.time_limit = req.time_limit;
+        if (!req.plan_file.empty())
+          return registerPlanFile(req.plan_file, s, options, res);
         const uint64_t computed = s->computed(), reused = s->reused();
         AssemblyPlanner planner(*s->graph, s->costs(), s->optimistic());
         planner.setup(options);
@@ -70,6 +72,40 @@ bool PlannerNode::onPlan(asm_msgs::PlanAssembly::Request& req,
           res.plan = asm_msgs::AssemblyPlan();
         return issued;
       });
+}
+
+Outcome PlannerNode::registerPlanFile(const std::string& path,
+                                      const std::shared_ptr<GoalSession>& s,
+                                      const SearchOptions& options,
+                                      asm_msgs::PlanAssembly::Response& res)
+{
+  Plan plan;
+  Outcome o = readPlanYaml(path, *s->model, plan);
+  if (!o.ok())
+    return o;
+  auto refuse = [&](const std::string& why) { return invalid("plan_file " + path + ": " + why); };
+  if (!plan.initial.empty())
+    return refuse("it does not start from the empty structure");
+  if (plan.cost_model != s->costs().name())
+    return refuse("it was planned with the " + plan.cost_model + " cost model, the node uses " +
+                  s->costs().name());
+  o = validatePlan(*s->graph, plan);
+  if (!o.ok())
+    return refuse(o.message);
+  if (s->motion)
+  {
+    o = validatePlanPaths(*s->model, plan);
+    if (!o.ok())
+      return refuse(o.message);
+  }
+  res.plan.statistics = asm_msgs::PlanStatistics();
+  const Outcome issued = issue(plan, s, options, "", res.plan);
+  if (!issued.ok())
+  {
+    res.plan = asm_msgs::AssemblyPlan();
+    return issued;
+  }
+  return Outcome::success("registered the plan file " + path + " -> " + issued.message);
 }
 
 bool PlannerNode::onRepair(asm_msgs::RepairStep::Request& req, asm_msgs::RepairStep::Response& res)

@@ -212,14 +212,15 @@ PlanResult AssemblyPlanner::searchWeighted(const Word* initial, int start_positi
 
   std::vector<int> addable;
   std::string last_reason;
-  uint64_t pops = 0;
   while (!open.empty())
   {
     const QueueItem item = open.top();
     open.pop();
     open_seq[item.seq] = 0;
     Node node = nodes_[item.node];
-    if ((++pops & 63) == 0 && since(t0) > time_limit)
+    // The clock at every pop: one lazy pop may run a motion evaluation of a second (a drive
+    // that RRTConnect cannot find): checking every 64th overran a re-plan's 30 s by 30 s more.
+    if (since(t0) > time_limit)
     {
       open_seq[item.seq] = 1;  // not processed: its g + h still bounds the optimum
       stats.cost_bound = lower_bound();

@@ -482,8 +482,10 @@ TEST(Lattice, StorageGrowsWhenTheSlotsNeedIt)
         const double ey = std::max(0.0, std::fabs(b.pose.y - by) - hy);
         EXPECT_GT(std::hypot(ex, ey), reach) << a.component << " turning near " << b.component;
         if (b.pose.y > by)
+        {
           EXPECT_GT(std::fabs(b.pose.x - bx) - hx, 0.5 * beam)
               << a.component << "'s lane is blocked by " << b.component;
+        }
       }
     }
   }

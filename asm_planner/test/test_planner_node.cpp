@@ -292,7 +292,9 @@ void PlannerNodeTest::roundTrip(const std::string& file, const std::string& cost
   ASSERT_EQ(rp.outcome.code, OutcomeMsg::SUCCESS) << rp.outcome.message;
   EXPECT_EQ(rp.plan.parent_id, rr.plan.plan_id);
   if (cost == "motion")
+  {
     EXPECT_GT(rp.plan.statistics.edges_reused, 0u) << "the re-plan reuses cached evaluations";
+  }
   ASSERT_FALSE(rp.plan.setup.empty());
   EXPECT_EQ(rp.plan.setup[0].type, asm_msgs::SetupTask::RETURN_COMPONENT);
   EXPECT_EQ(rp.plan.setup[0].component_id, stop.component_id);

@@ -8,4 +8,9 @@ align_before_grasp: true
 # The simulator's time (s) is the executive's time: a planner call of several wall seconds is
 # short in sim time only when the sim idles at real time (idle_real_time_factor 1), so these stay.
 planner_timeout: 10.0
-plan_time_limit: 60.0
+# Wall seconds of a re-plan (and of a first plan whose goal gives none). A four-square re-plan
+# from an early state is a search as large as the first plan (40-70 s on a 2-core machine);
+# with planner_node's ~replan_base_fallback_after 0.5 the base-graph method gets the second
+# half. A box dropped in the corridor north of the storage needed about 85 s (60 s: timed out
+# or not, depending on the machine's load).
+plan_time_limit: 120.0

@@ -52,7 +52,8 @@ struct DriveOptions
   /// 5 cm steps), the least motion first. The escape goes no deeper into what the start
   /// overlaps (the robot shrunk by the start's overlap, found in 1 cm steps up to
   /// escape_overlap, stays clear of it), touches nothing else and ends free. The drive is
-  /// planned from the escape's end; up to 3 escapes are tried. 0: such a start is refused.
+  /// planned from the escape's end; plan() tries up to 3 escapes, planOneOff() one per seed.
+  /// 0: such a start is refused.
   double escape_distance = 0.5;
   /// See escape_distance (m): a start deeper in collision than this is refused.
   double escape_overlap = 0.1;
@@ -132,7 +133,8 @@ class DrivePlanner
   /// plan() for a drive that is planned once, from where the robot stands (setup tasks, and
   /// the first drive of a repair or a re-plan), not one of a search's many queries: when
   /// sampling finds nothing, up to `attempts` seeds derived from `seed` are tried. The reason
-  /// of a failure is the last attempt's.
+  /// of a failure is the last attempt's. A start in collision is left by one escape per
+  /// attempt, the k-th attempt by the k-th escape (DriveOptions::escape_distance).
   DriveResult planOneOff(const Pose2D& start, const Pose2D& goal, uint32_t seed,
                          int attempts = ONE_OFF_ATTEMPTS);
 
@@ -159,6 +161,10 @@ class DrivePlanner
  private:
   struct Impl;
 
+  /// plan() with at most `tries` escapes from a start in collision, beginning with the escape
+  /// `first` (modulo their number).
+  DriveResult planEscaping(const Pose2D& start, const Pose2D& goal, uint32_t seed,
+                           std::size_t first, std::size_t tries);
   /// plan() from a start pose without the escape (DriveOptions::escape_distance).
   DriveResult planFrom(const Pose2D& start, const Pose2D& goal, uint32_t seed);
   /// The escapes from a start pose in collision, least motion first, at most `most`: each a

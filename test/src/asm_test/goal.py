@@ -47,6 +47,44 @@ def structure_poses(goal):
     return poses
 
 
+def footprints(goal):
+    """{component id: (x, y, yaw, length, width)}: each component's footprint where it is
+    installed, in the world (nodes node_size square, beams between their nodes' faces)."""
+    s = goal['structure']
+    place = goal.get('placement', {})
+    px, py, pyaw = place.get('x', 0.0), place.get('y', 0.0), place.get('yaw', 0.0)
+    node = s.get('node_size', [0.3, 0.3, 0.3])
+    section = s.get('beam_section', [0.1, 0.1])
+    nodes = {n['id']: n['position'] for n in s.get('nodes', [])}
+    out = {}
+    for cid, (x, y, _z, yaw, _sym) in structure_poses(goal).items():
+        wx = px + x * math.cos(pyaw) - y * math.sin(pyaw)
+        wy = py + x * math.sin(pyaw) + y * math.cos(pyaw)
+        if cid in nodes:
+            out[cid] = (wx, wy, pyaw, node[0], node[1])
+        else:
+            b = next(b for b in s['beams'] if b['id'] == cid)
+            a, c = nodes[b['nodes'][0]], nodes[b['nodes'][1]]
+            length = max(0.0, math.hypot(c[0] - a[0], c[1] - a[1]) - node[0])
+            out[cid] = (wx, wy, pyaw + yaw, length, section[0])
+    return out
+
+
+def component_under(goal, x, y, radius):
+    """The id of a component whose installed footprint the disc of `radius` round (x, y)
+    overlaps (the first in id order), or None."""
+    for cid, (cx, cy, yaw, length, width) in sorted(footprints(goal).items()):
+        # The disc's centre in the footprint's frame, clamped to the rectangle.
+        dx, dy = x - cx, y - cy
+        u = dx * math.cos(yaw) + dy * math.sin(yaw)
+        v = -dx * math.sin(yaw) + dy * math.cos(yaw)
+        qu = max(-length / 2, min(length / 2, u))
+        qv = max(-width / 2, min(width / 2, v))
+        if math.hypot(u - qu, v - qv) < radius:
+            return cid
+    return None
+
+
 def yaw_of(q):
     """Yaw of a geometry_msgs/Quaternion."""
     return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))

@@ -202,10 +202,10 @@ class RunMonitor(object):
                 raise RuntimeError('no /sim/state within %.0f s' % timeout)
             time.sleep(0.05)
 
-    def send(self, time_limit=60.0, ignore_progress=True, goal_file=''):
-        """Sends the AssembleStructure goal."""
+    def send(self, time_limit=60.0, ignore_progress=True, goal_file='', plan_file=''):
+        """Sends the AssembleStructure goal (`plan_file`: run that plan instead of planning)."""
         g = am.AssembleStructureGoal(goal_file=goal_file, time_limit=time_limit,
-                                     ignore_progress=ignore_progress)
+                                     ignore_progress=ignore_progress, plan_file=plan_file)
         self.client.send_goal(g, feedback_cb=self._on_feedback)
 
     def _on_feedback(self, fb):

@@ -71,7 +71,7 @@ def _node_uri(name):
 
 def drive(monitor, goal, timeout=300.0, time_limit=60.0, restart_executive_after=None,
           kill_planner_after=None, stop_on_operator=True, operator_allowance=0, kill_delay=0.0,
-          kill_on='install', kill_hard=False):
+          kill_on='install', kill_hard=False, plan_file=''):
     """Runs one assembly with `monitor` (a RunMonitor whose system is up) and returns its record.
 
     `restart_executive_after=K`: once the executive knows of K installed components (its
@@ -89,7 +89,7 @@ def drive(monitor, goal, timeout=300.0, time_limit=60.0, restart_executive_after
     someone else) ends the run (cancelled; recorded as such)."""
     wall0 = time.monotonic()
     deadline = wall0 + timeout
-    monitor.send(time_limit=time_limit, ignore_progress=True)
+    monitor.send(time_limit=time_limit, ignore_progress=True, plan_file=plan_file)
     events = []
     pending = {'executive': restart_executive_after, 'planner': kill_planner_after}
     due = {}  # node -> sim time of its kill, once its K-th install happened
@@ -142,7 +142,7 @@ def drive(monitor, goal, timeout=300.0, time_limit=60.0, restart_executive_after
                 time.sleep(0.1)
             monitor.wait_for_system(timeout=max(5.0, deadline - time.monotonic()))
             time.sleep(0.5)  # the respawned server's status topic connects after the server
-            monitor.send(time_limit=time_limit, ignore_progress=False)
+            monitor.send(time_limit=time_limit, ignore_progress=False, plan_file=plan_file)
             monitor._say('goal sent again to the respawned executive')
     monitor.settle()
     time.sleep(0.3)  # the last /sim/state and task tree after the result
