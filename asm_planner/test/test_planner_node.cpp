@@ -13,8 +13,11 @@
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <set>
@@ -22,6 +25,7 @@
 
 #include "asm_planner/goal_parser.h"
 #include "asm_planner/plan_validator.h"
+#include "asm_planner/search.h"
 
 using namespace asm_planner;
 using OutcomeMsg = asm_msgs::Outcome;
@@ -358,6 +362,88 @@ TEST_F(PlannerNodeTest, GraphStatsCountsTheGraphOfAPlan)
   EXPECT_EQ(st.counts.ext_vertices, 225u);
   EXPECT_EQ(st.counts.ext_edges, 784u);
   EXPECT_NE(std::find(st.plan_ids.begin(), st.plan_ids.end(), r.plan.plan_id), st.plan_ids.end());
+}
+
+TEST_F(PlannerNodeTest, RegistersAPlanFileInsteadOfSearching)
+{
+  // The single square planned by the core and written as `plan --out` writes it.
+  const GoalSpec goal = goalOf(SINGLE);
+  const AssemblyModel model(goal);
+  const AssemblyGraph graph(model);
+  GeometricProxyCost costs(model);
+  AssemblyPlanner planner(graph, costs);
+  SearchOptions o;
+  o.seed = 3;
+  planner.setup(o);
+  const PlanResult made = planner.solve();
+  ASSERT_TRUE(made.outcome.ok()) << made.outcome.message;
+  const std::string dir = "/tmp/asm_plan_file_test_" + std::to_string(::getpid());
+  auto write = [&](const std::string& name, const Plan& p)
+  {
+    const std::string path = dir + "_" + name + ".yaml";
+    std::ofstream(path) << planToYaml(p, model);
+    return path;
+  };
+  auto request = [&](const std::string& file, const std::string& cost)
+  {
+    asm_msgs::PlanAssembly srv;
+    srv.request.goal_file = SINGLE;
+    srv.request.cost_model = cost;
+    srv.request.time_limit = 10.0;
+    srv.request.plan_file = file;
+    EXPECT_TRUE(plan_.call(srv));
+    return srv.response;
+  };
+  const std::string good = write("good", made.plan);
+  const asm_msgs::PlanAssembly::Response r = request(good, "proxy");
+  ASSERT_EQ(r.outcome.code, OutcomeMsg::SUCCESS) << r.outcome.message;
+  EXPECT_NE(r.outcome.message.find("registered the plan file " + good), std::string::npos)
+      << r.outcome.message;
+  ASSERT_EQ(r.plan.steps.size(), made.plan.steps.size());
+  for (std::size_t i = 0; i < made.plan.steps.size(); ++i)
+    EXPECT_EQ(r.plan.steps[i].component_id, made.plan.steps[i].component_id) << i;
+  EXPECT_NEAR(r.plan.cost, made.plan.cost, 1e-6);
+  EXPECT_EQ(r.plan.statistics.edges_evaluated, 0u) << "nothing searched";
+  EXPECT_TRUE(validateOverWire(r.plan, SINGLE).ok());
+  // Repairs work from it as from a plan of the node's own.
+  asm_msgs::RepairStep repair;
+  repair.request.plan_id = r.plan.plan_id;
+  repair.request.step = 2;
+  repair.request.failure.subtask = asm_msgs::FailureReport::RETRIEVE_COMPONENT;
+  repair.request.failure.behaviour = asm_msgs::FailureReport::GOTO;
+  repair.request.failure.failure = "BLOCKED";
+  ASSERT_TRUE(repair_.call(repair));
+  EXPECT_TRUE(repair.response.outcome.code == OutcomeMsg::SUCCESS ||
+              repair.response.outcome.code == OutcomeMsg::NO_REPAIR)
+      << repair.response.outcome.message;
+
+  // Refused, naming the file: another cost model, a step dropped, a missing file, another
+  // goal's plan.
+  const asm_msgs::PlanAssembly::Response other_cost = request(good, "motion");
+  EXPECT_EQ(other_cost.outcome.code, OutcomeMsg::INVALID_REQUEST);
+  EXPECT_NE(other_cost.outcome.message.find("proxy cost model"), std::string::npos)
+      << other_cost.outcome.message;
+  Plan gap = made.plan;
+  gap.steps.erase(gap.steps.begin() + 3);
+  const std::string gapped = write("gap", gap);
+  const asm_msgs::PlanAssembly::Response g = request(gapped, "proxy");
+  EXPECT_EQ(g.outcome.code, OutcomeMsg::INVALID_REQUEST);
+  EXPECT_NE(g.outcome.message.find(gapped), std::string::npos) << g.outcome.message;
+  const asm_msgs::PlanAssembly::Response missing = request(dir + "_none.yaml", "proxy");
+  EXPECT_EQ(missing.outcome.code, OutcomeMsg::INVALID_REQUEST);
+  EXPECT_NE(missing.outcome.message.find(dir + "_none.yaml"), std::string::npos)
+      << missing.outcome.message;
+  asm_msgs::PlanAssembly four;
+  four.request.goal_file = FOUR;
+  four.request.cost_model = "proxy";
+  four.request.time_limit = 10.0;
+  four.request.plan_file = good;
+  ASSERT_TRUE(plan_.call(four));
+  EXPECT_EQ(four.response.outcome.code, OutcomeMsg::INVALID_REQUEST)
+      << four.response.outcome.message;
+  expectAlive("plan files");
+  for (const std::string& f : {good, gapped})
+    std::remove(f.c_str());
 }
 
 TEST_F(PlannerNodeTest, BadRequestsGetTypedOutcomesAndTheNodeStaysUp)

@@ -65,6 +65,13 @@ rosrun asm_planner plan "$tmp/does_not_exist.yaml" >/dev/null 2>"$tmp/err"; rc=$
   || fail "missing goal file" "rc=$rc"
 rosrun asm_planner plan "$scen/single_square.yaml" --graph sideways >/dev/null 2>&1; rc=$?
 [ $rc -eq 2 ] && pass "bad --graph exits 2" || fail "bad --graph" "rc=$rc"
+rosrun asm_planner plan "$scen/single_square.yaml" --base-fallback-after 1.5 >/dev/null 2>"$tmp/err"; rc=$?
+[ $rc -eq 2 ] && grep -q -- "--base-fallback-after takes a number" "$tmp/err" \
+  && pass "bad --base-fallback-after exits 2" || fail "bad --base-fallback-after" "rc=$rc"
+# A fallback that is not needed changes nothing: the same plan as without it.
+rosrun asm_planner plan "$scen/two_squares.yaml" --seed 3 --base-fallback-after 0.5 --out "$tmp/c.yaml" >/dev/null 2>&1
+cmp -s "$tmp/a.yaml" "$tmp/c.yaml" && pass "--base-fallback-after unneeded: same plan" \
+  || fail "--base-fallback-after unneeded changes the plan"
 
 # 5. No plan: every approach pose outside the room -> exit 1, INFEASIBLE naming the sub-task.
 sed 's/approach_standoff: .*/approach_standoff: 40.0/' "$scen/single_square.yaml" > "$tmp/blocked.yaml"
