@@ -9,10 +9,9 @@ catkin_install_python(PROGRAMS scripts/run_assembly scripts/campaign scripts/sen
                       DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  # The end-to-end runs that complete today. The campaign (test/campaign.test) does not yet
-  # reach its target (see README.md, "Status"). By hand:
-  #   rostest asm_test campaign.test
-  set(ASM_TEST_PASSING nominal_single_square nominal_two_squares nominal_four_square
+  # Every end-to-end rostest, the 3-run seeded campaign on the single square included (the
+  # four-square campaign's target is not met yet: README.md, "Status"; by hand).
+  set(ASM_TEST_PASSING nominal_single_square nominal_two_squares nominal_four_square campaign
       fault_brace_failure fault_grasp_failure fault_markers_occluded fault_permanent_obstacle
       fault_transient_obstacle fault_wheel_stall fault_misaligned_placement fault_drop_in_transit
       fault_estop restart_planner restart_executive restart_executive_crash)
