@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The main job of asm: sets up, plans the goal (plan figures, results/plan.svg), then runs that
-# plan in the whole loop headless (simulator, planner node, executive) with a fault schedule that exercises
+# The main job of asm: sets up, plans the goal (plan figures, results/plan.svg), then runs the
+# whole loop headless (simulator, planner node, executive) with a fault schedule that exercises
 # every automatic recovery level, printing a progress line per step and a summary, and writes
 # results/run.svg (the run's top view), results/timeline.svg, results/run.json and results/run.bag.
 # Usage: ./launch_scripts/demo.sh [--scenario NAME | --goal FILE] [--faults FILE|none] [--rviz]
@@ -40,15 +40,13 @@ if [ "$faults" != "none" ] && [ ! -f "$faults" ]; then
 fi
 mkdir -p "$root/results"
 echo "demo: planning $(basename "$goal")"
-# The loop's planner settings (assemble.launch): the run executes this very plan (--plan).
-rm -f "$root/results/plan.yaml"
-if rosrun asm_planner plan "$goal" --count --cost motion --weight 2 --threads 2 --drive-margin \
+# The loop's planner settings (assemble.launch), so the loop's own first plan is this one. The
+# loop plans it again rather than run this file (run_assembly --plan): the search leaves
+# planner_node the evaluations its repairs and re-plans reuse (with a plan file they start cold,
+# and the demo's re-plan needs them).
+rosrun asm_planner plan "$goal" --count --cost motion --weight 2 --threads 2 --drive-margin \
   --clearance-weight 5 --time-limit 240 --out "$root/results/plan.yaml" \
-  --svg "$root/results/plan.svg" "${extra[@]}"; then
-  run_args+=(--plan "$root/results/plan.yaml")
-else
-  echo "demo: the plan CLI failed (see above); the loop plans for itself"
-fi
+  --svg "$root/results/plan.svg" "${extra[@]}" || echo "demo: the plan CLI failed (see above)"
 
 echo "demo: running the whole loop on $(basename "$goal"), faults: $faults"
 set +e
