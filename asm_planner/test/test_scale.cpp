@@ -142,16 +142,27 @@ TEST(Scale, WeightedSearchPastTheExactAssignmentLimitKeepsItsGuarantees)
   }
 }
 
-TEST(Scale, EscalationAnswersWhereTheOptimalSearchRunsOutOfTime)
+/// 4 x 4 with proxy costs: the optimal search (weight 1) does not finish in a minute (ties
+/// between equally good orders), so with a 2 s limit it times out; `o` is that search.
+class OptimalSearchOutOfTime : public ::testing::Test
 {
-  // 4 x 4: weight 1 does not finish in a minute (ties between equally good orders); escalation
-  // stops it after half the time limit and answers with weight 2, within 2x its proven bound.
-  AssemblyModel model(lattice(4, 4));
-  AssemblyGraph graph(model);
-  GeometricProxyCost costs(model);
+ protected:
+  OptimalSearchOutOfTime() : model(lattice(4, 4)), graph(model), costs(model)
+  {
+    o.weight = 1.0;
+    o.time_limit = 2.0;
+  }
+
+  AssemblyModel model;
+  AssemblyGraph graph;
+  GeometricProxyCost costs;
   SearchOptions o;
-  o.weight = 1.0;
-  o.time_limit = 2.0;
+};
+
+TEST_F(OptimalSearchOutOfTime, EscalationAnswers)
+{
+  // Escalation stops it after half the time limit and answers with weight 2, within 2x its
+  // proven bound.
   {
     AssemblyPlanner planner(graph, costs);
     planner.setup(o);
@@ -185,17 +196,11 @@ TEST(Scale, EscalationAnswersWhereTheOptimalSearchRunsOutOfTime)
   EXPECT_EQ(p.solve().outcome.code, StatusCode::INVALID_REQUEST);
 }
 
-TEST(Scale, BaseFallbackAnswersWhereTheExtendedSearchRunsOutOfTime)
+TEST_F(OptimalSearchOutOfTime, BaseFallbackAnswers)
 {
-  // 4 x 4, weight 1: the extended search does not finish (see above); with the fallback it
-  // stops after half the time limit and the base-graph method answers with a valid plan whose
-  // ratio to the extended search's proven bound is reported as its weight.
-  AssemblyModel model(lattice(4, 4));
-  AssemblyGraph graph(model);
-  GeometricProxyCost costs(model);
-  SearchOptions o;
-  o.weight = 1.0;
-  o.time_limit = 2.0;
+  // With the fallback the extended search stops after half the time limit and the base-graph
+  // method answers with a valid plan whose ratio to the extended search's proven bound is
+  // reported as its weight.
   o.base_fallback_after = 0.5;
   AssemblyPlanner planner(graph, costs);
   planner.setup(o);

@@ -76,11 +76,10 @@ struct SearchOptions
   /// with no plan after this fraction of the time limit stops, and the paper's base-graph
   /// method (GraphKind::BASE: the cheapest symbolic order, instantiated step by step, a failing
   /// step's edge marked impassable, again; its symbolic search with weight at least 2) gets the
-  /// time left. Its plan is feasible (every edge
-  /// evaluated), not bounded by `weight`: the result's weight is then cost / cost_bound (the
-  /// extended search's bound; 0 when it proved none). A base-graph INFEASIBLE proves nothing
-  /// (it drops whole base edges), so the answer stays the extended search's TIMEOUT. 0: off.
-  /// In [0, 1).
+  /// time left. Its plan is feasible (every edge evaluated), not bounded by `weight`: the
+  /// result's weight is then cost / cost_bound (the extended search's bound; 0 when it proved
+  /// none). A base-graph INFEASIBLE proves nothing (it drops whole base edges), so the answer
+  /// stays the extended search's TIMEOUT. 0: off. In [0, 1).
   double base_fallback_after = 0.0;
   /// Lazy search: how many unevaluated edges at the top of the open list are evaluated together,
   /// one thread each, when the evaluator is expensive (EdgeCostModel::parallelSafe()). A fixed
