@@ -1,4 +1,5 @@
-// The motion-evaluated edge evaluator: FCL world, drive planner, crane rules, costs, caching.
+// The motion-evaluated edge evaluator: FCL world, crane rules, costs, caching (the drive planner:
+// test_drive_planner.cpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,60 +11,13 @@
 #include "asm_planner/motion_cost.h"
 #include "asm_planner/search.h"
 #include "lattice_goal.h"
+#include "motion_test_util.h"
 
 using namespace asm_planner;
+using namespace asm_planner::test;
 
 namespace
 {
-/// Re-lays a goal's storage in two rows along the south and north walls, every pick pose facing
-/// open floor, the room widened to fit: the coordinates the tests below use do not depend on the
-/// lattice generator's storage layout.
-void spreadStorage(GoalSpec& g)
-{
-  const AssemblyModel model(g);
-  const double gap = 0.3, aisle = 1.0, strip = 2.0;
-  double total = 0.0;
-  for (const Component& c : model.components())
-    total += c.size[0] + gap;
-  double acc = 0.0, len[2] = {0.0, 0.0};
-  std::vector<int> row(model.size());
-  for (const Component& c : model.components())
-  {
-    row[c.index] = acc + 0.5 * (c.size[0] + gap) > 0.5 * total ? 1 : 0;
-    acc += c.size[0] + gap;
-    len[row[c.index]] += c.size[0] + gap;
-  }
-  Rect& b = g.environment.bounds;
-  const double old_w = b.max[0] - b.min[0];
-  const double w = std::max(old_w, std::max(len[0], len[1]) + 2 * aisle);
-  const double dx = 0.5 * (w - old_w);
-  b.max[0] = b.min[0] + w;
-  b.max[1] += strip;
-  g.placement.x += dx;
-  g.manipulator.start.x += dx;
-  for (ObstacleSpec& o : g.environment.obstacles)
-    o.center[0] += dx;
-  g.environment.storage.area = b;
-  g.crane.workspace = b;
-  double cursor[2] = {0.5 * (w - len[0]), 0.5 * (w - len[1])};
-  g.environment.storage.slots.clear();
-  for (const Component& c : model.components())
-  {
-    const int r = row[c.index];
-    const double x = cursor[r] + 0.5 * (c.size[0] + gap);
-    cursor[r] += c.size[0] + gap;
-    g.environment.storage.slots.push_back(
-        {c.id, r == 0 ? Pose2D{x, b.min[1] + 0.25, 0.0} : Pose2D{x, b.max[1] - 0.25, M_PI}});
-  }
-}
-
-GoalSpec lattice(int w, int h)
-{
-  GoalSpec g = test::latticeGoal(w, h);
-  spreadStorage(g);
-  return g;
-}
-
 std::vector<Word> state(const AssemblyModel& m, const std::vector<std::string>& ids)
 {
   std::vector<Word> s((m.size() + 63) / 64, 0);
@@ -73,45 +27,6 @@ std::vector<Word> state(const AssemblyModel& m, const std::vector<std::string>& 
     setBit(s.data(), m.indexOf(id));
   }
   return s;
-}
-
-ObstacleSpec box(const std::string& id, double x, double y, double sx, double sy)
-{
-  ObstacleSpec o;
-  o.id = id;
-  o.center = {{x, y}};
-  o.size = {{sx, sy}};
-  return o;
-}
-
-/// Independent dense re-check of a path: every 5 mm of footprint motion.
-bool pathFreeDense(MotionWorld& world, const std::vector<Pose2D>& path)
-{
-  // The skid-steer Goto contract (SegmentMotion): turn onto the segment, drive, turn.
-  const double r = world.footprintRadius();
-  for (std::size_t i = 1; i < path.size(); ++i)
-  {
-    const SegmentMotion m = segmentMotion(path[i - 1], path[i], DriveOptions().max_reverse);
-    const Pose2D& a = path[i - 1];
-    const Pose2D& b = path[i];
-    const Pose2D phases[4] = {a, {a.x, a.y, a.yaw + m.turn_start}, {b.x, b.y, m.heading}, b};
-    for (int ph = 0; ph < 3; ++ph)
-    {
-      const Pose2D& p0 = phases[ph];
-      const Pose2D& p1 = phases[ph + 1];
-      const double dyaw = std::remainder(p1.yaw - p0.yaw, 2 * M_PI);
-      const int n = 1 + static_cast<int>(
-                            (std::hypot(p1.x - p0.x, p1.y - p0.y) + r * std::fabs(dyaw)) / 0.005);
-      for (int k = 0; k <= n; ++k)
-      {
-        const double t = static_cast<double>(k) / n;
-        const Pose2D p{p0.x + t * (p1.x - p0.x), p0.y + t * (p1.y - p0.y), p0.yaw + t * dyaw};
-        if (!world.robotFree(p))
-          return false;
-      }
-    }
-  }
-  return true;
 }
 
 void expectSame(const EdgeCost& a, const EdgeCost& b)
@@ -236,148 +151,6 @@ TEST(MotionWorld, WideFixedOnlyKeepsTheMarginFromWallsAndObstaclesOnly)
   world.setWide(false);
   world.setWideFixedOnly(false);
   EXPECT_TRUE(world.robotFree(by_crate));
-}
-
-TEST(DrivePlanner, TheMarginFromObstaclesIsNeverGivenUp)
-{
-  // A barrier across the room with one gap 4 cm wider than the base on each side: a drive that
-  // keeps the margin cannot pass, and with ~drive_margin it is not planned at true size either
-  // (a drifting base stops in such a gap); without the margin it passes.
-  GoalSpec g = lattice(1, 1);
-  const Rect room = g.environment.bounds;
-  const double gap_y = 9.5, gap = g.manipulator.footprint[1] + 2 * 0.04, x = 4.2;
-  const double south = gap_y - 0.5 * gap - room.min[1], north = room.max[1] - gap_y - 0.5 * gap;
-  g.environment.obstacles = {box("barrier_s", x, room.min[1] + 0.5 * south, 0.2, south),
-                             box("barrier_n", x, room.max[1] - 0.5 * north, 0.2, north)};
-  const AssemblyModel m(g);
-  MotionWorld world(m);
-  world.setScene({nullptr, -1, {}});
-  const Pose2D a{1.5, gap_y, 0.0}, b{7.0, gap_y, 0.0};
-  DriveOptions tight;
-  DrivePlanner plain(world, tight);
-  const DriveResult through = plain.plan(a, b, 7);
-  ASSERT_TRUE(through.found) << through.reason;
-  EXPECT_TRUE(pathFreeDense(world, through.path));
-  DriveOptions margin;
-  margin.drive_margin = true;
-  DrivePlanner careful(world, margin);
-  const DriveResult none = careful.plan(a, b, 7);
-  EXPECT_FALSE(none.found);
-  EXPECT_FALSE(none.reason.empty());
-}
-
-TEST(DrivePlanner, PlansAroundAnObstacle)
-{
-  GoalSpec g = lattice(1, 1);
-  const Pose2D a{1.5, 9.5, 0.0};
-  const Pose2D b{7.0, 9.5, 0.0};
-  g.environment.obstacles.push_back(box("wall_piece", 4.2, 9.5, 0.4, 2.0));
-  const AssemblyModel m(g);
-  MotionWorld world(m);
-  world.setScene({nullptr, -1, {}});
-  DrivePlanner planner(world);
-  ASSERT_FALSE(planner.motionFree(a, b));
-  const DriveResult r = planner.plan(a, b, 7);
-  ASSERT_TRUE(r.found) << r.reason;
-  EXPECT_TRUE(r.sampled);  // no fixed candidate or detour gets past the wall piece
-  ASSERT_GE(r.path.size(), 3u);
-  EXPECT_EQ(r.path.front().x, a.x);
-  EXPECT_EQ(r.path.front().y, a.y);
-  EXPECT_EQ(r.path.back().x, b.x);
-  EXPECT_EQ(r.path.back().yaw, b.yaw);
-  EXPECT_TRUE(pathFreeDense(world, r.path));
-  EXPECT_GE(r.length, distance(a, b));
-  EXPECT_NEAR(r.length, DrivePlanner::pathLength(r.path), 1e-9);
-  EXPECT_GT(r.clearance, 0.0);
-  EXPECT_LE(r.clearance, planner.options().clearance_cap);
-
-  // Same query, same seed: the same path, whatever ran before, on this or a fresh planner.
-  planner.plan({1.5, 8.5, 1.0}, {7.0, 10.5, -2.0}, 3);
-  MotionWorld other_world(m);
-  other_world.setScene({nullptr, -1, {}});
-  DrivePlanner other(other_world);
-  other.plan({7.0, 10.5, 0.5}, {1.5, 8.5, 2.0}, 11);
-  for (const DriveResult& again : {planner.plan(a, b, 7), other.plan(a, b, 7)})
-  {
-    ASSERT_EQ(again.path.size(), r.path.size());
-    for (std::size_t i = 0; i < r.path.size(); ++i)
-    {
-      EXPECT_EQ(again.path[i].x, r.path[i].x);
-      EXPECT_EQ(again.path[i].y, r.path[i].y);
-      EXPECT_EQ(again.path[i].yaw, r.path[i].yaw);
-    }
-  }
-  // Another seed may give another path, still free.
-  EXPECT_TRUE(pathFreeDense(world, planner.plan(a, b, 8).path));
-
-  // Enclosed goal: the corridor pre-check rejects it without sampling.
-  g.environment.obstacles = {box("n", 6, 10.2, 3, 0.2), box("s", 6, 7.8, 3, 0.2),
-                             box("w", 4.6, 9, 0.2, 2.6), box("e", 7.4, 9, 0.2, 2.6)};
-  const AssemblyModel walled(g);
-  MotionWorld walled_world(walled);
-  walled_world.setScene({nullptr, -1, {}});
-  DrivePlanner walled_planner(walled_world);
-  const DriveResult none = walled_planner.plan(a, {6.0, 9.0, 0.0}, 1);
-  EXPECT_FALSE(none.found);
-  EXPECT_NE(none.reason.find("no free corridor"), std::string::npos) << none.reason;
-}
-
-TEST(DrivePlanner, EscapesAStartPoseDriftPutInCollision)
-{
-  // The believed pose 5 cm into a crate at the rear-left corner of the 1.0 x 0.8 m base (at
-  // (3, 9.5) facing east it spans x 2.5 .. 3.5, y 9.1 .. 9.9): the robot stopped short of it,
-  // its odometry did not. Leaving it takes 0.35 m or more, further than the escape went once.
-  GoalSpec g = lattice(1, 1);
-  g.environment.obstacles.push_back(box("crate", 2.65, 9.95, 0.4, 0.2));
-  const AssemblyModel m(g);
-  MotionWorld world(m);
-  world.setScene({nullptr, -1, {}});
-  DrivePlanner planner(world);
-  const Pose2D start{3.0, 9.5, 0.0}, goal{7.0, 9.5, 0.0};
-  ASSERT_FALSE(planner.poseFree(start));
-  const DriveResult r = planner.plan(start, goal, 7);
-  ASSERT_TRUE(r.found) << r.reason;
-  ASSERT_GE(r.path.size(), 3u);
-  EXPECT_EQ(r.path.front().x, start.x);
-  EXPECT_EQ(r.path.front().y, start.y);
-  EXPECT_EQ(r.path.front().yaw, start.yaw);
-  // Straight forward along the crate's side (back would slide along it as deep), just far
-  // enough, then on: free from the escape's end.
-  EXPECT_NEAR(r.path[1].x, 3.35, 1e-9);
-  EXPECT_EQ(r.path[1].y, start.y);
-  EXPECT_EQ(r.path[1].yaw, start.yaw);
-  EXPECT_TRUE(pathFreeDense(world, {r.path.begin() + 1, r.path.end()}));
-  EXPECT_NEAR(r.length, DrivePlanner::pathLength(r.path), 1e-9);
-
-  // A post at the front-left corner and a block 3.5 cm behind: no straight move leaves the
-  // post (forward slides along it, back meets the block), a turn clockwise in place does
-  // (counter-clockwise would swing the corner deeper into the post).
-  g.environment.obstacles.back() = box("post", 3.55, 9.95, 0.2, 0.2);
-  g.environment.obstacles.push_back(box("block", 2.415, 9.5, 0.1, 0.06));
-  const AssemblyModel m2(g);
-  MotionWorld world2(m2);
-  world2.setScene({nullptr, -1, {}});
-  DrivePlanner turner(world2);
-  ASSERT_FALSE(turner.poseFree(start));
-  const DriveResult t = turner.plan(start, goal, 7);
-  ASSERT_TRUE(t.found) << t.reason;
-  EXPECT_EQ(t.path[1].x, start.x);
-  EXPECT_EQ(t.path[1].y, start.y);
-  EXPECT_NEAR(t.path[1].yaw, -M_PI / 12, 1e-9);
-  EXPECT_TRUE(pathFreeDense(world2, {t.path.begin() + 1, t.path.end()}));
-
-  // Flush along a rail: every turn swings a corner deeper into it and no straight drive within
-  // reach leaves it, so the start is refused with what it collides with.
-  g.environment.obstacles = {box("rail", 3.0, 9.95, 3.0, 0.2)};
-  const AssemblyModel m3(g);
-  MotionWorld world3(m3);
-  world3.setScene({nullptr, -1, {}});
-  DrivePlanner stuck(world3);
-  const DriveResult none = stuck.plan(start, goal, 7);
-  EXPECT_FALSE(none.found);
-  EXPECT_NE(none.reason.find("start pose (3.00, 9.50) collides with obstacle rail"),
-            std::string::npos)
-      << none.reason;
 }
 
 TEST(MotionCost, DeterministicAndOrderIndependent)
