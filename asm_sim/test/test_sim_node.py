@@ -143,10 +143,15 @@ class SimNodeTest(unittest.TestCase):
         return r
 
     def wait_state(self):
-        """Waits for a /sim/state newer than now (sim time)."""
+        """Waits for a /sim/state newer than now (sim time) that shows no behaviour running.
+
+        The result, /clock and /sim/state come over separate connections, so this process's
+        clock may still lag the step that ended the goal: a state stamped after it can be one
+        from mid-motion. The state published with the result says the behaviour ended."""
         t = rospy.Time.now()
         end = time.time() + 10
-        while time.time() < end and (self.state is None or self.state.header.stamp <= t):
+        while time.time() < end and (self.state is None or self.state.header.stamp <= t or
+                                     self.state.behaviour_status == 'RUNNING'):
             time.sleep(0.02)
         return self.state
 

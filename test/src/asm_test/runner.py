@@ -104,7 +104,14 @@ def drive(monitor, goal, timeout=300.0, time_limit=60.0, restart_executive_after
             return False
         if node not in due:
             due[node] = rospy.get_time() + max(0.0, kill_delay)
-        return rospy.get_time() >= due[node]
+        if rospy.get_time() < due[node]:
+            return False
+        if kill_on == 'carrying' and not monitor.carried():
+            # The carry ended before the delay ran out (the simulator runs many times faster
+            # than this process polls): wait for the next one.
+            del due[node]
+            return False
+        return True
 
     result = None
     stopped = None
