@@ -118,10 +118,16 @@ void AssembleComponent::retryFromFailure()
   reopen();
 }
 
-void AssembleComponent::rebuildUnfinished()
+void AssembleComponent::restartAfterSetup()
+{
+  rebuildUnfinished(true);
+  reopen();
+}
+
+void AssembleComponent::rebuildUnfinished(bool after_setup)
 {
   const auto install = static_cast<std::size_t>(SubTaskKind::INSTALL_COMPONENT);
-  const bool carried = world_.carried == step_.component;
+  const bool carried = world_.carried == step_.component && !after_setup;
   const bool installed = world_.installed.count(step_.component) > 0 ||
                          child(install).status() == NodeStatus::SUCCEEDED;
   for (int k = 0; k < SUBTASK_COUNT; ++k)
@@ -130,6 +136,9 @@ void AssembleComponent::rebuildUnfinished()
     bool rebuild = child(i).status() != NodeStatus::SUCCEEDED;
     // A component that is no longer held (dropped, put back) must be retrieved again.
     if (k == static_cast<int>(SubTaskKind::RETRIEVE_COMPONENT) && !carried && !installed)
+      rebuild = true;
+    // A brace the setup released is made again (the rebuilt task skips itself if it holds).
+    if (k == static_cast<int>(SubTaskKind::BRACE_STRUCTURE) && after_setup && step_.brace.needed)
       rebuild = true;
     if (rebuild)
       replaceChild(i, template_.buildSubTask(step_, index_, static_cast<SubTaskKind>(k)));
@@ -152,6 +161,23 @@ void AssembleComponent::annotateFailure(Failure& failure, std::size_t child) con
   failure.carrying = world_.carried >= 0 && world_.carried == step_.component;
   if (failure.subtask.empty())
     failure.subtask = subTaskName(static_cast<SubTaskKind>(child));
+}
+
+OperatorHold::OperatorHold(Failure failure) : Task("OperatorHold"), failure_(std::move(failure))
+{
+}
+
+std::string OperatorHold::summary() const
+{
+  return raised_ ? "released after: " + failure_.describe() : "holds for: " + failure_.describe();
+}
+
+NodeStatus OperatorHold::onTick()
+{
+  if (raised_)
+    return NodeStatus::SUCCEEDED;
+  raised_ = true;
+  return fail(failure_);
 }
 
 AssembleStructure::AssembleStructure(const PlanData& plan, TaskTemplate& tmpl)
@@ -191,8 +217,30 @@ const StepParams* AssembleStructure::failedStep() const
   const int i = failedChild();
   if (i < 0)
     return nullptr;
-  const auto* c = dynamic_cast<const AssembleComponent*>(&child(static_cast<std::size_t>(i)));
+  auto at = static_cast<std::size_t>(i);
+  if (dynamic_cast<const OperatorHold*>(&child(at)) && at + 1 < childCount())
+    ++at;  // the hold stands in front of the step it was made for
+  const auto* c = dynamic_cast<const AssembleComponent*>(&child(at));
   return c ? &c->step() : nullptr;
+}
+
+bool AssembleStructure::secureBeforeOperator(const std::vector<SetupTaskParams>& setup,
+                                             const Failure& failure)
+{
+  const int i = failedChild();
+  if (i < 0)
+    return false;
+  auto at = static_cast<std::size_t>(i);
+  if (!dynamic_cast<AssembleComponent*>(&child(at)))
+    return false;
+  // The step stays FAILED (not halted, so not reset: a reposition it made is not made twice)
+  // until the operator's RETRY releases the hold (retryFailed()).
+  for (const SetupTaskParams& s : setup)
+    insertChild(at++, template_.buildSetupTask(s));
+  Failure held = failure;
+  held.operator_only = true;
+  insertChild(at, std::make_unique<OperatorHold>(std::move(held)));
+  return true;
 }
 
 void AssembleStructure::replaceRemaining(const ReplanAnswer& answer)
@@ -209,11 +257,18 @@ void AssembleStructure::retryFailed()
   const int i = failedChild();
   if (i < 0)
     return;
-  Task& c = child(static_cast<std::size_t>(i));
+  const auto at = static_cast<std::size_t>(i);
+  Task& c = child(at);
   if (auto* step = dynamic_cast<AssembleComponent*>(&c))
+  {
     step->retryFromFailure();
-  else
-    c.reset();
+    return;
+  }
+  c.reset();
+  if (dynamic_cast<OperatorHold*>(&c) && at + 1 < childCount() &&
+      child(at + 1).status() == NodeStatus::FAILED)
+    if (auto* held = dynamic_cast<AssembleComponent*>(&child(at + 1)))
+      held->restartAfterSetup();
 }
 
 void AssembleStructure::replaceFollowing(int from_step, const std::vector<StepParams>& following)

@@ -15,6 +15,15 @@ std::string answerNote(const char* level, OutcomeCode code, const std::string& m
     s += " (" + message + ")";
   return s;
 }
+
+/// "ReturnComponent bx0_2, ReleaseBrace n1_0".
+std::string describeSetup(const std::vector<SetupTaskParams>& setup)
+{
+  std::string s;
+  for (const SetupTaskParams& t : setup)
+    s += (s.empty() ? "" : ", ") + std::string(setupKindName(t.kind)) + " " + t.component_id;
+  return s;
+}
 }  // namespace
 
 ReplanQuery makeReplanQuery(const WorldState& world, const StepParams* failed,
@@ -133,6 +142,17 @@ Reaction ReplanHandler::handle(Task& /*owner*/, const Failure& failure)
     return Reaction::resume();
   }
   f.history.push_back(note);
+  // No way on without the operator. The robot is not left holding the component (or the crane
+  // the structure) while it waits: the setup tasks the planner still found bring it to a safe
+  // state first, then an OperatorHold asks.
+  if (!answer.safe_setup.empty() && (world_.carried >= 0 || world_.braced >= 0))
+  {
+    Failure held = f;
+    held.history.back() += "; the robot was brought to a safe state first (" +
+                           describeSetup(answer.safe_setup) + ")";
+    if (target_.secureBeforeOperator(answer.safe_setup, held))
+      return Reaction::resume();
+  }
   return Reaction::pass(std::move(f));
 }
 

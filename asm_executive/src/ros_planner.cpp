@@ -204,6 +204,8 @@ ReplanAnswer RosPlanner::replan(const ReplanQuery& query)
   answer.code = outcomeFromCode(o.code);
   answer.message = o.name + ": " + o.message;
   ROS_INFO("executive: re-plan from %s: %s", plan_id_.c_str(), answer.message.c_str());
+  for (const asm_msgs::SetupTask& t : srv.response.safe_setup)
+    answer.safe_setup.push_back(fromSetupTask(t, components_));
   if (answer.code != OutcomeCode::SUCCESS)
     return answer;
   adopt(srv.response.plan);

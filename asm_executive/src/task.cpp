@@ -166,6 +166,13 @@ Task& Task::addChild(std::unique_ptr<Task> child)
   return *children_.back();
 }
 
+Task& Task::insertChild(std::size_t i, std::unique_ptr<Task> child)
+{
+  child->parent_ = this;
+  const auto at = children_.begin() + static_cast<std::ptrdiff_t>(std::min(i, children_.size()));
+  return **children_.insert(at, std::move(child));
+}
+
 FailureHandler& Task::addHandler(std::unique_ptr<FailureHandler> handler)
 {
   handlers_.push_back(std::move(handler));

@@ -270,6 +270,77 @@ TEST_F(RecoveryTest, OperatorRetryRerunsTheStepAfterWaiting)
   EXPECT_EQ(ex->world().installed, (std::set<int>{0, 1, 2}));
 }
 
+TEST_F(RecoveryTest, NoPlanMakesTheRobotSafeBeforeAskingTheOperator)
+{
+  auto ex = make();
+  factory_.add(INSTALL_GOTO_C1, Script::fail(FailureType::BLOCKED), 3);
+  // No plan either way, but the planner knows how to put c1 back and release the brace.
+  planner_.on_replan = [this](const ReplanQuery& q)
+  {
+    ReplanAnswer a{OutcomeCode::TIMEOUT, "no plan within 120 s", {}, {}};
+    a.safe_setup = completeFrom(plan_, q).setup;
+    return a;
+  };
+  operator_.answers.push_back(Decision::retry());
+  EXPECT_EQ(run(*ex), NodeStatus::SUCCEEDED);
+
+  // The setup ran before the operator was asked, who saw the robot empty-handed.
+  const std::vector<std::string> after = eventsFrom("ReturnComponent/ReturnComponent/c1");
+  ASSERT_GE(after.size(), 3u);
+  EXPECT_EQ(after[1], "start ReleaseBrace/ReleaseBrace/c0");
+  EXPECT_EQ(after[2], "operator");
+  ASSERT_EQ(operator_.requests.size(), 1u);
+  const DecisionContext& d = operator_.requests[0];
+  EXPECT_EQ(d.carried, -1);
+  EXPECT_EQ(d.braced, -1);
+  EXPECT_EQ(d.step, 1);
+  EXPECT_EQ(d.component_id, "c1");
+  EXPECT_NE(d.reason.find("replan: TIMEOUT"), std::string::npos) << d.reason;
+  EXPECT_NE(d.reason.find("safe state first (ReturnComponent c1, ReleaseBrace c0)"),
+            std::string::npos)
+      << d.reason;
+  EXPECT_EQ(d.failure.type, FailureType::BLOCKED);
+
+  // RETRY: the step runs again from its start of what the setup undid (c1 retrieved and the
+  // structure braced again), and the assembly completes.
+  EXPECT_EQ(factory_.count("RetrieveComponent/Goto/c1"), 2);
+  EXPECT_EQ(factory_.count("BraceStructure/Brace/c1"), 2);
+  EXPECT_EQ(factory_.count(INSTALL_GOTO_C1), 4);
+  EXPECT_EQ(ex->world().installed, (std::set<int>{0, 1, 2}));
+  const RecoveryCounters& c = ex->world().recoveries;
+  EXPECT_EQ(c.replan, 1);
+  EXPECT_EQ(c.replan_succeeded, 0);
+  EXPECT_EQ(c.operator_requests, 1);
+  const AssembleStructure& root = *ex->tree();
+  ASSERT_EQ(root.childCount(), 6u);
+  EXPECT_EQ(root.child(1).name(), "ReturnComponent");
+  EXPECT_EQ(root.child(2).name(), "ReleaseBrace");
+  EXPECT_EQ(root.child(3).kind(), "OperatorHold");
+  EXPECT_EQ(root.child(3).status(), NodeStatus::SUCCEEDED);
+  expectNothingRunning(*ex);
+}
+
+TEST_F(RecoveryTest, AbortAfterTheSafeStateLeavesTheComponentInItsSlot)
+{
+  auto ex = make();
+  factory_.add(INSTALL_GOTO_C1, Script::fail(FailureType::BLOCKED), 100);
+  planner_.on_replan = [this](const ReplanQuery& q)
+  {
+    ReplanAnswer a{OutcomeCode::INFEASIBLE, "no feasible assembly sequence", {}, {}};
+    a.safe_setup = completeFrom(plan_, q).setup;
+    return a;
+  };
+  operator_.answers.push_back(Decision::abort("test"));
+  EXPECT_EQ(run(*ex), NodeStatus::FAILED);
+  EXPECT_EQ(ex->failure()->type, FailureType::ABORTED);
+  EXPECT_EQ(operator_.requests.size(), 1u);
+  EXPECT_EQ(ex->world().carried, -1);
+  EXPECT_EQ(ex->world().braced, -1);
+  EXPECT_EQ(factory_.count("ReturnComponent"), 1);
+  expectNothingRunning(*ex);
+  EXPECT_EQ(factory_.running, 0);
+}
+
 TEST_F(RecoveryTest, DoneByHandUpdatesTheStateAndReplans)
 {
   auto ex = make();

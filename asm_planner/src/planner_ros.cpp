@@ -164,6 +164,18 @@ asm_msgs::Component toComponentMsg(const AssemblyModel& model, int index)
   return m;
 }
 
+asm_msgs::SetupTask toSetupTaskMsg(const SetupTask& task)
+{
+  asm_msgs::SetupTask m;
+  m.type = task.type;
+  m.component = task.component;
+  m.component_id = task.component_id;
+  m.path = toPoseMsgs(task.path);
+  m.slot = toPoseMsg(task.slot);
+  m.cost = task.cost;
+  return m;
+}
+
 asm_msgs::AssemblyPlan toPlanMsg(const Plan& plan, const AssemblyModel& model)
 {
   asm_msgs::AssemblyPlan m;
@@ -175,16 +187,7 @@ asm_msgs::AssemblyPlan toPlanMsg(const Plan& plan, const AssemblyModel& model)
   m.seed = plan.seed;
   m.initial = idsOf(plan.initial, model);
   for (const SetupTask& t : plan.setup)
-  {
-    asm_msgs::SetupTask tm;
-    tm.type = t.type;
-    tm.component = t.component;
-    tm.component_id = t.component_id;
-    tm.path = toPoseMsgs(t.path);
-    tm.slot = toPoseMsg(t.slot);
-    tm.cost = t.cost;
-    m.setup.push_back(tm);
-  }
+    m.setup.push_back(toSetupTaskMsg(t));
   for (std::size_t i = 0; i < plan.steps.size(); ++i)
   {
     const PlanStep& s = plan.steps[i];

@@ -214,6 +214,8 @@ bool PlannerNode::onReplan(asm_msgs::Replan::Request& req, asm_msgs::Replan::Res
         RecoveryPlanner recovery(*s->graph, s->costs(), s->optimistic(), options);
         const uint64_t computed = s->computed(), reused = s->reused();
         const ReplanResult result = recovery.replan(r);
+        for (const SetupTask& t : result.safe_setup)
+          res.safe_setup.push_back(toSetupTaskMsg(t));
         if (result.outcome.code != StatusCode::INVALID_REQUEST && !s->motion)
           s->observed.insert(s->observed.end(), r.obstacles.begin(), r.obstacles.end());
         if (!result.outcome.ok())

@@ -335,6 +335,7 @@ ReplanResult RecoveryPlanner::replan(const ReplanRequest& request)
   if (request.braced >= 0)
     setup_plan.setup.push_back(
         SetupTask{"ReleaseBrace", request.braced, model.component(request.braced).id, {}, {}, 0.0});
+  result.safe_setup = setup_plan.setup;
 
   // A component with an obstacle where it is to be installed, or whose slot the base cannot
   // reach even with the storage empty, is out of every plan: say so now rather than search

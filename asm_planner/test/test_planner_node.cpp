@@ -302,6 +302,8 @@ void PlannerNodeTest::roundTrip(const std::string& file, const std::string& cost
   ASSERT_FALSE(rp.plan.setup.empty());
   EXPECT_EQ(rp.plan.setup[0].type, asm_msgs::SetupTask::RETURN_COMPONENT);
   EXPECT_EQ(rp.plan.setup[0].component_id, stop.component_id);
+  ASSERT_EQ(rp.safe_setup.size(), rp.plan.setup.size()) << "the setup alone, as the plan's";
+  EXPECT_EQ(rp.safe_setup[0].path.size(), rp.plan.setup[0].path.size());
   EXPECT_EQ(std::set<std::string>(rp.plan.initial.begin(), rp.plan.initial.end()),
             std::set<std::string>(stop.source.begin(), stop.source.end()));
   ASSERT_EQ(rp.plan.steps.size(), n - j);

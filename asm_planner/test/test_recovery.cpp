@@ -227,6 +227,45 @@ TEST(Replan, AnObservedObstacleWhereAComponentGoesIsInfeasibleAtOnce)
   EXPECT_EQ(r.search.expansions, 0u);
 }
 
+TEST(Replan, NoPlanStillGivesTheSetupToASafeState)
+{
+  // The crate where bx0_1 goes: no plan. The robot holds another component at its approach pose
+  // and the crane braces a node: the answer still says how to put the component back in its
+  // slot and release the brace (what the executive does before it asks the operator).
+  Fixture f("single_square.yaml");
+  ASSERT_TRUE(f.result.outcome.ok()) << f.result.outcome.message;
+  const int beam = f.model.indexOf("bx0_1");
+  const PlanStep& step = f.result.plan.steps[2];
+  const int held = step.component != beam ? step.component : f.result.plan.steps[3].component;
+  ReplanRequest req;
+  req.installed = step.source;
+  req.carried = held;
+  req.braced = req.installed.front();
+  req.has_robot_pose = true;
+  req.robot_pose = f.model.component(held).approaches[0];
+  const auto& at = f.model.component(beam).center;
+  req.obstacles = {ObstacleSpec{"crate", {{at[0], at[1]}}, {{0.3, 0.3}}, 0.0, 1.0}};
+  RecoveryPlanner recovery(f.graph, f.motion, &f.proxy, f.options);
+  const ReplanResult r = recovery.replan(req);
+  ASSERT_EQ(r.outcome.code, StatusCode::INFEASIBLE) << r.outcome.message;
+  EXPECT_TRUE(r.plan.steps.empty());
+  ASSERT_EQ(r.safe_setup.size(), 2u);
+  EXPECT_EQ(r.safe_setup[0].type, "ReturnComponent");
+  EXPECT_EQ(r.safe_setup[0].component, held);
+  ASSERT_GE(r.safe_setup[0].path.size(), 2u);
+  EXPECT_NEAR(r.safe_setup[0].path.front().x, req.robot_pose.x, 1e-9);
+  EXPECT_NEAR(distance(r.safe_setup[0].path.back(), f.model.component(held).pick), 0.0, 1e-6);
+  EXPECT_EQ(r.safe_setup[1].type, "ReleaseBrace");
+  EXPECT_EQ(r.safe_setup[1].component, req.braced);
+
+  // Nothing held, nothing braced: nothing to make safe.
+  req.carried = req.braced = -1;
+  req.has_robot_pose = false;
+  const ReplanResult bare = recovery.replan(req);
+  ASSERT_EQ(bare.outcome.code, StatusCode::INFEASIBLE) << bare.outcome.message;
+  EXPECT_TRUE(bare.safe_setup.empty());
+}
+
 TEST(Replan, AnObservedObstacleThatLeavesEverySlotReachableIsPlannedRound)
 {
   Fixture f("single_square.yaml");

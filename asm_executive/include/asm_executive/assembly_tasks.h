@@ -83,6 +83,11 @@ class AssembleComponent : public TaskGroup, public RepairTarget
   void applyRepair(const StepParams& step, const std::vector<StepParams>& following) override;
   /// Operator RETRY: rebuilds as after a repair, with the same parameters, and reopens.
   void retryFromFailure();
+  /// The step will run again after setup tasks that put its component back in its slot and
+  /// release the brace: rebuilds RetrieveComponent and BraceStructure too (each skips itself
+  /// when what it does still holds) besides every sub-task that has not succeeded (a
+  /// RepositionStructure that succeeded is not done twice), and reopens.
+  void restartAfterSetup();
   /// Where the later steps of a repair go (set by AssembleStructure).
   void setFollowingSink(FollowingSink sink) { following_sink_ = std::move(sink); }
   /// How many times it was re-parameterised.
@@ -95,7 +100,9 @@ class AssembleComponent : public TaskGroup, public RepairTarget
   void annotateFailure(Failure& failure, std::size_t child) const override;
 
  private:
-  void rebuildUnfinished();
+  /// Rebuilds every sub-task that has not succeeded, RetrieveComponent when the component is
+  /// no longer held, and with `after_setup` RetrieveComponent and BraceStructure in any case.
+  void rebuildUnfinished(bool after_setup = false);
 
   StepParams step_;
   int index_;
@@ -103,6 +110,29 @@ class AssembleComponent : public TaskGroup, public RepairTarget
   WorldState& world_;
   FollowingSink following_sink_;
   int repairs_ = 0;
+};
+
+/// A stop for the operator in front of a step: its first run raises `failure` (operator_only,
+/// so the operator is asked); run again (the operator's RETRY resets it) it succeeds at once.
+/// AssembleStructure puts one after the setup tasks that bring the robot to a safe state when
+/// no automatic recovery is left (see AssembleStructure::secureBeforeOperator).
+class OperatorHold : public Task
+{
+ public:
+  /// A hold that raises `failure`.
+  explicit OperatorHold(Failure failure);
+
+  std::string summary() const override;
+  std::string kind() const override { return "OperatorHold"; }
+
+ protected:
+  NodeStatus onTick() override;
+  /// Keeps having raised: the reset of RETRY releases the hold.
+  void onReset() override {}
+
+ private:
+  Failure failure_;
+  bool raised_ = false;
 };
 
 /// The whole assembly: setup tasks, then one AssembleComponent per step. As a SequenceTarget it
@@ -114,9 +144,16 @@ class AssembleStructure : public SequenceTask, public SequenceTarget
   /// Builds the tree of `plan` with `tmpl`.
   AssembleStructure(const PlanData& plan, TaskTemplate& tmpl);
 
+  /// The failed AssembleComponent's parameters; for a failed OperatorHold, the step it holds.
   const StepParams* failedStep() const override;
   void replaceRemaining(const ReplanAnswer& answer) override;
   void retryFailed() override;
+  /// Inserts `setup` and an OperatorHold raising `failure` before the failed step, which stays
+  /// FAILED until the operator's RETRY resets the hold: retryFailed() then makes the step run
+  /// again (AssembleComponent::restartAfterSetup). False (nothing changed) when the failed child
+  /// is not a step.
+  bool secureBeforeOperator(const std::vector<SetupTaskParams>& setup,
+                            const Failure& failure) override;
 
   /// The current plan's steps (replaced by re-plans, updated by repairs).
   std::vector<StepParams> planSteps() const;

@@ -52,6 +52,10 @@ struct ReplanAnswer
   std::string message;
   std::vector<SetupTaskParams> setup;  ///< SUCCESS: run first (ReturnComponent, ReleaseBrace)
   std::vector<StepParams> steps;       ///< SUCCESS: the new sequence to the goal
+  /// Whatever the code: the setup tasks alone, which bring the robot to a safe state (the
+  /// carried component back in its slot, the brace released); empty when none is needed or
+  /// the planner found no way to return the component.
+  std::vector<SetupTaskParams> safe_setup;
 };
 
 /// The planner as the executive sees it. Calls are synchronous; an implementation bounds them

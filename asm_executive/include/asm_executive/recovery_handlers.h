@@ -37,6 +37,11 @@ class SequenceTarget
   virtual void replaceRemaining(const ReplanAnswer& answer) = 0;
   /// Prepares the failed child to run again from where it failed.
   virtual void retryFailed() = 0;
+  /// Before the operator is asked about the failed step: runs `setup` (ReturnComponent,
+  /// ReleaseBrace) first, then stops with `failure` for the operator; RETRY then runs the step
+  /// again. False when the failed child is not a step (nothing changed).
+  virtual bool secureBeforeOperator(const std::vector<SetupTaskParams>& setup,
+                                    const Failure& failure) = 0;
 };
 
 /// The re-plan query for the current world state. With `failed` the step's edge is impassable

@@ -160,6 +160,8 @@ class Task
 
   /// Replaces child `i` (the old one is halted and destroyed).
   void replaceChild(std::size_t i, std::unique_ptr<Task> child);
+  /// Inserts `child` before child `i` (at the end when `i` >= childCount()) and returns it.
+  Task& insertChild(std::size_t i, std::unique_ptr<Task> child);
   /// Removes the children from index `first` on (halting them).
   void eraseChildrenFrom(std::size_t first);
 

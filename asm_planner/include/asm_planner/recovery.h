@@ -67,6 +67,10 @@ struct ReplanResult
 {
   Outcome outcome;
   Plan plan;
+  /// The setup tasks alone (ReturnComponent of the carried component, ReleaseBrace), also when
+  /// the search found no plan: what brings the robot to a safe state before an operator is
+  /// asked. Empty when none is needed, the request was refused, or ReturnComponent has no path.
+  std::vector<SetupTask> safe_setup;
   SearchStats search;
   RecoveryStats stats;
 };
