@@ -208,6 +208,15 @@ EdgeCost MotionEdgeEvaluator::evaluateRetrace(const Word* state, const Pose2D& f
 std::size_t MotionEdgeEvaluator::addObstacle(const ObstacleSpec& obstacle)
 {
   std::unique_lock<std::shared_mutex> world_lock(impl_->world_mutex);
+  auto same = [&obstacle](const ObstacleSpec& k)
+  {
+    auto near = [](double a, double b) { return std::abs(a - b) <= 1e-6; };
+    return near(k.center[0], obstacle.center[0]) && near(k.center[1], obstacle.center[1]) &&
+           near(k.size[0], obstacle.size[0]) && near(k.size[1], obstacle.size[1]) &&
+           near(k.yaw, obstacle.yaw);
+  };
+  if (std::any_of(impl_->observed.begin(), impl_->observed.end(), same))
+    return 0;
   ObstacleSpec o = obstacle;
   if (o.id.empty())
     o.id = "observed" + std::to_string(impl_->observed.size());
@@ -222,13 +231,15 @@ std::size_t MotionEdgeEvaluator::addObstacle(const ObstacleSpec& obstacle)
               {
                 const EdgeCost& e = entry.cost;
                 const Component& comp = impl_->model.component(k.a);
-                return !e.feasible || entry.sampled || pathNear(e.retrieve_path, centre, near) ||
+                if (!e.feasible)
+                  return false;
+                return entry.sampled || pathNear(e.retrieve_path, centre, near) ||
                        pathNear(e.install_path, centre, near) ||
                        geometry::norm(centre - geometry::Vec2{comp.center[0], comp.center[1]}) <
                            size + 0.5 * std::hypot(comp.size[0], comp.size[1]);
               });
   dropped += eraseIf(impl_->drives, [&](const Key&, const DriveResult& d)
-                     { return !d.found || d.sampled || pathNear(d.path, centre, near); });
+                     { return d.found && (d.sampled || pathNear(d.path, centre, near)); });
   return dropped;
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <thread>
 
 #include "asm_planner/assembly_graph.h"
@@ -424,6 +425,38 @@ TEST(MotionCost, CacheAndObservedObstacles)
   }
   EXPECT_GT(motion.clearObstacles(), 0u);
   expectSame(motion.evaluate(q), e);
+}
+
+TEST(MotionCost, ImpassableEntriesOutliveAnObstacleAndRepeatsAddNothing)
+{
+  const GoalSpec g = lattice(1, 1);
+  const AssemblyModel m(g);
+  MotionEdgeEvaluator motion(m);
+  const std::vector<Word> s = state(m, {"n0_0"});
+  const Component& beam = m.component(m.indexOf("bx0_0"));
+  const EdgeQuery q{s.data(), beam.index, 1, START_POSITION};
+  ASSERT_TRUE(motion.evaluate(q).feasible);
+  // A crate seen on the approach pose: the entry is dropped, and evaluated again impassable.
+  const Pose2D a1 = beam.approaches[1];
+  EXPECT_GE(motion.addObstacle(box("crate", a1.x, a1.y, 0.4, 0.4)), 1u);
+  ASSERT_FALSE(motion.evaluate(q).feasible);
+  const uint64_t evaluated = motion.evaluations();
+
+  // One more obstacle never opens a way: the impassable entry is kept, not evaluated again.
+  const Rect& room = g.environment.bounds;
+  const ObstacleSpec far = box("far", room.max[0] - 0.3, room.max[1] - 3.0, 0.2, 0.2);
+  motion.addObstacle(far);
+  EXPECT_FALSE(motion.evaluate(q).feasible);
+  EXPECT_EQ(motion.evaluations(), evaluated);
+  // The same box again (a repair and then the re-plan report it): nothing added or dropped.
+  const std::size_t cached = motion.cacheSize();
+  EXPECT_EQ(motion.addObstacle(far), 0u);
+  EXPECT_EQ(motion.observedObstacles().size(), 2u);
+  EXPECT_EQ(motion.cacheSize(), cached);
+  // Without the obstacles the edge is feasible again: everything was forgotten.
+  motion.clearObstacles();
+  EXPECT_TRUE(motion.evaluate(q).feasible);
+  EXPECT_EQ(motion.evaluations(), evaluated + 1);
 }
 
 TEST(MotionCost, PlansTheGeneratedLattice)

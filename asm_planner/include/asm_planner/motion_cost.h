@@ -91,9 +91,12 @@ class MotionEdgeEvaluator : public EdgeCostModel
   uint64_t reusedEvaluations() const override { return cacheHits(); }
 
   /// Adds an obstacle observed during execution to every world and drops the cache entries it
-  /// may change: every impassable entry, every entry with a sampled (non-straight) drive, and
-  /// every entry whose paths or installed component come near the obstacle. Returns how many
-  /// edge and drive entries were dropped.
+  /// may change: every feasible entry with a sampled (non-straight) drive, and every entry whose
+  /// paths or installed component come near the obstacle. Impassable entries stay: one more
+  /// obstacle never opens a way (so a re-plan after a box does not evaluate again every edge
+  /// the first search found impassable). An obstacle equal to one already observed (the same
+  /// box reported by a repair and then by the re-plan) is not added again and drops nothing.
+  /// Returns how many edge and drive entries were dropped.
   std::size_t addObstacle(const ObstacleSpec& obstacle) override;
   /// Forgets every observed obstacle and clears the caches. Returns the dropped entries.
   std::size_t clearObstacles();
