@@ -14,7 +14,7 @@
 #include <ompl/base/StateSampler.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/base/terminationconditions/IterationTerminationCondition.h>
-#include <ompl/datastructures/NearestNeighborsLinear.h>
+#include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
@@ -315,8 +315,9 @@ std::vector<Pose2D> DrivePlanner::sampledPath(const Pose2D& start, const Pose2D&
   pdef->setStartAndGoalStates(s, g);
   auto planner = std::make_shared<SeededRRTConnect>(impl_->si, seed ^ 0x85ebca6bu);
   planner->setProblemDefinition(pdef);
-  // Exact linear nearest neighbours: GNAT's pivot choice draws from an unseeded generator.
-  planner->setNearestNeighbors<ompl::NearestNeighborsLinear>();
+  // GNAT's pivots come from an unseeded generator, but its nearest() is exact: the pivots
+  // change the search of the tree, not its answer (README: Determinism).
+  planner->setNearestNeighbors<ompl::NearestNeighborsGNATNoThreadSafety>();
   ob::IterationTerminationCondition iterations(options_.max_iterations);
   const ob::PlannerTerminationCondition ptc = ob::plannerOrTerminationCondition(
       iterations, ob::timedPlannerTerminationCondition(options_.time_limit));
