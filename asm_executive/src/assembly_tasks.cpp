@@ -163,9 +163,7 @@ void AssembleComponent::annotateFailure(Failure& failure, std::size_t child) con
     failure.subtask = subTaskName(static_cast<SubTaskKind>(child));
 }
 
-OperatorHold::OperatorHold(Failure failure) : Task("OperatorHold"), failure_(std::move(failure))
-{
-}
+OperatorHold::OperatorHold(Failure failure) : Task("OperatorHold"), failure_(std::move(failure)) {}
 
 std::string OperatorHold::summary() const
 {

@@ -148,8 +148,8 @@ Reaction ReplanHandler::handle(Task& /*owner*/, const Failure& failure)
   if (!answer.safe_setup.empty() && (world_.carried >= 0 || world_.braced >= 0))
   {
     Failure held = f;
-    held.history.back() += "; the robot was brought to a safe state first (" +
-                           describeSetup(answer.safe_setup) + ")";
+    held.history.back() +=
+        "; the robot was brought to a safe state first (" + describeSetup(answer.safe_setup) + ")";
     if (target_.secureBeforeOperator(answer.safe_setup, held))
       return Reaction::resume();
   }

@@ -46,9 +46,9 @@ bool fromPoseMsg(const geometry_msgs::Pose& msg, Pose2D& pose, std::string& erro
 asm_msgs::Outcome toOutcomeMsg(const Outcome& outcome);
 /// A component with its geometry, storage slot, pick and approach poses.
 asm_msgs::Component toComponentMsg(const AssemblyModel& model, int index);
-/// A core plan as a message: everything but header.stamp, plan_id, parent_id and statistics.
 /// A setup task as a message.
 asm_msgs::SetupTask toSetupTaskMsg(const SetupTask& task);
+/// A core plan as a message: everything but header.stamp, plan_id, parent_id and statistics.
 asm_msgs::AssemblyPlan toPlanMsg(const Plan& plan, const AssemblyModel& model);
 /// Search work as plan statistics (edges_evaluated / edges_reused are the caller's).
 asm_msgs::PlanStatistics toStatisticsMsg(const SearchStats& stats);
