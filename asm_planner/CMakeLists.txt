@@ -54,6 +54,7 @@ add_library(asm_planner_core
   src/crane_rules.cpp
   src/motion_cost.cpp
   src/motion_evaluator.cpp
+  src/motion_cache_io.cpp
 )
 target_include_directories(asm_planner_core SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 target_link_libraries(asm_planner_core ${YAML_CPP_LIBRARIES} Eigen3::Eigen ${OMPL_LIBRARIES} fcl)
@@ -104,6 +105,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_motion test/test_motion.cpp)
   target_link_libraries(test_motion asm_planner_core ${GTEST_MAIN_LIBRARIES})
   target_compile_definitions(test_motion PRIVATE ${ASM_TEST_DEFS})
+  catkin_add_gtest(test_motion_cache test/test_motion_cache.cpp)
+  target_link_libraries(test_motion_cache asm_planner_core ${GTEST_MAIN_LIBRARIES})
+  target_compile_definitions(test_motion_cache PRIVATE ${ASM_TEST_DEFS})
   catkin_add_gtest(test_drive_planner test/test_drive_planner.cpp)
   target_link_libraries(test_drive_planner asm_planner_core ${GTEST_MAIN_LIBRARIES})
   target_compile_definitions(test_drive_planner PRIVATE ${ASM_TEST_DEFS})

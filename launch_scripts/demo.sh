@@ -40,17 +40,22 @@ if [ "$faults" != "none" ] && [ ! -f "$faults" ]; then
 fi
 mkdir -p "$root/results"
 echo "demo: planning $(basename "$goal")"
-# The loop's planner settings (assemble.launch), so the loop's own first plan is this one. The
-# loop plans it again rather than run this file (run_assembly --plan): the search leaves
-# planner_node the evaluations its repairs and re-plans reuse (with a plan file they start cold,
-# and the demo's re-plan needs them).
-rosrun asm_planner plan "$goal" --count --cost motion --weight 2 --threads 2 --drive-margin \
+# The loop's planner settings (assemble.launch). The loop runs this plan file (run_assembly
+# --plan) with the search's evaluations beside it (plan.evaluations), so that planner_node's
+# repairs and re-plans know what they would know had it searched itself. Plan options that change
+# the motion evaluator (e.g. --clearance-weight) make planner_node refuse those evaluations.
+rm -f "$root/results/plan.yaml" "$root/results/plan.evaluations"
+if ! rosrun asm_planner plan "$goal" --count --cost motion --weight 2 --threads 2 --drive-margin \
   --clearance-weight 5 --time-limit 240 --out "$root/results/plan.yaml" \
-  --svg "$root/results/plan.svg" "${extra[@]}" || echo "demo: the plan CLI failed (see above)"
+  --evaluations-out "$root/results/plan.evaluations" --svg "$root/results/plan.svg" "${extra[@]}"; then
+  echo "demo: the plan CLI failed (see above); the loop plans itself"
+fi
+plan_args=()
+[ -f "$root/results/plan.yaml" ] && plan_args=(--plan "$root/results/plan.yaml")
 
 echo "demo: running the whole loop on $(basename "$goal"), faults: $faults"
 set +e
-rosrun asm_test run_assembly --goal "$goal" --faults "$faults" \
+rosrun asm_test run_assembly --goal "$goal" --faults "$faults" "${plan_args[@]}" \
   --log "$root/results/run.json" --svg-dir "$root/results" --bag "$root/results/run.bag" \
   --launch-log "$root/results/launch.log" "${run_args[@]}"
 status=$?

@@ -154,6 +154,8 @@ std::string planToYaml(const Plan& plan, const AssemblyModel& model)
   y << YAML::Key << "cost_model" << YAML::Value << plan.cost_model;
   y << YAML::Key << "seed" << YAML::Value << plan.seed;
   y << YAML::Key << "cost" << YAML::Value << plan.cost;
+  if (!plan.evaluations.empty())
+    y << YAML::Key << "evaluations" << YAML::Value << plan.evaluations;
   y << YAML::Key << "initial" << YAML::Value;
   emitIds(y, plan.initial, model);
   y << YAML::Key << "steps" << YAML::Value << YAML::BeginSeq;
@@ -243,6 +245,8 @@ Outcome readPlanYaml(const std::string& file, const AssemblyModel& model, Plan& 
     plan.cost_model = scalar("cost_model");
     plan.seed = static_cast<unsigned>(integer(need(root, "seed", ""), "seed"));
     plan.cost = number(need(root, "cost", ""), "cost");
+    if (root["evaluations"])
+      plan.evaluations = scalar("evaluations");
     plan.initial = ids(need(root, "initial", ""), "initial", model);
     const YAML::Node steps = need(root, "steps", "");
     if (!steps.IsSequence())

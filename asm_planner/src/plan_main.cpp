@@ -1,5 +1,6 @@
 // rosrun asm_planner plan GOAL.yaml [--graph base|extended] [--search lazy|eager] [--count]
 //                                   [--json] [--out plan.yaml] [--svg plan.svg] [--seed N] ...
+#include <filesystem>
 #include <iostream>
 #include <string>
 
@@ -21,7 +22,10 @@ const std::string USAGE =
         "  --count      also walk the whole graph: vertices, edges, traces\n"
         "  --json       end stdout with one JSON line of the results\n"
         "  --out FILE   write the plan as YAML (whole or not at all)\n"
-        "  --svg FILE   write a top view of the plan as SVG\n") +
+        "  --svg FILE   write a top view of the plan as SVG\n"
+        "  --evaluations-out FILE  with --out and --cost motion: also write the search's edge\n"
+        "               and drive evaluations, named in the plan file; planner_node then starts\n"
+        "               from the plan file knowing them, as if it had searched itself\n") +
     cli::SESSION_FLAGS_HELP +
     "exit status: 0 plan found, 1 no plan (INFEASIBLE, TIMEOUT), 2 invalid input\n";
 
@@ -31,7 +35,7 @@ constexpr uint64_t EDGES_TOTAL_STATE_LIMIT = 300000;
 
 int main(int argc, char** argv)
 {
-  std::string goal_path, out_path, svg_path;
+  std::string goal_path, out_path, svg_path, evaluations_path;
   bool json = false, count = false;
   cli::SessionFlags flags;
   for (int i = 1; i < argc; ++i)
@@ -52,11 +56,11 @@ int main(int argc, char** argv)
       json = true;
     else if (arg == "--count")
       count = true;
-    else if (arg == "--out" || arg == "--svg")
+    else if (arg == "--out" || arg == "--svg" || arg == "--evaluations-out")
     {
       if (i + 1 >= argc || std::string(argv[i + 1]).empty())
         return cli::invalidRequest(json, arg + " takes a file name");
-      (arg == "--out" ? out_path : svg_path) = argv[++i];
+      (arg == "--out" ? out_path : arg == "--svg" ? svg_path : evaluations_path) = argv[++i];
     }
     else if (!arg.empty() && arg[0] == '-')
       return cli::invalidRequest(json, "unknown option " + arg + "\n" + USAGE);
@@ -68,9 +72,13 @@ int main(int argc, char** argv)
   if (goal_path.empty())
     return cli::invalidRequest(json, "no goal file given\n" + USAGE);
 
+  if (!evaluations_path.empty() && out_path.empty())
+    return cli::invalidRequest(json, "--evaluations-out needs --out (the plan file names it)");
   cli::Session session;
   if (!cli::openSession(goal_path, flags, json, session))
     return cli::EXIT_INVALID;
+  if (!evaluations_path.empty() && !session.motion)
+    return cli::invalidRequest(json, "--evaluations-out needs --cost motion");
   const AssemblyModel& model = *session.model;
   const AssemblyGraph& graph = *session.graph;
 
@@ -115,6 +123,18 @@ int main(int argc, char** argv)
   {
     std::cout << planToText(result.plan, model);
     std::string error;
+    if (!evaluations_path.empty())
+    {
+      // Written before the plan file, which names it (relative to its folder when beside it).
+      const Outcome saved = session.motion->saveEvaluations(evaluations_path);
+      if (!saved.ok())
+        return cli::invalidRequest(json, saved.message);
+      std::cout << saved.message << "\n";
+      namespace fs = std::filesystem;
+      const fs::path e = fs::absolute(evaluations_path), o = fs::absolute(out_path);
+      result.plan.evaluations =
+          e.parent_path() == o.parent_path() ? e.filename().string() : e.string();
+    }
     if (!out_path.empty() && !cli::writeWhole(out_path, planToYaml(result.plan, model), error))
       return cli::invalidRequest(json, error);
     if (!svg_path.empty() && !cli::writeWhole(svg_path, planToSvg(result.plan, model), error))

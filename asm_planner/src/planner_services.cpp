@@ -98,6 +98,11 @@ Outcome PlannerNode::registerPlanFile(const std::string& path,
     if (!o.ok())
       return refuse(o.message);
   }
+  // The search's evaluations, so that repairs and re-plans know what the search knew.
+  o = loadPlanEvaluations(plan, path, s->motion.get());
+  if (!o.ok())
+    return o;
+  const std::string loaded = o.message.empty() ? "" : "; " + o.message;
   res.plan.statistics = asm_msgs::PlanStatistics();
   const Outcome issued = issue(plan, s, options, "", res.plan);
   if (!issued.ok())
@@ -105,7 +110,7 @@ Outcome PlannerNode::registerPlanFile(const std::string& path,
     res.plan = asm_msgs::AssemblyPlan();
     return issued;
   }
-  return Outcome::success("registered the plan file " + path + " -> " + issued.message);
+  return Outcome::success("registered the plan file " + path + loaded + " -> " + issued.message);
 }
 
 bool PlannerNode::onRepair(asm_msgs::RepairStep::Request& req, asm_msgs::RepairStep::Response& res)

@@ -182,6 +182,11 @@ int main(int argc, char** argv)
   const Outcome read = readPlanYaml(plan_path, model, plan);
   if (!read.ok())
     return cli::invalidRequest(json, read.message);
+  // A plan that brings its search's evaluations: the repair / re-plan knows what planner_node
+  // would know after that search.
+  const Outcome evaluations = loadPlanEvaluations(plan, plan_path, session.motion.get());
+  if (!evaluations.ok())
+    return cli::invalidRequest(json, evaluations.message);
   if (step > static_cast<long>(plan.steps.size()))
     return cli::invalidRequest(json, "--step " + std::to_string(step) + ": the plan has " +
                                          std::to_string(plan.steps.size()) + " steps");
@@ -216,7 +221,8 @@ int main(int argc, char** argv)
   }
 
   // The planner node keeps its evaluations across calls; this one-shot tool rebuilds them by
-  // planning the goal again first, so that the figures below show what a repair reuses.
+  // planning the goal again first, so that the figures below show what a repair reuses (cache
+  // hits only when the plan file brought its search's evaluations).
   EdgeCostModel& costs = session.costs();
   {
     AssemblyPlanner warm(*session.graph, costs, session.optimistic());

@@ -13,6 +13,7 @@
 #include "asm_planner/assembly_model.h"
 #include "asm_planner/drive_planner.h"
 #include "asm_planner/motion_world.h"
+#include "asm_planner/state_table.h"
 #include "lattice_goal.h"
 
 namespace asm_planner
@@ -62,6 +63,18 @@ inline void spreadStorage(GoalSpec& g)
 }
 
 /// The W x H lattice goal with its storage spread (spreadStorage).
+/// The state with the components `ids` installed.
+inline std::vector<Word> state(const AssemblyModel& m, const std::vector<std::string>& ids)
+{
+  std::vector<Word> s((m.size() + 63) / 64, 0);
+  for (const std::string& id : ids)
+  {
+    EXPECT_GE(m.indexOf(id), 0) << id;
+    setBit(s.data(), m.indexOf(id));
+  }
+  return s;
+}
+
 inline GoalSpec lattice(int w, int h)
 {
   GoalSpec g = test::latticeGoal(w, h);

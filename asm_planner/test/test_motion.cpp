@@ -19,17 +19,6 @@ using namespace asm_planner::test;
 
 namespace
 {
-std::vector<Word> state(const AssemblyModel& m, const std::vector<std::string>& ids)
-{
-  std::vector<Word> s((m.size() + 63) / 64, 0);
-  for (const std::string& id : ids)
-  {
-    EXPECT_GE(m.indexOf(id), 0) << id;
-    setBit(s.data(), m.indexOf(id));
-  }
-  return s;
-}
-
 void expectSame(const EdgeCost& a, const EdgeCost& b)
 {
   EXPECT_EQ(a.feasible, b.feasible);

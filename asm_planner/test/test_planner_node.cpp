@@ -435,6 +435,13 @@ TEST_F(PlannerNodeTest, RegistersAPlanFileInsteadOfSearching)
   EXPECT_EQ(missing.outcome.code, OutcomeMsg::INVALID_REQUEST);
   EXPECT_NE(missing.outcome.message.find(dir + "_none.yaml"), std::string::npos)
       << missing.outcome.message;
+  Plan named = made.plan;  // evaluations are the motion evaluator's
+  named.evaluations = "plan.evaluations";
+  const std::string with = write("named", named);
+  const asm_msgs::PlanAssembly::Response e = request(with, "proxy");
+  EXPECT_EQ(e.outcome.code, OutcomeMsg::INVALID_REQUEST);
+  EXPECT_NE(e.outcome.message.find("only the motion cost model"), std::string::npos)
+      << e.outcome.message;
   asm_msgs::PlanAssembly four;
   four.request.goal_file = FOUR;
   four.request.cost_model = "proxy";
@@ -444,7 +451,7 @@ TEST_F(PlannerNodeTest, RegistersAPlanFileInsteadOfSearching)
   EXPECT_EQ(four.response.outcome.code, OutcomeMsg::INVALID_REQUEST)
       << four.response.outcome.message;
   expectAlive("plan files");
-  for (const std::string& f : {good, gapped})
+  for (const std::string& f : {good, gapped, with})
     std::remove(f.c_str());
 }
 

@@ -12,6 +12,8 @@
 #include "asm_planner/cost_models.h"
 #include "asm_planner/crane_rules.h"
 #include "asm_planner/drive_planner.h"
+#include "asm_planner/outcome.h"
+#include "asm_planner/plan.h"
 
 namespace asm_planner
 {
@@ -115,12 +117,33 @@ class MotionEdgeEvaluator : public EdgeCostModel
   /// Drops every cached evaluation and drive (statistics stay).
   void clearCache();
 
+  /// One line naming what every evaluation depends on: a hash of the goal (goalToYaml) and
+  /// every option of the evaluator and its drive planner.
+  std::string evaluationsFingerprint() const;
+  /// Writes every cached edge evaluation and drive to `path` (whole or not at all), with
+  /// evaluationsFingerprint(): `plan --evaluations-out`, so that a plan file can bring its
+  /// search's evaluations to planner_node. INVALID_REQUEST when it cannot be written, or when
+  /// obstacles were observed (the entries would not match a fresh evaluator's).
+  Outcome saveEvaluations(const std::string& path) const;
+  /// Adds the entries of a file written by saveEvaluations() to the caches. INVALID_REQUEST,
+  /// naming the file and the problem (line number, or both fingerprints) and adding nothing,
+  /// when it is not such a file, was made for another goal or other options, is truncated, or
+  /// obstacles were observed already.
+  Outcome loadEvaluations(const std::string& path);
+
   const MotionCostOptions& options() const;
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+/// Loads the evaluations a plan file names (Plan::evaluations, relative to the folder of the
+/// plan file `plan_path`) into `motion`. SUCCESS with an empty message when it names none;
+/// INVALID_REQUEST when it names some and `motion` is null (another cost model) or they cannot
+/// be loaded (see MotionEdgeEvaluator::loadEvaluations).
+Outcome loadPlanEvaluations(const Plan& plan, const std::string& plan_path,
+                            MotionEdgeEvaluator* motion);
 
 /// The optimistic model of the lazy search over motion costs: MotionEdgeEvaluator::bound().
 class MotionBoundCost : public EdgeCostModel

@@ -71,6 +71,9 @@ struct Plan
   std::vector<SetupTask> setup;  ///< re-plans: run these before the first step
   std::vector<PlanStep> steps;
   double cost = 0.0;
+  /// Plan files only: the evaluations file of the search that made the plan (`plan
+  /// --evaluations-out`), relative to the plan file's folder unless absolute; "" for none.
+  std::string evaluations;
 };
 
 /// Visual markers: component c carries MARKERS_PER_COMPONENT markers with ids

@@ -53,6 +53,30 @@ else
   fail "replan carrying" "rc=$rc $(tail -n 1 <<<"$out") $(cat "$tmp/err")"
 fi
 
+# The plan file with its search's evaluations: the re-plan's warm-up search evaluates nothing and
+# the answer is the same; a plan naming evaluations of another option set is refused.
+if rosrun asm_planner plan "$goal" --cost motion --out "$tmp/with.yaml" --evaluations-out "$tmp/with.evaluations" >/dev/null 2>"$tmp/err" &&
+   grep -q '^evaluations: with.evaluations' "$tmp/with.yaml"; then
+  out=$(rosrun asm_planner replan "$goal" "$tmp/with.yaml" --step 4 --carrying --cost motion --json 2>"$tmp/err"); rc=$?
+  if [ $rc -eq 0 ] && [ "$(echo "$out" | json_field warmup_edges_evaluated)" = 0 ] &&
+     /usr/bin/python3 -c 'import json,yaml,sys; a=json.loads(sys.argv[1].strip().splitlines()[-1])["plan_cost"]; b=yaml.safe_load(open(sys.argv[2]))["cost"]; sys.exit(abs(a-b)>1e-6)' "$out" "$tmp/replanned.yaml"; then
+    pass "replan from a plan file with evaluations: nothing evaluated to warm up, the same plan"
+  else
+    fail "replan with evaluations" "rc=$rc $(tail -n 1 <<<"$out") $(cat "$tmp/err")"
+  fi
+  out=$(rosrun asm_planner replan "$goal" "$tmp/with.yaml" --step 4 --cost motion --drive-margin --json 2>"$tmp/err"); rc=$?
+  [ $rc -eq 2 ] && grep -q "with.evaluations: made for another goal or other motion options" "$tmp/err" &&
+    pass "evaluations of other options exit 2 naming the file" || fail "evaluations of other options" "rc=$rc $(cat "$tmp/err")"
+  out=$(rosrun asm_planner replan "$goal" "$tmp/with.yaml" --step 4 --json 2>"$tmp/err"); rc=$?
+  [ $rc -eq 2 ] && grep -q "only the motion cost model" "$tmp/err" &&
+    pass "evaluations with proxy costs exit 2" || fail "evaluations with proxy costs" "rc=$rc $(cat "$tmp/err")"
+else
+  fail "plan --evaluations-out" "$(cat "$tmp/err")"
+fi
+out=$(rosrun asm_planner plan "$goal" --evaluations-out "$tmp/x.evaluations" 2>"$tmp/err"); rc=$?
+[ $rc -eq 2 ] && grep -q "needs --out" "$tmp/err" && pass "--evaluations-out without --out exits 2" \
+  || fail "--evaluations-out without --out" "rc=$rc $(cat "$tmp/err")"
+
 out=$(rosrun asm_planner repair "$goal" "$tmp/plan.yaml" --step 9 --json 2>/dev/null); rc=$?
 [ $rc -eq 2 ] && [ "$(echo "$out" | json_field status)" = INVALID_REQUEST ] && pass "repair of step 9 of 8 exits 2" \
   || fail "repair bad step" "rc=$rc"
