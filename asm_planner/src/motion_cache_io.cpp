@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "asm_planner/goal_parser.h"
@@ -208,6 +209,7 @@ std::string MotionEdgeEvaluator::evaluationsFingerprint() const
   planner.manipulation_cost = goal.planner.manipulation_cost;
   goal.planner = planner;
   std::ostringstream s;
+  s.precision(std::numeric_limits<double>::max_digits10);  // options differing anywhere differ
   s << "goal " << std::hex << fnv1a(goalToYaml(goal)) << std::dec << " seed " << o.seed
     << " clearance_soft " << o.clearance_soft << " clearance_weight " << o.clearance_weight
     << " brace_cost " << o.brace_cost << " reposition_cost " << o.reposition_cost
