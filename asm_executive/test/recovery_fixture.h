@@ -72,6 +72,16 @@ class RecoveryTest : public ::testing::Test
   {
     planner_.on_replan = [this](const ReplanQuery& q) { return completeFrom(plan_, q); };
   }
+  /// Re-plans that find no plan (`code`) but still answer the setup tasks to a safe state.
+  void replanWithoutPlan(OutcomeCode code, const std::string& message)
+  {
+    planner_.on_replan = [this, code, message](const ReplanQuery& q)
+    {
+      ReplanAnswer a{code, message, {}, {}};
+      a.safe_setup = completeFrom(plan_, q).setup;
+      return a;
+    };
+  }
   /// The modes of every Manipulate started under `key`, in order.
   std::vector<ManipulateMode> modesOf(const std::string& key) const
   {

@@ -275,12 +275,7 @@ TEST_F(RecoveryTest, NoPlanMakesTheRobotSafeBeforeAskingTheOperator)
   auto ex = make();
   factory_.add(INSTALL_GOTO_C1, Script::fail(FailureType::BLOCKED), 3);
   // No plan either way, but the planner knows how to put c1 back and release the brace.
-  planner_.on_replan = [this](const ReplanQuery& q)
-  {
-    ReplanAnswer a{OutcomeCode::TIMEOUT, "no plan within 120 s", {}, {}};
-    a.safe_setup = completeFrom(plan_, q).setup;
-    return a;
-  };
+  replanWithoutPlan(OutcomeCode::TIMEOUT, "no plan within 120 s");
   operator_.answers.push_back(Decision::retry());
   EXPECT_EQ(run(*ex), NodeStatus::SUCCEEDED);
 
@@ -324,12 +319,7 @@ TEST_F(RecoveryTest, AbortAfterTheSafeStateLeavesTheComponentInItsSlot)
 {
   auto ex = make();
   factory_.add(INSTALL_GOTO_C1, Script::fail(FailureType::BLOCKED), 100);
-  planner_.on_replan = [this](const ReplanQuery& q)
-  {
-    ReplanAnswer a{OutcomeCode::INFEASIBLE, "no feasible assembly sequence", {}, {}};
-    a.safe_setup = completeFrom(plan_, q).setup;
-    return a;
-  };
+  replanWithoutPlan(OutcomeCode::INFEASIBLE, "no feasible assembly sequence");
   operator_.answers.push_back(Decision::abort("test"));
   EXPECT_EQ(run(*ex), NodeStatus::FAILED);
   EXPECT_EQ(ex->failure()->type, FailureType::ABORTED);
