@@ -225,6 +225,7 @@ std::string MotionEdgeEvaluator::evaluationsFingerprint() const
 Outcome MotionEdgeEvaluator::saveEvaluations(const std::string& path) const
 {
   std::ostringstream text;
+  std::size_t edge_count = 0, drive_count = 0;
   {
     std::shared_lock<std::shared_mutex> world_lock(impl_->world_mutex);
     if (!impl_->observed.empty())
@@ -233,7 +234,9 @@ Outcome MotionEdgeEvaluator::saveEvaluations(const std::string& path) const
           "evaluations file " + path + ": not written, the evaluator knows observed obstacles");
     std::lock_guard<std::mutex> lock(impl_->cache_mutex);
     text << MAGIC << '\n' << evaluationsFingerprint() << '\n';
-    text << "edges " << impl_->edges.size() << '\n';
+    edge_count = impl_->edges.size();
+    drive_count = impl_->drives.size();
+    text << "edges " << edge_count << '\n';
     Writer w(text);
     for (const auto& [key, entry] : impl_->edges)
     {
@@ -243,7 +246,7 @@ Outcome MotionEdgeEvaluator::saveEvaluations(const std::string& path) const
       w.str(e.reason).path(e.retrieve_path).path(e.install_path).crane(e.brace);
       w.crane(e.reposition).end();
     }
-    text << "drives " << impl_->drives.size() << '\n';
+    text << "drives " << drive_count << '\n';
     for (const auto& [key, d] : impl_->drives)
     {
       w.key(key).integer(d.found).integer(d.sampled).integer(d.sampling_failed).num(d.length);
@@ -266,8 +269,8 @@ Outcome MotionEdgeEvaluator::saveEvaluations(const std::string& path) const
     return Outcome::failure(StatusCode::INVALID_REQUEST,
                             "evaluations file " + path + ": cannot be written");
   }
-  return Outcome::success("wrote " + std::to_string(impl_->edges.size()) + " edge and " +
-                          std::to_string(impl_->drives.size()) + " drive evaluations to " + path);
+  return Outcome::success("wrote " + std::to_string(edge_count) + " edge and " +
+                          std::to_string(drive_count) + " drive evaluations to " + path);
 }
 
 Outcome MotionEdgeEvaluator::loadEvaluations(const std::string& path)
