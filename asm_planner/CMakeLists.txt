@@ -55,6 +55,8 @@ add_library(asm_planner_core
   src/motion_cost.cpp
   src/motion_evaluator.cpp
   src/motion_cache_io.cpp
+  src/reachability.cpp
+  src/file_io.cpp
 )
 target_include_directories(asm_planner_core SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 target_link_libraries(asm_planner_core ${YAML_CPP_LIBRARIES} Eigen3::Eigen ${OMPL_LIBRARIES} fcl)
@@ -69,6 +71,8 @@ target_link_libraries(repair asm_planner_cli)
 add_executable(replan src/recovery_main.cpp)
 target_compile_definitions(replan PRIVATE ASM_RECOVERY_TOOL="replan")
 target_link_libraries(replan asm_planner_cli)
+add_executable(reachable src/reachable_main.cpp)
+target_link_libraries(reachable asm_planner_cli)
 add_executable(lattice src/lattice_main.cpp)
 target_link_libraries(lattice asm_planner_cli)
 add_executable(benchmark_graph tools/benchmark_graph.cpp)
@@ -120,6 +124,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_recovery test/test_recovery.cpp)
   target_link_libraries(test_recovery asm_planner_core ${GTEST_MAIN_LIBRARIES})
   target_compile_definitions(test_recovery PRIVATE ${ASM_TEST_DEFS})
+  catkin_add_gtest(test_reachability test/test_reachability.cpp)
+  target_link_libraries(test_reachability asm_planner_core ${GTEST_MAIN_LIBRARIES})
+  target_compile_definitions(test_reachability PRIVATE ${ASM_TEST_DEFS})
   catkin_add_gtest(test_svg test/test_svg.cpp)
   target_link_libraries(test_svg asm_planner_core ${GTEST_MAIN_LIBRARIES})
 endif()

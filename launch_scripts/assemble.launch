@@ -18,6 +18,7 @@
   <arg name="cost_model" default="motion" doc="planner edge cost: motion (OMPL drives the robot can follow) or proxy"/>
   <arg name="weight" default="2" doc="planner weighted A* (1: optimal; with the drive margin the four-square search takes 40-70 s at 2 with 2 threads on a 2-core machine)"/>
   <arg name="replan_base_fallback_after" default="0.5" doc="planner: a re-plan without a plan after this fraction of its time limit hands the rest to the base-graph method (a feasible plan fast; 0: off)"/>
+  <arg name="replan_escalate_after" default="0.25" doc="planner: a weighted re-plan without a plan after this fraction of the time left restarts with twice the weight (boxes in the storage lanes: the re-plan at weight 2 needs about twice the time it has; 0: off)"/>
   <arg name="threads" default="2" doc="planner: edges evaluated at once (one thread each; the plan does not depend on it)"/>
   <arg name="clearance_weight" default="5" doc="planner: cost per metre of drive clearance below 0.5 m (roomier drives execute more reliably)"/>
   <arg name="lcm_url" default="udpm://239.255.76.67:7667?ttl=0"/>
@@ -55,6 +56,7 @@
     <param name="weights/clearance_weight" value="$(arg clearance_weight)"/>
     <param name="drive_margin" value="true"/>
     <param name="replan_base_fallback_after" value="$(arg replan_base_fallback_after)"/>
+    <param name="replan_escalate_after" value="$(arg replan_escalate_after)"/>
   </node>
 
   <node pkg="asm_executive" type="executive_node" name="executive" output="log" respawn="$(arg respawn)">

@@ -77,7 +77,7 @@ class RecoveryTest : public ::testing::Test
   {
     planner_.on_replan = [this, code, message](const ReplanQuery& q)
     {
-      ReplanAnswer a{code, message, {}, {}};
+      ReplanAnswer a{code, message, {}, {}, {}};
       a.safe_setup = completeFrom(plan_, q).setup;
       return a;
     };

@@ -203,7 +203,7 @@ TEST_F(RecoveryTest, InfeasibleReplanTriesTheFailedEdgeAgain)
   planner_.on_replan = [&](const ReplanQuery& q)
   {
     if (!q.impassable.empty())  // the failed edge was the only way on
-      return ReplanAnswer{OutcomeCode::INFEASIBLE, "no feasible assembly sequence", {}, {}};
+      return ReplanAnswer{OutcomeCode::INFEASIBLE, "no feasible assembly sequence", {}, {}, {}};
     return completeFrom(plan_, q);
   };
   EXPECT_EQ(run(*ex), NodeStatus::SUCCEEDED);
@@ -339,7 +339,7 @@ TEST_F(RecoveryTest, DoneByHandUpdatesTheStateAndReplans)
   planner_.on_replan = [&](const ReplanQuery& q)
   {
     if (++replans <= 2)  // with the failed edge impassable, and with it allowed again
-      return ReplanAnswer{OutcomeCode::INFEASIBLE, "blocked everywhere", {}, {}};
+      return ReplanAnswer{OutcomeCode::INFEASIBLE, "blocked everywhere", {}, {}, {}};
     return completeFrom(plan_, q);
   };
   operator_.answers.push_back(Decision::doneByHand({0, 1}));

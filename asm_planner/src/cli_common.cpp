@@ -7,6 +7,7 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 namespace asm_planner
 {
@@ -109,27 +110,6 @@ int invalidRequest(bool json, const std::string& message)
   return EXIT_INVALID;
 }
 
-bool writeWhole(const std::string& path, const std::string& text, std::string& error)
-{
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f || !(f << text) || !f.flush())
-    {
-      error = "cannot write " + path + ": " + std::strerror(errno);
-      std::remove(tmp.c_str());
-      return false;
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-  {
-    error = "cannot write " + path + ": " + std::strerror(errno);
-    std::remove(tmp.c_str());
-    return false;
-  }
-  return true;
-}
-
 bool parseInt(const std::string& text, long& value)
 {
   if (text.empty())
@@ -153,6 +133,21 @@ bool parseDouble(const std::string& text, double& value)
   if (errno != 0 || *end != '\0' || !std::isfinite(v))
     return false;
   value = v;
+  return true;
+}
+
+bool parseNumbers(const std::string& text, std::vector<double>& values)
+{
+  values.clear();
+  std::istringstream in(text);
+  std::string tok;
+  while (in >> tok)
+  {
+    double v;
+    if (!parseDouble(tok, v))
+      return false;
+    values.push_back(v);
+  }
   return true;
 }
 

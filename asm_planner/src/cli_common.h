@@ -45,12 +45,11 @@ std::string jsonQuote(const std::string& s);
 /// returns EXIT_INVALID.
 int invalidRequest(bool json, const std::string& message);
 
-/// Writes `text` to `path` through a temporary file and a rename: whole or not at all.
-bool writeWhole(const std::string& path, const std::string& text, std::string& error);
-
 /// Strict number parsing for flags: false when `text` is not entirely a number.
 bool parseInt(const std::string& text, long& value);
 bool parseDouble(const std::string& text, double& value);
+/// The whitespace-separated numbers of `text` ("x y sx sy"); false when one is not a number.
+bool parseNumbers(const std::string& text, std::vector<double>& values);
 
 }  // namespace cli
 }  // namespace asm_planner

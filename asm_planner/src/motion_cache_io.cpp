@@ -8,6 +8,7 @@
 #include <limits>
 #include <sstream>
 
+#include "asm_planner/file_io.h"
 #include "asm_planner/goal_parser.h"
 #include "motion_cost_impl.h"
 
@@ -254,21 +255,9 @@ Outcome MotionEdgeEvaluator::saveEvaluations(const std::string& path) const
     }
     text << "end\n";
   }
-  // Written whole or not at all: a temporary file renamed over the target.
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text.str();
-    if (!out.good())
-      return Outcome::failure(StatusCode::INVALID_REQUEST,
-                              "evaluations file " + path + ": cannot be written");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-  {
-    std::remove(tmp.c_str());
-    return Outcome::failure(StatusCode::INVALID_REQUEST,
-                            "evaluations file " + path + ": cannot be written");
-  }
+  std::string error;
+  if (!writeFileWhole(path, text.str(), error))
+    return Outcome::failure(StatusCode::INVALID_REQUEST, "evaluations file: " + error);
   return Outcome::success("wrote " + std::to_string(edge_count) + " edge and " +
                           std::to_string(drive_count) + " drive evaluations to " + path);
 }

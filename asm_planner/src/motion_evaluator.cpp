@@ -1,6 +1,8 @@
 // MotionEdgeEvaluator's public side: the edge cache, observed obstacles, bounds, statistics.
 #include "motion_cost_impl.h"
 
+#include "asm_planner/reachability.h"
+
 namespace asm_planner
 {
 using namespace motion_detail;
@@ -154,6 +156,22 @@ std::string MotionEdgeEvaluator::installBlocked(int component)
   const std::string what = hit >= 0 ? w->world->objects()[hit].name : std::string();
   impl_->release(std::move(w));
   return hit >= 0 ? "where it is installed it collides with " + what : std::string();
+}
+
+std::string MotionEdgeEvaluator::installUnreachable(const Word* state)
+{
+  ReachabilityQuery query;
+  query.obstacles = observedObstacles();
+  if (query.obstacles.empty())
+    return {};  // the goal's world, where the first plan installed everything
+  for (int c = 0; c < impl_->model.size(); ++c)
+    if (testBit(state, c))
+      query.installed.push_back(c);
+  // A budget of a few seconds: a proof that is not found in time is not given.
+  ReachabilityOptions options;
+  options.max_states = 4000000;
+  const ReachabilityResult r = checkInstallable(impl_->model, query, options);
+  return r.outcome.code == StatusCode::INFEASIBLE ? r.outcome.message : std::string();
 }
 
 EdgeCost MotionEdgeEvaluator::evaluateRetrace(const Word* state, const Pose2D& from,

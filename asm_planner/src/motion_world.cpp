@@ -212,7 +212,8 @@ void MotionWorld::setScene(const WorldScene& scene)
     switch (o.kind)
     {
       case WorldObjectKind::STORED:
-        active_[i] = scene.stored && !installed && o.component != scene.handled;
+        active_[i] = scene.stored && !installed && o.component != scene.handled &&
+                     !(scene.left_slot && (*scene.left_slot)[o.component]);
         break;
       case WorldObjectKind::INSTALLED:
         active_[i] = installed && o.component != scene.handled;

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <string>
 
+#include "asm_planner/file_io.h"
 #include "asm_planner/graph_counter.h"
 #include "asm_planner/plan_validator.h"
 #include "asm_planner/svg.h"
@@ -135,9 +136,9 @@ int main(int argc, char** argv)
       result.plan.evaluations =
           e.parent_path() == o.parent_path() ? e.filename().string() : e.string();
     }
-    if (!out_path.empty() && !cli::writeWhole(out_path, planToYaml(result.plan, model), error))
+    if (!out_path.empty() && !writeFileWhole(out_path, planToYaml(result.plan, model), error))
       return cli::invalidRequest(json, error);
-    if (!svg_path.empty() && !cli::writeWhole(svg_path, planToSvg(result.plan, model), error))
+    if (!svg_path.empty() && !writeFileWhole(svg_path, planToSvg(result.plan, model), error))
       return cli::invalidRequest(json, error);
     if (!out_path.empty())
       std::cout << "plan written to " << out_path << "\n";

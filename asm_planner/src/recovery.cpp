@@ -360,6 +360,11 @@ ReplanResult RecoveryPlanner::replan(const ReplanRequest& request)
               "observed obstacles and the structure, even with the storage emptied)"));
     }
   }
+  // An observed obstacle may cut a lane off: a component the robot cannot carry from its slot
+  // to the structure, proved on a grid in tens of milliseconds to a few seconds.
+  const std::string unreachable = costs_.installUnreachable(s.data());
+  if (!unreachable.empty())
+    return done(Outcome::failure(StatusCode::INFEASIBLE, unreachable));
 
   SearchOptions options = options_;
   options.impassable.insert(options.impassable.end(), request.impassable.begin(),

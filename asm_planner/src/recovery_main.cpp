@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+#include "asm_planner/file_io.h"
 #include "asm_planner/recovery.h"
 #include "asm_planner/svg.h"
 #include "cli_common.h"
@@ -55,17 +56,7 @@ std::string usage()
 
 bool parseNumbers(const std::string& text, std::size_t count, std::vector<double>& out)
 {
-  std::istringstream in(text);
-  out.clear();
-  std::string tok;
-  while (in >> tok)
-  {
-    double v;
-    if (!cli::parseDouble(tok, v))
-      return false;
-    out.push_back(v);
-  }
-  return out.size() == count;
+  return cli::parseNumbers(text, out) && out.size() == count;
 }
 }  // namespace
 
@@ -283,7 +274,7 @@ int main(int argc, char** argv)
       std::cout << "  setup: " << t.type << " " << t.component_id << "\n";
     std::cout << planToText(result_plan, model);
     std::string error;
-    if (!out_path.empty() && !cli::writeWhole(out_path, planToYaml(result_plan, model), error))
+    if (!out_path.empty() && !writeFileWhole(out_path, planToYaml(result_plan, model), error))
       return cli::invalidRequest(json, error);
   }
   else

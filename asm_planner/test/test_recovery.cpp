@@ -227,6 +227,26 @@ TEST(Replan, AnObservedObstacleWhereAComponentGoesIsInfeasibleAtOnce)
   EXPECT_EQ(r.search.expansions, 0u);
 }
 
+TEST(Replan, AnObservedObstacleOnAPickPoseIsInfeasibleAtOnce)
+{
+  Fixture f("single_square.yaml");
+  ASSERT_TRUE(f.result.outcome.ok()) << f.result.outcome.message;
+  // A box 0.45 m behind n0_0's pick pose, in the base's footprint (0.5 m from its centre to its
+  // back) but out of its inscribed disc: the corridor check passes, the exact pick pose check
+  // of the proof does not (a campaign run stopped on such a box after a 120 s search).
+  const int node = f.model.indexOf("n0_0");
+  const Pose2D& pick = f.model.component(node).pick;
+  ASSERT_NEAR(pick.yaw, 0.0, 1e-6);
+  const ReplanResult r = replanWithObstacle(f, "crate", {{pick.x - 0.6, pick.y}}, {{0.3, 0.3}});
+  ASSERT_EQ(r.outcome.code, StatusCode::INFEASIBLE) << r.outcome.message;
+  EXPECT_NE(r.outcome.message.find("no plan can install n0_0: the robot at its pick pose"),
+            std::string::npos)
+      << r.outcome.message;
+  EXPECT_NE(r.outcome.message.find("observed obstacle crate"), std::string::npos)
+      << r.outcome.message;
+  EXPECT_EQ(r.search.expansions, 0u);
+}
+
 TEST(Replan, NoPlanStillGivesTheSetupToASafeState)
 {
   // The crate where bx0_1 goes: no plan. The robot holds another component at its approach pose

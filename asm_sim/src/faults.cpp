@@ -252,7 +252,7 @@ void SimWorld::fire(FaultRecord& r)
                              {at->x, at->y, height / 2, at->yaw}, GROUP_STATIC);
       if (f.type == FaultType::TRANSIENT_OBSTACLE)
         fault_bodies_.emplace_back(r.id, body);
-      eff << "obstacle " << size << " m at (" << at->x << ", " << at->y << ")";
+      eff << "obstacle " << size << " m at (" << at->x << ", " << at->y << "), yaw " << at->yaw;
       r.applied = true;
       break;
     }

@@ -105,6 +105,10 @@ class EdgeCostModel
   /// collides with a wall, an obstacle or an observed obstacle (only an operator can clear
   /// that). Empty when nothing is known against it; the default knows nothing.
   virtual std::string installBlocked(int /*component*/) { return {}; }
+  /// Why some component not installed in `state` can never be installed, whatever the order:
+  /// a proof that the robot carrying it cannot move from its pick pose to any of its approach
+  /// poses (reachability.h). Empty when nothing is proved; the default proves nothing.
+  virtual std::string installUnreachable(const Word* /*state*/) { return {}; }
   /// True when evaluate() is thread-safe and costly enough to run several at once (the lazy
   /// search then evaluates SearchOptions::threads edges together).
   virtual bool parallelSafe() const { return false; }

@@ -89,6 +89,11 @@ class MotionEdgeEvaluator : public EdgeCostModel
   /// The installed box against the walls, the obstacles and the observed obstacles; see
   /// EdgeCostModel::installBlocked.
   std::string installBlocked(int component) override;
+  /// checkInstallable() (the holonomic proof, at most 4 million grid states: a few seconds)
+  /// with the observed obstacles and the components of `state`
+  /// installed; nothing without an observed obstacle or when the budget runs out. See
+  /// EdgeCostModel::installUnreachable.
+  std::string installUnreachable(const Word* state) override;
   uint64_t computedEvaluations() const override { return evaluations(); }
   uint64_t reusedEvaluations() const override { return cacheHits(); }
 

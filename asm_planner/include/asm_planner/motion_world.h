@@ -73,6 +73,9 @@ struct WorldScene
   int handled = -1;                 ///< the component being retrieved / carried: never an obstacle
   CarriedComponent carried;
   bool stored = true;  ///< false: stored components never count (an optimistic world for proofs)
+  /// Per component (size model().size()), or nullptr: nonzero when it has left its slot (its
+  /// stored box does not count); must outlive use.
+  const std::vector<char>* left_slot = nullptr;
 };
 
 /// FCL world of one goal. Threading rule: a MotionWorld holds one FCL manager and the robot's
