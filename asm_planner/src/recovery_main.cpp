@@ -32,7 +32,8 @@ std::string usage()
           : "usage: replan GOAL.yaml PLAN.yaml --step K [options]\n"
             "  Plans from the state before step K (1-based) to the goal with step K's edge\n"
             "  impassable, prefixed by the setup tasks that return the robots to a clean state.\n";
-  u += "  --obstacle \"x y sx sy\"  an obstacle observed at (x, y) of size sx x sy (repeatable)\n"
+  u += "  --obstacle \"x y sx sy [yaw]\"  an obstacle observed at (x, y), sx x sy, rotated by yaw\n"
+       "                         (default 0; repeatable)\n"
        "  --robot \"x y yaw\"      where the robot stopped (default: where the step started;\n"
        "                         with --carrying, the middle of the step's carrying drive)\n"
        "  --carrying             the robot holds the step's component\n";
@@ -114,12 +115,15 @@ int main(int argc, char** argv)
     }
     else if (arg == "--obstacle")
     {
-      if (!value(v) || !parseNumbers(v, 4, nums) || nums[2] <= 0 || nums[3] <= 0)
-        return cli::invalidRequest(json, "--obstacle takes \"x y sx sy\" with positive sizes");
+      if (!value(v) || !cli::parseNumbers(v, nums) || (nums.size() != 4 && nums.size() != 5) ||
+          nums[2] <= 0 || nums[3] <= 0)
+        return cli::invalidRequest(json,
+                                   "--obstacle takes \"x y sx sy [yaw]\" with positive sizes");
       ObstacleSpec o;
       o.id = "observed_" + std::to_string(obstacles.size());
       o.center = {{nums[0], nums[1]}};
       o.size = {{nums[2], nums[3]}};
+      o.yaw = nums.size() == 5 ? nums[4] : 0.0;
       obstacles.push_back(o);
     }
     else if (arg == "--robot")
