@@ -56,6 +56,7 @@ add_library(asm_planner_core
   src/motion_evaluator.cpp
   src/motion_cache_io.cpp
   src/reachability.cpp
+  src/reachability_lattice.cpp
   src/file_io.cpp
 )
 target_include_directories(asm_planner_core SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})

@@ -7,12 +7,12 @@
 #include <chrono>
 #include <cmath>
 #include <queue>
-#include <set>
 
 #include "asm_planner/motion_world.h"
 #include "asm_planner/state_table.h"
 #include "drive_internal.h"
 #include "geometry2d.h"
+#include "reachability_internal.h"
 
 namespace asm_planner
 {
@@ -20,6 +20,8 @@ namespace
 {
 using geometry::OrientedBox;
 using geometry::Vec2;
+using reachability_detail::Budget;
+using reachability_detail::LatticeSearch;
 
 OrientedBox toOriented(const WorldBox& b)
 {
@@ -63,20 +65,6 @@ void bounds(const OrientedBox& b, double& x0, double& y0, double& x1, double& y1
   y0 = b.center.y - ey;
   y1 = b.center.y + ey;
 }
-
-/// A state budget shared by the searches of one checkInstallable() call.
-struct Budget
-{
-  uint64_t limit = 0;  ///< stop once the state counter reaches this (0: never)
-  bool exhausted = false;
-
-  /// True (and exhausted from then on) once `states` has reached the limit.
-  bool spent(uint64_t states)
-  {
-    exhausted = exhausted || (limit > 0 && states >= limit);
-    return exhausted;
-  }
-};
 
 /// The obstacles of one proof, bucketed for the part-against-obstacle queries.
 class Obstacles
@@ -250,193 +238,6 @@ class CarrySearch
   ReachabilityOptions opt_;
   int nx_ = 1, ny_ = 1;
   double dyaw_ = 0.0;
-
- public:
-  Budget budget_;
-};
-
-/// The skid-steer lattice search: the robot (the world's scene says what it carries) from `from`
-/// to `to` by turns in place between 16 headings and straight drives along them, on a lattice
-/// whose origin is `from`.
-class LatticeSearch
-{
- public:
-  LatticeSearch(MotionWorld& world, const ReachabilityOptions& options)
-      : world_(world), opt_(options)
-  {
-  }
-
-  /// `path` (when found): the lattice poses from `from` to `to`, both included.
-  bool connects(const Pose2D& from, const Pose2D& to, uint64_t& states, std::vector<Pose2D>& path)
-  {
-    path.clear();
-    const Rect& room = world_.model().goal().environment.bounds;
-    const double r = opt_.resolution;
-    // Lattice point (i, j) is from + r * (i, j); i in [i0, i0 + nx).
-    i0_ = static_cast<int>(std::floor((room.min[0] - from.x) / r));
-    j0_ = static_cast<int>(std::floor((room.min[1] - from.y) / r));
-    nx_ = static_cast<int>(std::ceil((room.max[0] - from.x) / r)) - i0_ + 1;
-    ny_ = static_cast<int>(std::ceil((room.max[1] - from.y) / r)) - j0_ + 1;
-    from_ = from;
-    to_ = to;
-    const std::size_t n = static_cast<std::size_t>(nx_) * ny_ * HEADINGS;
-    pose_.assign(n, 0);
-    turn_.assign(n, 0);
-    seen_.assign(n, 0);
-    parent_.assign(n, 0);
-    states_ = &states;
-    const int sh = nearestHeading(from.yaw);
-    const int gh = nearestHeading(to.yaw);
-    const int gi = static_cast<int>(std::lround((to.x - from.x) / r));
-    const int gj = static_cast<int>(std::lround((to.y - from.y) / r));
-    if (!inside(0, 0) || !inside(gi, gj))
-      return false;
-    const std::size_t start = index(0, 0, sh);
-    const std::size_t goal = index(gi, gj, gh);
-    // The exact poses and the turns onto the lattice's headings.
-    if (!free(from) || !free(to) || !sweepFree(from, from.yaw, yawOf(sh)) ||
-        !sweepFree(to, yawOf(gh), to.yaw))
-      return false;
-    using Entry = std::pair<double, std::size_t>;
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
-    seen_[start] = 1;
-    if (!stateFree(0, 0, sh))
-      return false;
-    open.push({0.0, start});
-    while (!open.empty())
-    {
-      if (budget_.spent(states))
-        return false;
-      const std::size_t at = open.top().second;
-      open.pop();
-      if (at == goal)
-      {
-        for (std::size_t v = at;; v = parent_[v])
-        {
-          const int vh = static_cast<int>(v % HEADINGS);
-          path.push_back(poseOf(static_cast<int>((v / HEADINGS) % nx_) + i0_,
-                                static_cast<int>(v / HEADINGS / nx_) + j0_, vh));
-          if (v == start)
-            break;
-        }
-        path.push_back(from);
-        std::reverse(path.begin(), path.end());
-        path.push_back(to);
-        return true;
-      }
-      const int h = static_cast<int>(at % HEADINGS);
-      const int i = static_cast<int>((at / HEADINGS) % nx_) + i0_;
-      const int j = static_cast<int>(at / HEADINGS / nx_) + j0_;
-      auto push = [&](int ni, int nj, int nh)
-      {
-        const std::size_t m = index(ni, nj, nh);
-        seen_[m] = 1;
-        parent_[m] = at;
-        open.push({std::hypot(ni - gi, nj - gj) + 0.1 * headingGap(nh, gh), m});
-      };
-      for (int sign : {1, -1})
-      {
-        const int ni = i + sign * STEP[h][0];
-        const int nj = j + sign * STEP[h][1];
-        if (inside(ni, nj) && !seen_[index(ni, nj, h)] && stateFree(ni, nj, h) &&
-            midFree(i, j, ni, nj, h))
-          push(ni, nj, h);
-      }
-      for (int nh : {(h + 1) % HEADINGS, (h + HEADINGS - 1) % HEADINGS})
-        if (!seen_[index(i, j, nh)] && stateFree(i, j, nh) && turnFree(i, j, h, nh))
-          push(i, j, nh);
-    }
-    return false;
-  }
-
- private:
-  static constexpr int HEADINGS = 16;
-  /// The lattice vector of each heading (counter-clockwise from +x).
-  static constexpr int STEP[HEADINGS][2] = {{1, 0},  {2, 1},  {1, 1},  {1, 2},   {0, 1},   {-1, 2},
-                                            {-1, 1}, {-2, 1}, {-1, 0}, {-2, -1}, {-1, -1}, {-1, -2},
-                                            {0, -1}, {1, -2}, {1, -1}, {2, -1}};
-  /// Largest yaw step of a turn's sweep check (rad).
-  static constexpr double SWEEP_STEP = 0.02;
-
-  static double yawOf(int h) { return std::atan2(STEP[h][1], STEP[h][0]); }
-  static int nearestHeading(double yaw)
-  {
-    int best = 0;
-    for (int h = 1; h < HEADINGS; ++h)
-      if (std::fabs(std::remainder(yaw - yawOf(h), 2.0 * M_PI)) <
-          std::fabs(std::remainder(yaw - yawOf(best), 2.0 * M_PI)))
-        best = h;
-    return best;
-  }
-  static int headingGap(int a, int b)
-  {
-    const int d = std::abs(a - b) % HEADINGS;
-    return std::min(d, HEADINGS - d);
-  }
-
-  bool inside(int i, int j) const { return i >= i0_ && i < i0_ + nx_ && j >= j0_ && j < j0_ + ny_; }
-  std::size_t index(int i, int j, int h) const
-  {
-    return (static_cast<std::size_t>(j - j0_) * nx_ + (i - i0_)) * HEADINGS + h;
-  }
-  Pose2D poseOf(int i, int j, int h) const
-  {
-    return {from_.x + i * opt_.resolution, from_.y + j * opt_.resolution, yawOf(h)};
-  }
-
-  /// The drive planner's policy: DRIVE_MARGIN from walls and obstacles, but near the ends.
-  bool free(const Pose2D& p)
-  {
-    ++*states_;
-    const Rect& room = world_.model().goal().environment.bounds;
-    if (p.x < room.min[0] || p.x > room.max[0] || p.y < room.min[1] || p.y > room.max[1])
-      return false;
-    const bool near_end = std::hypot(p.x - from_.x, p.y - from_.y) <= opt_.dock_distance ||
-                          std::hypot(p.x - to_.x, p.y - to_.y) <= opt_.dock_distance;
-    world_.setWide(!near_end);
-    world_.setWideFixedOnly(!near_end);
-    return world_.robotFree(p);
-  }
-  bool sweepFree(const Pose2D& at, double yaw0, double yaw1)
-  {
-    const double d = std::remainder(yaw1 - yaw0, 2.0 * M_PI);
-    const int n = static_cast<int>(std::ceil(std::fabs(d) / SWEEP_STEP));
-    for (int k = 1; k < n; ++k)
-      if (!free({at.x, at.y, yaw0 + d * k / n}))
-        return false;
-    return true;
-  }
-  bool stateFree(int i, int j, int h)
-  {
-    uint8_t& c = pose_[index(i, j, h)];
-    if (!c)
-      c = free(poseOf(i, j, h)) ? 1 : 2;
-    return c == 1;
-  }
-  /// The middle of a straight step (a step is at most sqrt(5) cells).
-  bool midFree(int i, int j, int ni, int nj, int h)
-  {
-    const Pose2D a = poseOf(i, j, h);
-    const Pose2D b = poseOf(ni, nj, h);
-    return free({0.5 * (a.x + b.x), 0.5 * (a.y + b.y), a.yaw});
-  }
-  /// The turn in place between neighbouring headings, cached under the lower one.
-  bool turnFree(int i, int j, int h, int nh)
-  {
-    const int low = (nh == (h + 1) % HEADINGS) ? h : nh;
-    uint8_t& c = turn_[index(i, j, low)];
-    if (!c)
-      c = sweepFree(poseOf(i, j, low), yawOf(low), yawOf((low + 1) % HEADINGS)) ? 1 : 2;
-    return c == 1;
-  }
-
-  MotionWorld& world_;
-  ReachabilityOptions opt_;
-  Pose2D from_, to_;
-  int i0_ = 0, j0_ = 0, nx_ = 0, ny_ = 0;
-  std::vector<uint8_t> pose_, turn_, seen_;  // per lattice state: 0 unknown, 1 free, 2 not
-  std::vector<std::size_t> parent_;
-  uint64_t* states_ = nullptr;
 
  public:
   Budget budget_;
