@@ -151,5 +151,47 @@ bool parseNumbers(const std::string& text, std::vector<double>& values)
   return true;
 }
 
+bool parseObstacle(const std::string& text, std::size_t index, ObstacleSpec& obstacle)
+{
+  std::vector<double> nums;
+  if (!parseNumbers(text, nums) || (nums.size() != 4 && nums.size() != 5) || nums[2] <= 0 ||
+      nums[3] <= 0)
+    return false;
+  obstacle = ObstacleSpec();
+  obstacle.id = "observed_" + std::to_string(index);
+  obstacle.center = {{nums[0], nums[1]}};
+  obstacle.size = {{nums[2], nums[3]}};
+  obstacle.yaw = nums.size() == 5 ? nums[4] : 0.0;
+  return true;
+}
+
+bool parseComponentIds(const AssemblyModel& model, const std::string& flag, const std::string& list,
+                       std::vector<int>& out, std::string& error)
+{
+  std::istringstream in(list);
+  std::string id;
+  while (std::getline(in, id, ','))
+  {
+    if (id.empty())
+      continue;
+    const int c = model.indexOf(id);
+    if (c < 0)
+    {
+      error = flag + ": no component '" + id + "' in the goal";
+      return false;
+    }
+    out.push_back(c);
+  }
+  return true;
+}
+
+bool takeValue(int argc, char** argv, int& i, std::string& value)
+{
+  if (i + 1 >= argc)
+    return false;
+  value = argv[++i];
+  return true;
+}
+
 }  // namespace cli
 }  // namespace asm_planner

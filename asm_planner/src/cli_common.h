@@ -7,6 +7,9 @@
 #include <utility>
 #include <vector>
 
+#include "asm_planner/assembly_model.h"
+#include "asm_planner/goal.h"
+
 namespace asm_planner
 {
 namespace cli
@@ -50,6 +53,18 @@ bool parseInt(const std::string& text, long& value);
 bool parseDouble(const std::string& text, double& value);
 /// The whitespace-separated numbers of `text` ("x y sx sy"); false when one is not a number.
 bool parseNumbers(const std::string& text, std::vector<double>& values);
+/// Help text and error message of the CLIs' --obstacle flag.
+constexpr const char* OBSTACLE_FLAG_ERROR =
+    "--obstacle takes \"x y sx sy [yaw]\" with positive sizes";
+/// An observed obstacle from `text` ("x y sx sy [yaw]", sizes positive), named observed_`index`;
+/// false when `text` is not that.
+bool parseObstacle(const std::string& text, std::size_t index, ObstacleSpec& obstacle);
+/// Component indices of the comma-separated ids `list` (flag `flag`); false, with `error`
+/// naming the flag and the id, on an id the goal does not have.
+bool parseComponentIds(const AssemblyModel& model, const std::string& flag, const std::string& list,
+                       std::vector<int>& out, std::string& error);
+/// The value after flag argv[i] into `value` (i moves on to it); false when there is none.
+bool takeValue(int argc, char** argv, int& i, std::string& value);
 
 }  // namespace cli
 }  // namespace asm_planner

@@ -35,13 +35,7 @@ const char* SESSION_FLAGS_HELP =
 int parseSessionFlag(int argc, char** argv, int& i, SessionFlags& flags, std::string& error)
 {
   const std::string arg = argv[i];
-  auto value = [&](std::string& v)
-  {
-    if (i + 1 >= argc)
-      return false;
-    v = argv[++i];
-    return true;
-  };
+  auto value = [&](std::string& v) { return takeValue(argc, argv, i, v); };
   std::string v;
   auto one_of = [&](std::string& out, std::initializer_list<const char*> allowed)
   {

@@ -39,27 +39,6 @@ const char* const USAGE =
     "Exit status: 0 nothing proved impossible, 1 some component can never be installed\n"
     "(INFEASIBLE), 2 bad arguments or goal file.\n";
 
-/// Component indices of a comma-separated id list; false (with `error`) on an unknown id.
-bool parseIds(const AssemblyModel& model, const std::string& flag, const std::string& list,
-              std::vector<int>& out, std::string& error)
-{
-  std::istringstream in(list);
-  std::string id;
-  while (std::getline(in, id, ','))
-  {
-    if (id.empty())
-      continue;
-    const int c = model.indexOf(id);
-    if (c < 0)
-    {
-      error = flag + ": no component '" + id + "' in the goal";
-      return false;
-    }
-    out.push_back(c);
-  }
-  return true;
-}
-
 }  // namespace
 
 int main(int argc, char** argv)
@@ -71,15 +50,8 @@ int main(int argc, char** argv)
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
-    auto value = [&](std::string& v)
-    {
-      if (i + 1 >= argc)
-        return false;
-      v = argv[++i];
-      return true;
-    };
+    auto value = [&](std::string& v) { return cli::takeValue(argc, argv, i, v); };
     std::string v;
-    std::vector<double> nums;
     long steps = 0;
     if (arg == "--help" || arg == "-h")
     {
@@ -92,15 +64,9 @@ int main(int argc, char** argv)
       paths = true;
     else if (arg == "--obstacle")
     {
-      if (!value(v) || !cli::parseNumbers(v, nums) || (nums.size() != 4 && nums.size() != 5) ||
-          nums[2] <= 0 || nums[3] <= 0)
-        return cli::invalidRequest(json,
-                                   "--obstacle takes \"x y sx sy [yaw]\" with positive sizes");
       ObstacleSpec o;
-      o.id = "observed_" + std::to_string(query.obstacles.size());
-      o.center = {{nums[0], nums[1]}};
-      o.size = {{nums[2], nums[3]}};
-      o.yaw = nums.size() == 5 ? nums[4] : 0.0;
+      if (!value(v) || !cli::parseObstacle(v, query.obstacles.size(), o))
+        return cli::invalidRequest(json, cli::OBSTACLE_FLAG_ERROR);
       query.obstacles.push_back(o);
     }
     else if (arg == "--installed")
@@ -165,8 +131,8 @@ int main(int argc, char** argv)
   }
   const AssemblyModel model(parsed.goal);
   std::string error;
-  if (!parseIds(model, "--installed", installed_ids, query.installed, error) ||
-      !parseIds(model, "--away", away_ids, query.away, error))
+  if (!cli::parseComponentIds(model, "--installed", installed_ids, query.installed, error) ||
+      !cli::parseComponentIds(model, "--away", away_ids, query.away, error))
     return cli::invalidRequest(json, error);
 
   const ReachabilityResult r = checkInstallable(model, query, options);

@@ -82,13 +82,7 @@ int main(int argc, char** argv)
       return cli::invalidRequest(json, error);
     if (shared > 0)
       continue;
-    auto value = [&](std::string& v)
-    {
-      if (i + 1 >= argc)
-        return false;
-      v = argv[++i];
-      return true;
-    };
+    auto value = [&](std::string& v) { return cli::takeValue(argc, argv, i, v); };
     std::string v;
     std::vector<double> nums;
     if (arg == "--help" || arg == "-h")
@@ -115,15 +109,9 @@ int main(int argc, char** argv)
     }
     else if (arg == "--obstacle")
     {
-      if (!value(v) || !cli::parseNumbers(v, nums) || (nums.size() != 4 && nums.size() != 5) ||
-          nums[2] <= 0 || nums[3] <= 0)
-        return cli::invalidRequest(json,
-                                   "--obstacle takes \"x y sx sy [yaw]\" with positive sizes");
       ObstacleSpec o;
-      o.id = "observed_" + std::to_string(obstacles.size());
-      o.center = {{nums[0], nums[1]}};
-      o.size = {{nums[2], nums[3]}};
-      o.yaw = nums.size() == 5 ? nums[4] : 0.0;
+      if (!value(v) || !cli::parseObstacle(v, obstacles.size(), o))
+        return cli::invalidRequest(json, cli::OBSTACLE_FLAG_ERROR);
       obstacles.push_back(o);
     }
     else if (arg == "--robot")
@@ -190,20 +178,13 @@ int main(int argc, char** argv)
   if (have_installed)
   {
     installed.clear();
-    std::istringstream in(installed_ids);
-    std::string id;
-    while (std::getline(in, id, ','))
-    {
-      if (id.empty())
-        continue;
-      const int c = model.indexOf(id);
-      if (c < 0)
-        return cli::invalidRequest(json, "--installed: no component '" + id + "' in the goal");
-      if (c == failed.component)
-        return cli::invalidRequest(json, "--installed: step " + std::to_string(step) +
-                                             "'s component " + id + " cannot be installed");
-      installed.push_back(c);
-    }
+    std::string error;
+    if (!cli::parseComponentIds(model, "--installed", installed_ids, installed, error))
+      return cli::invalidRequest(json, error);
+    if (std::find(installed.begin(), installed.end(), failed.component) != installed.end())
+      return cli::invalidRequest(json, "--installed: step " + std::to_string(step) +
+                                           "'s component " + model.component(failed.component).id +
+                                           " cannot be installed");
     std::sort(installed.begin(), installed.end());
   }
   if (!have_robot)
