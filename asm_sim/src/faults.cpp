@@ -2,6 +2,7 @@
 /// Fault injection: triggers, the change each fault makes to the world, expiry.
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -252,7 +253,9 @@ void SimWorld::fire(FaultRecord& r)
                              {at->x, at->y, height / 2, at->yaw}, GROUP_STATIC);
       if (f.type == FaultType::TRANSIENT_OBSTACLE)
         fault_bodies_.emplace_back(r.id, body);
-      eff << "obstacle " << size << " m at (" << at->x << ", " << at->y << "), yaw " << at->yaw;
+      // Millimetres: the campaign checks after the fact what the box cut off.
+      eff << "obstacle " << size << " m at (" << std::fixed << std::setprecision(3) << at->x << ", "
+          << at->y << "), yaw " << at->yaw;
       r.applied = true;
       break;
     }
