@@ -445,8 +445,12 @@ ReachabilityResult checkInstallable(const AssemblyModel& model, const Reachabili
                    drive_detail::formatPose(comp.pick) + " the robot reaches none of its " +
                    std::to_string(comp.approaches.size()) +
                    " approach poses, in any order of the components that can leave storage " +
-                   "(grid proof over the walls, the obstacles, the observed obstacles, the " +
-                   "installed components and the stored ones that cannot leave; " +
+                   (options.model == ReachabilityModel::HOLONOMIC
+                        ? "(grid proof over "
+                        : "(skid-steer lattice, exhaustive at its resolution but not a proof, "
+                          "over ") +
+                   "the walls, the obstacles, the observed obstacles, the installed components "
+                   "and the stored ones that cannot leave; " +
                    std::to_string(r.states) + " states)";
       if (first.empty())
         first = r.reason;
