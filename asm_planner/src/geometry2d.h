@@ -101,6 +101,18 @@ inline OrientedBox toBox(const Rect& r)
           0.0};
 }
 
+/// Axis-aligned bounds of an oriented box.
+inline Rect aabb(const OrientedBox& b)
+{
+  Rect r{{{b.center.x, b.center.y}}, {{b.center.x, b.center.y}}};
+  for (const Vec2& c : corners(b))
+  {
+    r.min = {{std::min(r.min[0], c.x), std::min(r.min[1], c.y)}};
+    r.max = {{std::max(r.max[0], c.x), std::max(r.max[1], c.y)}};
+  }
+  return r;
+}
+
 /// True when every corner of `b` lies inside `r` (boundary included).
 inline bool inside(const OrientedBox& b, const Rect& r)
 {

@@ -187,18 +187,6 @@ std::vector<std::pair<int, int>> sweepPairs(const std::vector<Rect>& boxes)
   return pairs;
 }
 
-/// Axis-aligned bounds of an oriented box.
-Rect aabb(const OrientedBox& b)
-{
-  Rect r{{{b.center.x, b.center.y}}, {{b.center.x, b.center.y}}};
-  for (const Vec2& c : geometry::corners(b))
-  {
-    r.min = {{std::min(r.min[0], c.x), std::min(r.min[1], c.y)}};
-    r.max = {{std::max(r.max[0], c.x), std::max(r.max[1], c.y)}};
-  }
-  return r;
-}
-
 /// True when segment p0-p1 passes through the open box centre c, half extents g.
 bool segmentThroughBox(const Vec3& p0, const Vec3& p1, const Vec3& c, const Vec3& g)
 {
@@ -484,7 +472,7 @@ void checkSlots(const GoalSpec& goal, const StructureModel& model, bool area_ok,
   }
   std::vector<Rect> iv;
   for (int i : known)
-    iv.push_back(aabb(boxes[i]));
+    iv.push_back(geometry::aabb(boxes[i]));
   for (const auto& [a, b] : sweepPairs(iv))
   {
     const int i = known[a];

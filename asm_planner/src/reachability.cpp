@@ -53,19 +53,6 @@ bool deepOverlap(const OrientedBox& p, const OrientedBox& o, double depth)
   return false;
 }
 
-/// Axis-aligned bounds of a box.
-void bounds(const OrientedBox& b, double& x0, double& y0, double& x1, double& y1)
-{
-  const double c = std::fabs(std::cos(b.yaw));
-  const double s = std::fabs(std::sin(b.yaw));
-  const double ex = c * b.half.x + s * b.half.y;
-  const double ey = s * b.half.x + c * b.half.y;
-  x0 = b.center.x - ex;
-  x1 = b.center.x + ex;
-  y0 = b.center.y - ey;
-  y1 = b.center.y + ey;
-}
-
 /// The obstacles of one proof, bucketed for the part-against-obstacle queries.
 class Obstacles
 {
@@ -79,9 +66,7 @@ class Obstacles
     buckets_.resize(static_cast<std::size_t>(nx_) * ny_);
     for (std::size_t k = 0; k < boxes_.size(); ++k)
     {
-      double bx0, by0, bx1, by1;
-      bounds(boxes_[k], bx0, by0, bx1, by1);
-      forBuckets(bx0, by0, bx1, by1,
+      forBuckets(geometry::aabb(boxes_[k]),
                  [&](std::vector<int>& bucket) { bucket.push_back(static_cast<int>(k)); });
     }
     stamp_.assign(boxes_.size(), 0);
@@ -90,11 +75,9 @@ class Obstacles
   /// True when `part` eroded against some obstacle by `depth` still overlaps it.
   bool blocks(const OrientedBox& part, double depth)
   {
-    double px0, py0, px1, py1;
-    bounds(part, px0, py0, px1, py1);
     ++tick_;
     bool hit = false;
-    forBuckets(px0, py0, px1, py1,
+    forBuckets(geometry::aabb(part),
                [&](std::vector<int>& bucket)
                {
                  for (int k : bucket)
@@ -112,12 +95,14 @@ class Obstacles
   static constexpr double BUCKET = 0.5;
 
   template <typename F>
-  void forBuckets(double x0, double y0, double x1, double y1, F f)
+  void forBuckets(const Rect& r, F f)
   {
     auto clampIndex = [](double v, int n)
     { return std::clamp(static_cast<int>(std::floor(v)), 0, n - 1); };
-    const int i0 = clampIndex((x0 - x0_) / BUCKET, nx_), i1 = clampIndex((x1 - x0_) / BUCKET, nx_);
-    const int j0 = clampIndex((y0 - y0_) / BUCKET, ny_), j1 = clampIndex((y1 - y0_) / BUCKET, ny_);
+    const int i0 = clampIndex((r.min[0] - x0_) / BUCKET, nx_);
+    const int i1 = clampIndex((r.max[0] - x0_) / BUCKET, nx_);
+    const int j0 = clampIndex((r.min[1] - y0_) / BUCKET, ny_);
+    const int j1 = clampIndex((r.max[1] - y0_) / BUCKET, ny_);
     for (int j = j0; j <= j1; ++j)
       for (int i = i0; i <= i1; ++i)
         f(buckets_[static_cast<std::size_t>(j) * nx_ + i]);
