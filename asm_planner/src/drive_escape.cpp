@@ -63,6 +63,7 @@ std::vector<std::vector<Pose2D>> DrivePlanner::escapes(const Pose2D& start, std:
       held.component >= 0 ? w.model().neighbours(held.component) : std::vector<int>();
   std::vector<geometry::OrientedBox> boxes;
   std::vector<char> carried_counts;
+  std::vector<double> grow;  // the world's fixed clearance round walls and obstacles
   for (std::size_t i = 0; i < w.objects().size(); ++i)
   {
     if (!w.counts(static_cast<int>(i)))
@@ -71,13 +72,18 @@ std::vector<std::vector<Pose2D>> DrivePlanner::escapes(const Pose2D& start, std:
     boxes.push_back(planar(o.box, 0.0));
     carried_counts.push_back(!(o.kind == WorldObjectKind::INSTALLED &&
                                std::find(joins.begin(), joins.end(), o.component) != joins.end()));
+    const bool fixed = o.kind == WorldObjectKind::WALL || o.kind == WorldObjectKind::OBSTACLE ||
+                       o.kind == WorldObjectKind::OBSERVED;
+    grow.push_back(fixed ? w.fixedClearance() : 0.0);
   }
   auto hits = [&](const Pose2D& p, std::size_t i, double shrink)
   {
-    if (geometry::overlap(planar(w.robotBox(p), shrink), boxes[i]))
+    if (geometry::overlap(planar(w.robotBox(p), shrink - grow[i]), boxes[i]))
       return true;
+    // The world grows the carried component's true size by the clearance (not its shrunk one).
+    const double carried_shrink = grow[i] > 0.0 ? shrink - grow[i] : shrink + CARRY_MARGIN;
     return held.component >= 0 && carried_counts[i] &&
-           geometry::overlap(planar(w.carriedBox(p, held), shrink + CARRY_MARGIN), boxes[i]);
+           geometry::overlap(planar(w.carriedBox(p, held), carried_shrink), boxes[i]);
   };
   std::vector<char> stuck(boxes.size(), 0);
   for (std::size_t i = 0; i < boxes.size(); ++i)

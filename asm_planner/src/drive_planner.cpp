@@ -204,6 +204,7 @@ struct DrivePlanner::Impl
 DrivePlanner::DrivePlanner(MotionWorld& world, const DriveOptions& options)
     : world_(world), options_(options), impl_(new Impl)
 {
+  world_.setFixedClearance(options_.drive_margin ? options_.fixed_clearance : 0.0);
   if (ompl::msg::getLogLevel() < ompl::msg::LOG_ERROR)
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);  // failures are reported in DriveResult
   const Rect& r = world.model().goal().environment.bounds;

@@ -120,6 +120,8 @@ struct MotionWorld::Impl
   std::vector<std::unique_ptr<Object>> carried;  // per component, shrunk by CARRY_MARGIN
   std::unique_ptr<Object> robot_wide;            // robot and carried grown by DRIVE_MARGIN
   std::vector<std::unique_ptr<Object>> carried_wide;
+  std::unique_ptr<Object> robot_near;  // grown by the fixed clearance (setFixedClearance)
+  std::vector<std::unique_ptr<Object>> carried_near;
   std::vector<char> registered;  // per object: in `manager`
 };
 
@@ -268,32 +270,58 @@ WorldBox MotionWorld::installedBox(int component) const
   return {c.center[0], c.center[1], c.yaw, c.size[0], c.size[1], topOf(c)};
 }
 
+void MotionWorld::setFixedClearance(double clearance)
+{
+  clearance = std::max(0.0, clearance);
+  if (clearance == fixed_clearance_)
+    return;
+  fixed_clearance_ = clearance;
+  impl_->robot_near.reset();
+  impl_->carried_near.clear();
+  if (clearance <= 0.0)
+    return;
+  const ManipulatorSpec& m = model_.goal().manipulator;
+  const WorldBox robot{0.0, 0.0, 0.0, m.footprint[0], m.footprint[1], ROBOT_HEIGHT};
+  impl_->robot_near = queryObject(shapeOf(robot, -clearance));
+  for (const Component& c : model_.components())
+  {
+    const WorldBox b{0.0, 0.0, 0.0, c.size[0], c.size[1], topOf(c)};
+    impl_->carried_near.push_back(queryObject(shapeOf(b, -clearance)));
+  }
+}
+
 int MotionWorld::robotHit(const Pose2D& pose, bool carried, bool first_only) const
 {
   const char* counted = carried ? carried_active_.data() : active_.data();
-  if (!(wide_ && wide_fixed_only_))
-    return robotHitWith(pose, carried, wide_, counted, first_only);
-  const int exact = robotHitWith(pose, carried, false, counted, first_only);
+  const bool near = !wide_ && fixed_clearance_ > 0.0;
+  if (!(wide_ && wide_fixed_only_) && !near)
+    return robotHitWith(pose, carried, wide_ ? Shape::WIDE : Shape::EXACT, counted, first_only);
+  const int exact = robotHitWith(pose, carried, Shape::EXACT, counted, first_only);
   if (exact >= 0 && first_only)
     return exact;
   // Walls and obstacles are always counted, so fixed_ needs no intersection with `counted`.
-  const int margin = robotHitWith(pose, carried, true, fixed_.data(), first_only);
+  const int margin = robotHitWith(pose, carried, near ? Shape::NEAR : Shape::WIDE, fixed_.data(),
+                                  first_only);
   if (exact < 0 || margin < 0)
     return std::max(exact, margin);
   return std::min(exact, margin);
 }
 
-int MotionWorld::robotHitWith(const Pose2D& pose, bool carried, bool wide, const char* mask,
+int MotionWorld::robotHitWith(const Pose2D& pose, bool carried, Shape shape, const char* mask,
                               bool first_only) const
 {
   if (!carried)
   {
-    Object& r = wide ? *impl_->robot_wide : *impl_->robot;
+    Object& r = shape == Shape::WIDE   ? *impl_->robot_wide
+                : shape == Shape::NEAR ? *impl_->robot_near
+                                       : *impl_->robot;
     place(r, robotBox(pose));
     return collide(impl_->manager, r, mask, first_only);
   }
-  Object& o = wide ? *impl_->carried_wide[scene_.carried.component]
-                   : *impl_->carried[scene_.carried.component];
+  const int c = scene_.carried.component;
+  Object& o = shape == Shape::WIDE   ? *impl_->carried_wide[c]
+              : shape == Shape::NEAR ? *impl_->carried_near[c]
+                                     : *impl_->carried[c];
   place(o, carriedBox(pose, scene_.carried));
   return collide(impl_->manager, o, mask, first_only);
 }

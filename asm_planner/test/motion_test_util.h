@@ -92,11 +92,15 @@ inline ObstacleSpec box(const std::string& id, double x, double y, double sx, do
   return o;
 }
 
-/// Independent dense re-check of a path: every 5 mm of footprint motion.
-inline bool pathFreeDense(MotionWorld& world, const std::vector<Pose2D>& path)
+/// Calls f(pose) at every 5 mm of footprint motion along a path under the skid-steer Goto
+/// contract (SegmentMotion: turn onto the segment, drive, turn), the start included; stops
+/// when f returns false. Returns whether f returned true everywhere.
+template <typename F>
+bool forEachPoseDense(const MotionWorld& world, const std::vector<Pose2D>& path, F f)
 {
-  // The skid-steer Goto contract (SegmentMotion): turn onto the segment, drive, turn.
   const double r = world.footprintRadius();
+  if (!path.empty() && !f(path.front()))
+    return false;
   for (std::size_t i = 1; i < path.size(); ++i)
   {
     const SegmentMotion m = segmentMotion(path[i - 1], path[i], DriveOptions().max_reverse);
@@ -110,16 +114,21 @@ inline bool pathFreeDense(MotionWorld& world, const std::vector<Pose2D>& path)
       const double dyaw = std::remainder(p1.yaw - p0.yaw, 2 * M_PI);
       const int n = 1 + static_cast<int>(
                             (std::hypot(p1.x - p0.x, p1.y - p0.y) + r * std::fabs(dyaw)) / 0.005);
-      for (int k = 0; k <= n; ++k)
+      for (int k = 1; k <= n; ++k)
       {
         const double t = static_cast<double>(k) / n;
-        const Pose2D p{p0.x + t * (p1.x - p0.x), p0.y + t * (p1.y - p0.y), p0.yaw + t * dyaw};
-        if (!world.robotFree(p))
+        if (!f(Pose2D{p0.x + t * (p1.x - p0.x), p0.y + t * (p1.y - p0.y), p0.yaw + t * dyaw}))
           return false;
       }
     }
   }
   return true;
+}
+
+/// Independent dense re-check of a path: every 5 mm of footprint motion.
+inline bool pathFreeDense(MotionWorld& world, const std::vector<Pose2D>& path)
+{
+  return forEachPoseDense(world, path, [&world](const Pose2D& p) { return world.robotFree(p); });
 }
 
 }  // namespace test

@@ -152,3 +152,62 @@ TEST(DrivePlanner, EscapesAStartPoseDriftPutInCollision)
             std::string::npos)
       << none.reason;
 }
+
+TEST(DrivePlanner, WithTheMarginNoTurnSweepsACornerToAWall)
+{
+  // Campaign run 28: the robot stood 2 cm from the east wall (a base corner 2 cm off it),
+  // facing south-west, and its next drive turned the short way, clockwise, onto a heading
+  // west-north-west: the corner's circle (0.64 m) passes 5 mm from the wall. The planner took
+  // that at true size; the simulator's base (its believed pose a centimetre off) stopped at
+  // once, every time. With the drive margin the planner keeps DriveOptions::fixed_clearance
+  // from walls everywhere, and a start closer than that leaves by a motion that goes no closer.
+  GoalSpec g = lattice(1, 1);
+  const double wall = g.environment.bounds.max[0];
+  const AssemblyModel m(g);
+  MotionWorld world(m);
+  world.setScene({nullptr, -1, {}});
+  const double radius = std::hypot(0.5 * g.manipulator.footprint[0],
+                                   0.5 * g.manipulator.footprint[1]);
+  const Pose2D start{wall - radius - 0.0053, 9.5, -2.248};
+  const Pose2D goal{start.x - 1.125, start.y + 0.523, 2.706};
+  auto eastmost = [&g](const Pose2D& p)
+  {
+    const double hl = 0.5 * g.manipulator.footprint[0], hw = 0.5 * g.manipulator.footprint[1];
+    return p.x + hl * std::fabs(std::cos(p.yaw)) + hw * std::fabs(std::sin(p.yaw));
+  };
+  const double start_gap = wall - eastmost(start);
+  ASSERT_GT(start_gap, 0.015);
+  ASSERT_LT(start_gap, 0.025);
+
+  DrivePlanner plain(world);  // no margin: the short turn, 5 mm from the wall
+  const DriveResult tight = plain.plan(start, goal, 7);
+  ASSERT_TRUE(tight.found) << tight.reason;
+  double closest = 1e9;
+  forEachPoseDense(world, tight.path, [&](const Pose2D& p)
+                   { return (closest = std::min(closest, wall - eastmost(p))), true; });
+  EXPECT_LT(closest, 0.01);
+
+  DriveOptions margin;
+  margin.drive_margin = true;
+  MotionWorld careful_world(m);
+  careful_world.setScene({nullptr, -1, {}});
+  DrivePlanner careful(careful_world, margin);
+  EXPECT_FALSE(careful.poseFree(start));  // inside the clearance: an escape first
+  const DriveResult r = careful.plan(start, goal, 7);
+  ASSERT_TRUE(r.found) << r.reason;
+  EXPECT_EQ(r.path.front().x, start.x);
+  EXPECT_EQ(r.path.back().x, goal.x);
+  EXPECT_TRUE(pathFreeDense(world, r.path));
+  // No pose nearer the wall than the start; once 3 cm off it, never nearer than 3 cm again.
+  bool left = false;
+  const bool kept = forEachPoseDense(world, r.path,
+                                     [&](const Pose2D& p)
+                                     {
+                                       const double gap = wall - eastmost(p);
+                                       left = left || gap >= margin.fixed_clearance;
+                                       return gap >= start_gap - 1e-6 &&
+                                              (!left || gap >= margin.fixed_clearance - 1e-3);
+                                     });
+  EXPECT_TRUE(kept);
+  EXPECT_TRUE(left);
+}

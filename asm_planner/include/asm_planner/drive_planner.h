@@ -46,6 +46,14 @@ struct DriveOptions
   bool drive_margin = false;
   /// See drive_margin (m).
   double margin_exempt_radius = 0.4;
+  /// With drive_margin: the clearance every pose keeps from walls and obstacles (the goal's and
+  /// observed ones), the docking segments and the ends of a drive included (m; the planner sets
+  /// it on its MotionWorld, MotionWorld::setFixedClearance). The simulator stops a base short
+  /// of contact and a drifting base's believed pose is a centimetre or so off: a turn in place
+  /// planned to pass a corner 5 mm from a wall was refused there every time, and the robot stood
+  /// wedged (campaign run 28). A start closer than this is left by an escape (escape_distance)
+  /// that turns no corner nearer to the wall.
+  double fixed_clearance = 0.03;
   /// A start pose in collision (odometry drift put the believed pose a few centimetres into
   /// what the robot stopped short of) is left by a short escape: a turn in place of at most 90
   /// degrees (15 degree steps) and a straight drive back or forward of at most this far (m,

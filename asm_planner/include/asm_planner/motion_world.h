@@ -111,6 +111,11 @@ class MotionWorld
   /// and passes close to by design).
   void setWideFixedOnly(bool fixed_only) { wide_fixed_only_ = fixed_only; }
   bool wideFixedOnly() const { return wide_fixed_only_; }
+  /// With setWide(false): the robot and the carried component grown by `clearance` (m) against
+  /// the walls, the goal's obstacles and observed obstacles (true size against the rest); 0: off.
+  /// Set by the DrivePlanner that owns the world (DriveOptions::fixed_clearance).
+  void setFixedClearance(double clearance);
+  double fixedClearance() const { return fixed_clearance_; }
 
   /// True when object `i` counts as an obstacle for the robot base in the current scene.
   bool counts(int i) const { return active_[i] != 0; }
@@ -147,8 +152,15 @@ class MotionWorld
 
   /// collide() for the robot base, or for the carried component, at `pose`.
   int robotHit(const Pose2D& pose, bool carried, bool first_only) const;
-  /// robotHit() with the shape `wide` or not, among the objects `mask` marks.
-  int robotHitWith(const Pose2D& pose, bool carried, bool wide, const char* mask,
+  /// The robot's query shapes.
+  enum class Shape
+  {
+    EXACT,  ///< true size (the carried component shrunk by CARRY_MARGIN)
+    WIDE,   ///< grown by DRIVE_MARGIN
+    NEAR,   ///< grown by fixedClearance()
+  };
+  /// robotHit() with the shape `shape`, among the objects `mask` marks.
+  int robotHitWith(const Pose2D& pose, bool carried, Shape shape, const char* mask,
                    bool first_only) const;
   void addObject(const WorldObject& object);
   void syncManager();
@@ -161,6 +173,7 @@ class MotionWorld
   std::vector<char> fixed_;           ///< per object: a wall or an obstacle (goal's or observed)
   bool wide_ = false;
   bool wide_fixed_only_ = false;
+  double fixed_clearance_ = 0.0;
   std::unique_ptr<Impl> impl_;
 };
 
