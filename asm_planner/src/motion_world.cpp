@@ -296,7 +296,9 @@ int MotionWorld::robotHit(const Pose2D& pose, bool carried, bool first_only) con
   const bool near = !wide_ && fixed_clearance_ > 0.0;
   if (!(wide_ && wide_fixed_only_) && !near)
     return robotHitWith(pose, carried, wide_ ? Shape::WIDE : Shape::EXACT, counted, first_only);
-  const int exact = robotHitWith(pose, carried, Shape::EXACT, counted, first_only);
+  // Keeping the margin from walls and obstacles only, the rest keeps the fixed clearance.
+  const Shape inner = wide_ && fixed_clearance_ > 0.0 ? Shape::NEAR : Shape::EXACT;
+  const int exact = robotHitWith(pose, carried, inner, counted, first_only);
   if (exact >= 0 && first_only)
     return exact;
   // Walls and obstacles are always counted, so fixed_ needs no intersection with `counted`.

@@ -52,7 +52,10 @@ struct DriveOptions
   /// of contact and a drifting base's believed pose is a centimetre or so off: a turn in place
   /// planned to pass a corner 5 mm from a wall was refused there every time, and the robot stood
   /// wedged (campaign run 28). A start closer than this is left by an escape (escape_distance)
-  /// that turns no corner nearer to the wall.
+  /// that turns no corner nearer to the wall. The drives that keep the margin from walls and
+  /// obstacles only (see drive_margin) keep this clearance from the structure and the storage
+  /// between their ends (a beam planned to thread past a node with its 1 cm CARRY_MARGIN was
+  /// BLOCKED by it again and again, repairs included).
   double fixed_clearance = 0.03;
   /// A start pose in collision (odometry drift put the believed pose a few centimetres into
   /// what the robot stopped short of) is left by a short escape: a turn in place of at most 90

@@ -111,9 +111,11 @@ class MotionWorld
   /// and passes close to by design).
   void setWideFixedOnly(bool fixed_only) { wide_fixed_only_ = fixed_only; }
   bool wideFixedOnly() const { return wide_fixed_only_; }
-  /// With setWide(false): the robot and the carried component grown by `clearance` (m) against
-  /// the walls, the goal's obstacles and observed obstacles (true size against the rest); 0: off.
-  /// Set by the DrivePlanner that owns the world (DriveOptions::fixed_clearance).
+  /// The robot and the carried component grown by `clearance` (m): with setWide(false) against
+  /// the walls, the goal's obstacles and observed obstacles (true size against the rest); with
+  /// setWide(true) and setWideFixedOnly(true) against the rest (the structure, the storage; the
+  /// DRIVE_MARGIN is kept from walls and obstacles). 0: off. Set by the DrivePlanner that owns
+  /// the world (DriveOptions::fixed_clearance).
   void setFixedClearance(double clearance);
   double fixedClearance() const { return fixed_clearance_; }
 
