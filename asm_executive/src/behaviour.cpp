@@ -40,6 +40,15 @@ std::string pose(const Pose2D& p)
 }
 }  // namespace
 
+InFlight::Op gripperOp(const BehaviourParams& params)
+{
+  if (params.kind == BehaviourKind::RETURN_COMPONENT)
+    return InFlight::Op::PLACE;
+  if (params.kind != BehaviourKind::MANIPULATE)
+    return InFlight::Op::NONE;
+  return params.mode == ManipulateMode::GRASP ? InFlight::Op::GRASP : InFlight::Op::INSTALL;
+}
+
 const char* behaviourKindName(BehaviourKind kind)
 {
   for (const KindName& k : KIND_NAMES)
@@ -125,14 +134,16 @@ BehaviourResult BehaviourResult::failed(FailureType type, std::string message, d
 }
 
 BehaviourTask::BehaviourTask(BehaviourParams params, BehaviourFactory& factory, WorldState& world,
-                             const Clock& clock, double timeout, Effect on_success)
+                             const Clock& clock, double timeout, Effect on_success,
+                             const std::function<void()>* journal)
     : Task(behaviourKindName(params.kind)),
       params_(std::move(params)),
       factory_(factory),
       world_(world),
       clock_(clock),
       timeout_(timeout),
-      on_success_(std::move(on_success))
+      on_success_(std::move(on_success)),
+      journal_(journal)
 {
 }
 
@@ -149,6 +160,15 @@ void BehaviourTask::onStart()
   ++starts_;
   progress_ = 0.0;
   started_at_ = clock_.now();
+  const InFlight::Op op = gripperOp(params_);
+  if (op != InFlight::Op::NONE)
+  {
+    // Written ahead: a restart between the robot acting and this task hearing of it must
+    // know what the gripper was doing.
+    world_.in_flight = InFlight{op, params_.component};
+    if (journal_ && *journal_)
+      (*journal_)();
+  }
   behaviour_ = factory_.create(params_.kind);
   if (behaviour_)
     behaviour_->start(params_);
@@ -179,6 +199,9 @@ NodeStatus BehaviourTask::onTick()
     else
       return NodeStatus::RUNNING;
   }
+  if (world_.in_flight.active() && world_.in_flight.op == gripperOp(params_) &&
+      world_.in_flight.component == params_.component)
+    world_.in_flight = InFlight();  // answered: its effect (or failure) is applied below
   if (r.status == BehaviourStatus::SUCCEEDED)
   {
     if (on_success_)

@@ -8,9 +8,10 @@ namespace
 {
 ExecutiveContext makeContext(const ExecutiveConfig& config, BehaviourFactory& behaviours,
                              PlannerInterface& planner, OperatorInterface* op, WorldState& world,
-                             const Clock& clock)
+                             const Clock& clock, const std::function<void()>& journal)
 {
   ExecutiveContext c;
+  c.journal = &journal;
   c.config = &config;
   c.behaviours = &behaviours;
   c.planner = &planner;
@@ -24,7 +25,7 @@ ExecutiveContext makeContext(const ExecutiveConfig& config, BehaviourFactory& be
 Executive::Executive(ExecutiveConfig config, BehaviourFactory& behaviours,
                      PlannerInterface& planner, OperatorInterface* op, const Clock& clock)
     : config_(std::move(config)),
-      template_(makeContext(config_, behaviours, planner, op, world_, clock))
+      template_(makeContext(config_, behaviours, planner, op, world_, clock, journal_))
 {
 }
 

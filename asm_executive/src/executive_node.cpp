@@ -11,7 +11,9 @@
 
 #include <actionlib/server/simple_action_server.h>
 #include <asm_msgs/AssembleStructureAction.h>
+#include <asm_msgs/SimState.h>
 #include <asm_msgs/TaskTree.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 
 #include "asm_executive/executive.h"
@@ -83,6 +85,8 @@ class ExecutiveNode
     pnh_.param("planner_timeout", po.timeout, po.timeout);
     pnh_.param("plan_time_limit", po.time_limit, po.time_limit);
     pnh_.param("progress_file", progress_file_, std::string());
+    pnh_.param("gripper_state_topic", gripper_topic_, std::string("/sim/state"));
+    pnh_.param("resume_wait", resume_wait_, 30.0);
     pnh_.param("rate", rate_, 50.0);
     bool use_operator = true;
     pnh_.param("operator", use_operator, true);
@@ -98,6 +102,19 @@ class ExecutiveNode
       operator_ = std::make_unique<RosOperator>(pnh_, components_);
     executive_ =
         std::make_unique<Executive>(config, *behaviours_, *planner_, operator_.get(), clock_);
+    executive_->setJournal([this]() { saveProgressNow(); });
+    // The gripper's state (and whether the robot is busy), read only when resuming with a
+    // gripper operation in flight; its own queue, so that waiting for it runs nothing else.
+    ros::SubscribeOptions so = ros::SubscribeOptions::create<asm_msgs::SimState>(
+        gripper_topic_, 1,
+        [this](const asm_msgs::SimState::ConstPtr& m)
+        {
+          gripper_seen_ = true;
+          gripper_held_ = m->carried;
+          robot_busy_ = m->behaviour_status == "RUNNING";
+        },
+        ros::VoidPtr(), &gripper_queue_);
+    gripper_sub_ = nh_.subscribe(so);
     ROS_INFO_STREAM("executive: configuration\n"
                     << config.describe() << "operator console: " << (use_operator ? "on" : "off"));
     tree_pub_ = pnh_.advertise<asm_msgs::TaskTree>("task_tree", 5, true);
@@ -188,6 +205,11 @@ class ExecutiveNode
     if (!goal.ignore_progress && !progress_file_.empty() && fileExists(progress_file_))
     {
       if (!loadProgress(progress_file_, saved, &error))
+      {
+        abort(Result::FAILED, "cannot resume from " + progress_file_ + ": " + error);
+        return;
+      }
+      if (saved.in_flight.active() && !reconcileWithGripper(saved, error))
       {
         abort(Result::FAILED, "cannot resume from " + progress_file_ + ": " + error);
         return;
@@ -319,6 +341,36 @@ class ExecutiveNode
     last_tree_pub_ = now;
   }
 
+  /// Waits (up to ~resume_wait s) until the robot is idle and reconciles `saved` with what
+  /// the gripper holds; false with `error` when no state arrives or the gripper contradicts it.
+  bool reconcileWithGripper(Progress& saved, std::string& error)
+  {
+    const std::string what = std::string(inFlightOpName(saved.in_flight.op)) + " of " +
+                             components_.id(saved.in_flight.component);
+    ROS_INFO("executive: %s was in flight when the executive stopped: reading the gripper on %s",
+             what.c_str(), gripper_topic_.c_str());
+    const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(resume_wait_);
+    gripper_seen_ = false;
+    while (ros::ok() && (!gripper_seen_ || robot_busy_) && ros::WallTime::now() < until)
+      gripper_queue_.callAvailable(ros::WallDuration(0.05));
+    if (!gripper_seen_ || robot_busy_)
+    {
+      error = what + " was in flight, and " +
+              (gripper_seen_ ? "the robot was still busy" : "no gripper state arrived on " +
+                                                                gripper_topic_) +
+              " after " + std::to_string(resume_wait_) + " s";
+      return false;
+    }
+    std::string message;
+    if (!reconcileInFlight(saved, components_.index(gripper_held_), message))
+    {
+      error = message;
+      return false;
+    }
+    ROS_INFO("executive: %s", message.c_str());
+    return true;
+  }
+
   void saveProgressIfChanged()
   {
     if (progress_file_.empty() || !executive_->tree())
@@ -326,7 +378,8 @@ class ExecutiveNode
     const Progress p = executive_->progress();
     std::string key = std::to_string(p.next_step) + "/" + std::to_string(p.steps.size()) + "/" +
                       std::to_string(p.carried) + "/" + std::to_string(p.braced) + "/" +
-                      std::to_string(executive_->tree()->generation());
+                      std::to_string(executive_->tree()->generation()) + "/" +
+                      inFlightOpName(p.in_flight.op) + std::to_string(p.in_flight.component);
     for (int i : p.installed)
       key += "," + std::to_string(i);
     if (key == last_saved_key_)
@@ -353,6 +406,13 @@ class ExecutiveNode
   std::unique_ptr<AssembleServer> server_;
   ros::Publisher tree_pub_;
   std::string progress_file_;
+  std::string gripper_topic_;
+  double resume_wait_ = 30.0;
+  ros::CallbackQueue gripper_queue_;
+  ros::Subscriber gripper_sub_;
+  bool gripper_seen_ = false;
+  bool robot_busy_ = true;
+  std::string gripper_held_;
   double rate_ = 50.0;
   bool active_ = false;
   bool has_pending_ = false;

@@ -1,5 +1,6 @@
 /// @file progress.cpp
 /// Progress as YAML (yaml-cpp).
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -185,6 +186,7 @@ Progress makeProgress(const WorldState& world, const std::vector<StepParams>& st
   p.has_robot_pose = world.has_robot_pose;
   p.robot_pose = world.robot_pose;
   p.recoveries = world.recoveries;
+  p.in_flight = world.in_flight;
   p.steps = steps;
   p.next_step = next_step;
   return p;
@@ -198,6 +200,7 @@ void applyProgress(const Progress& progress, WorldState& world)
   world.has_robot_pose = progress.has_robot_pose;
   world.robot_pose = progress.robot_pose;
   world.recoveries = progress.recoveries;
+  world.in_flight = progress.in_flight;
 }
 
 std::string progressToYaml(const Progress& p)
@@ -222,6 +225,13 @@ std::string progressToYaml(const Progress& p)
   e << YAML::Key << "replan_succeeded" << YAML::Value << r.replan_succeeded;
   e << YAML::Key << "operator_requests" << YAML::Value << r.operator_requests;
   e << YAML::EndMap;
+  if (p.in_flight.active())
+  {
+    e << YAML::Key << "in_flight" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    e << YAML::Key << "op" << YAML::Value << inFlightOpName(p.in_flight.op);
+    e << YAML::Key << "component" << YAML::Value << p.in_flight.component;
+    e << YAML::EndMap;
+  }
   e << YAML::Key << "next_step" << YAML::Value << p.next_step;
   e << YAML::Key << "steps" << YAML::Value << YAML::BeginSeq;
   for (const StepParams& s : p.steps)
@@ -269,6 +279,18 @@ bool progressFromYaml(const std::string& text, Progress& progress, std::string* 
          r.scalar(rc["replan_succeeded"], "recoveries.replan_succeeded", c.replan_succeeded) &&
          r.scalar(rc["operator_requests"], "recoveries.operator_requests", c.operator_requests);
   }
+  if (ok && root["in_flight"])  // optional: absent while no gripper operation is in flight
+  {
+    const YAML::Node f = root["in_flight"];
+    std::string op;
+    ok = f.IsMap() || r.fail("in_flight", "must be a map");
+    ok = ok && r.scalar(f["op"], "in_flight.op", op) &&
+         r.scalar(f["component"], "in_flight.component", p.in_flight.component);
+    if (ok && (!parseInFlightOp(op, p.in_flight.op) || !p.in_flight.active()))
+      ok = r.fail("in_flight.op", "must be GRASP, INSTALL or PLACE, not \"" + op + "\"");
+    if (ok && p.in_flight.component < 0)
+      ok = r.fail("in_flight.component", "must be a component index (>= 0)");
+  }
   if (ok)
   {
     const YAML::Node steps = root["steps"];
@@ -289,6 +311,53 @@ bool progressFromYaml(const std::string& text, Progress& progress, std::string* 
   }
   progress = std::move(p);
   return true;
+}
+
+bool reconcileInFlight(Progress& p, int held, std::string& message)
+{
+  const InFlight f = p.in_flight;
+  auto done = [&](std::string what)
+  {
+    message = std::move(what);
+    p.in_flight = InFlight();
+    p.carried = held;
+    return true;
+  };
+  if (!f.active())
+  {
+    if (held == p.carried)
+      return done("");
+    message = "the progress says " +
+              (p.carried >= 0 ? "the robot holds component " + std::to_string(p.carried)
+                              : std::string("the gripper is empty")) +
+              " but the gripper " +
+              (held >= 0 ? "holds component " + std::to_string(held) : std::string("is empty")) +
+              ", and no gripper operation was in flight";
+    return false;
+  }
+  const std::string c = std::to_string(f.component);
+  const std::string op = inFlightOpName(f.op);
+  if (held >= 0 && held != f.component)
+  {
+    message = "the gripper holds component " + std::to_string(held) + " while " + op + " of " + c +
+              " was in flight";
+    return false;
+  }
+  if (held == f.component)
+    return done(op + " of " + c + " was in flight: the gripper holds it" +
+                (f.op == InFlight::Op::GRASP ? " (the grasp finished)" : " (not done)"));
+  switch (f.op)
+  {
+    case InFlight::Op::INSTALL:
+      p.installed.insert(std::upper_bound(p.installed.begin(), p.installed.end(), f.component),
+                         f.component);
+      p.installed.erase(std::unique(p.installed.begin(), p.installed.end()), p.installed.end());
+      return done("INSTALL of " + c + " finished while the executive was down: installed");
+    case InFlight::Op::PLACE:
+      return done("PLACE of " + c + " finished while the executive was down: back in its slot");
+    default:
+      return done("GRASP of " + c + " was in flight and the gripper is empty: not grasped");
+  }
 }
 
 bool saveProgress(const std::string& path, const Progress& progress, std::string* error)

@@ -424,7 +424,7 @@ std::unique_ptr<BehaviourTask> TaskTemplate::behaviourTask(const BehaviourParams
   const ExecutiveConfig& cfg = *context_.config;
   auto t = std::make_unique<BehaviourTask>(params, *context_.behaviours, *context_.world,
                                            *context_.clock, cfg.timeoutFor(params.kind),
-                                           std::move(on_success));
+                                           std::move(on_success), context_.journal);
   if (!cfg.operator_only.empty())
     t->addHandler(
         std::make_unique<EscalateHandler>(std::map<FailureType, FailureType>{}, cfg.operator_only));

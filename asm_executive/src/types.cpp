@@ -8,9 +8,39 @@
 #include "asm_executive/failure.h"
 #include "asm_executive/operator_interface.h"
 #include "asm_executive/types.h"
+#include "asm_executive/world_state.h"
 
 namespace asm_executive
 {
+namespace
+{
+const std::pair<InFlight::Op, const char*> IN_FLIGHT_NAMES[] = {
+    {InFlight::Op::NONE, "NONE"},
+    {InFlight::Op::GRASP, "GRASP"},
+    {InFlight::Op::INSTALL, "INSTALL"},
+    {InFlight::Op::PLACE, "PLACE"},
+};
+}  // namespace
+
+const char* inFlightOpName(InFlight::Op op)
+{
+  for (const auto& [o, name] : IN_FLIGHT_NAMES)
+    if (o == op)
+      return name;
+  return "NONE";
+}
+
+bool parseInFlightOp(const std::string& name, InFlight::Op& op)
+{
+  for (const auto& [o, n] : IN_FLIGHT_NAMES)
+    if (name == n)
+    {
+      op = o;
+      return true;
+    }
+  return false;
+}
+
 const char* outcomeName(OutcomeCode code)
 {
   switch (code)

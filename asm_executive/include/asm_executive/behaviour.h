@@ -109,6 +109,9 @@ class BehaviourFactory
   virtual std::unique_ptr<Behaviour> create(BehaviourKind kind) = 0;
 };
 
+/// The gripper operation a behaviour asks for (InFlight::Op::NONE for drives, Aligns, crane).
+InFlight::Op gripperOp(const BehaviourParams& params);
+
 /// Leaf task: runs one behaviour. Each start creates a new behaviour from the factory. On
 /// success it applies its effect to the world state; on failure it fills the failure's
 /// behaviour name, robot pose, progress and carrying flag. DROPPED clears the carried component.
@@ -118,9 +121,12 @@ class BehaviourTask : public Task
   /// What a successful run changes in the world (grasped, installed, braced, ...).
   using Effect = std::function<void(WorldState&, const BehaviourResult&)>;
 
-  /// `timeout` in seconds of `clock` (<= 0: none).
+  /// `timeout` in seconds of `clock` (<= 0: none). A gripper operation (Manipulate,
+  /// ReturnComponent) sets world.in_flight before it starts and calls `journal` (when set:
+  /// the shell saves progress there), and clears it when the behaviour answers.
   BehaviourTask(BehaviourParams params, BehaviourFactory& factory, WorldState& world,
-                const Clock& clock, double timeout = 0.0, Effect on_success = {});
+                const Clock& clock, double timeout = 0.0, Effect on_success = {},
+                const std::function<void()>* journal = nullptr);
 
   /// The parameters it runs with.
   const BehaviourParams& params() const { return params_; }
@@ -142,6 +148,7 @@ class BehaviourTask : public Task
   const Clock& clock_;
   double timeout_;
   Effect on_success_;
+  const std::function<void()>* journal_;
   std::unique_ptr<Behaviour> behaviour_;
   double started_at_ = 0.0;
   double progress_ = 0.0;

@@ -4,6 +4,7 @@
 /// progress().
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -45,6 +46,10 @@ class Executive
   /// The failure the assembly ended with (empty while it has not failed).
   const std::optional<Failure>& failure() const;
 
+  /// `journal` is called before every gripper operation goes out, with world().in_flight set:
+  /// the shell saves progress() there (a write-ahead record for a restart; see InFlight).
+  void setJournal(std::function<void()> journal) { journal_ = std::move(journal); }
+
   /// The world state.
   const WorldState& world() const { return world_; }
   /// The world state (the shell may correct it, e.g. from localisation).
@@ -61,6 +66,7 @@ class Executive
  private:
   ExecutiveConfig config_;
   WorldState world_;
+  std::function<void()> journal_;  ///< before template_: the context points to it
   TaskTemplate template_;
   std::unique_ptr<AssembleStructure> tree_;
 };

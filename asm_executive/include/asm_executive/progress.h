@@ -20,6 +20,7 @@ struct Progress
   bool has_robot_pose = false;
   Pose2D robot_pose;
   RecoveryCounters recoveries;
+  InFlight in_flight;             ///< the gripper operation sent and not answered (if any)
   std::vector<StepParams> steps;  ///< the current plan
   int next_step = 0;              ///< first step of `steps` not yet done
 };
@@ -28,6 +29,18 @@ struct Progress
 Progress makeProgress(const WorldState& world, const std::vector<StepParams>& steps, int next_step);
 /// Restores the world state saved in `progress` (installed, carried, braced, pose, counters).
 void applyProgress(const Progress& progress, WorldState& world);
+
+/// Makes a restarted executive's progress agree with what the gripper holds now (`held`: a
+/// component index, -1 for nothing), using the operation that was in flight when it stopped:
+/// an INSTALL whose component left the gripper finished (installed; a placement beyond the
+/// tolerance shows in the structure check, not here), a PLACE likewise (the component is back
+/// in its slot), a GRASP with the component in the gripper finished; an operation whose
+/// component is still held (or, for a GRASP, not held) did not happen. Sets carried to `held`
+/// and clears in_flight. Returns false, with `message` saying what disagrees and nothing
+/// changed, when the gripper contradicts the progress in a way the record does not explain
+/// (another component, or a mismatch with nothing in flight); otherwise `message` says what
+/// was concluded ("" when nothing was in flight and the gripper agrees).
+bool reconcileInFlight(Progress& progress, int held, std::string& message);
 
 /// YAML text of a progress.
 std::string progressToYaml(const Progress& progress);

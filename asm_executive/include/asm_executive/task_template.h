@@ -13,6 +13,7 @@
 ///   every behaviour task:                  [Escalate(operator_only), Retry(limits of its kind)]
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <set>
 #include <vector>
@@ -37,6 +38,8 @@ struct ExecutiveContext
       nullptr;  ///< nullptr: no level 4 (unrecovered failures fail the assembly)
   WorldState* world = nullptr;
   const Clock* clock = nullptr;
+  /// Called before a gripper operation starts, with world->in_flight set (may be nullptr).
+  const std::function<void()>* journal = nullptr;
 };
 
 /// Builds task trees from plans. Tasks keep a reference to it (to rebuild after repairs and

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <set>
+#include <string>
 
 #include "asm_executive/types.h"
 
@@ -22,6 +23,30 @@ struct RecoveryCounters
   std::string last_failure;
 };
 
+/// A gripper operation the robot was asked for and has not answered yet: the write-ahead
+/// record a restarted executive checks against what the gripper holds (reconcileInFlight(),
+/// progress.h). Set before the goal goes out (Executive::setJournal saves it first), cleared
+/// when the behaviour answers; a halted behaviour leaves it set (its outcome is unknown).
+struct InFlight
+{
+  enum class Op
+  {
+    NONE,
+    GRASP,    ///< Manipulate GRASP (from the slot, or a dropped or misplaced component)
+    INSTALL,  ///< Manipulate INSTALL
+    PLACE,    ///< ReturnComponent (the drive to the slot, then the put-down)
+  };
+  Op op = Op::NONE;
+  int component = -1;
+
+  bool active() const { return op != Op::NONE; }
+};
+
+/// Name of an in-flight operation ("NONE", "GRASP", "INSTALL", "PLACE").
+const char* inFlightOpName(InFlight::Op op);
+/// Parses inFlightOpName's output; false when unknown.
+bool parseInFlightOp(const std::string& name, InFlight::Op& op);
+
 /// The executive's world model.
 struct WorldState
 {
@@ -31,6 +56,7 @@ struct WorldState
   bool has_robot_pose = false;
   Pose2D robot_pose;  ///< last pose a behaviour reported (world)
   RecoveryCounters recoveries;
+  InFlight in_flight;  ///< the gripper operation sent and not answered yet
 
   /// True when the crane braces a component.
   bool isBraced() const { return braced >= 0; }
