@@ -14,7 +14,8 @@ if(CATKIN_ENABLE_TESTING)
   set(ASM_TEST_PASSING nominal_single_square nominal_two_squares nominal_four_square campaign
       fault_brace_failure fault_grasp_failure fault_markers_occluded fault_permanent_obstacle
       fault_transient_obstacle fault_wheel_stall fault_misaligned_placement fault_drop_in_transit
-      fault_estop restart_planner restart_executive restart_executive_crash)
+      fault_estop restart_planner restart_executive restart_executive_crash
+      restart_executive_install)
   foreach(t ${ASM_TEST_PASSING})
     add_rostest(test/${t}.test)
   endforeach()

@@ -7,7 +7,8 @@ Parameters (private): goal_file; expect_level (contingency | repair | replan | o
 that level, and no later one unless `allow_higher`, must have happened); restart_executive_after,
 kill_planner_after (components installed before the kill); kill_delay (simulated s from that
 install to the kill); kill_on (install | carrying: the delay starts once the robot holds a
-component); kill_hard (SIGKILL, not a shutdown request); operator_retry (answer operator
+component | installing: the kill lands in an install the simulator runs, which the respawned
+executive must learn of from the gripper); kill_hard (SIGKILL, not a shutdown request); operator_retry (answer operator
 requests with RETRY after CLEAR_ESTOP); timeout (wall s); plan_time_limit (wall s of the first
 plan, default 60); log (write the run record there)."""
 import json
@@ -75,9 +76,17 @@ class EndToEnd(unittest.TestCase):
                                                                          summary))
         for e in rec['events']:
             self.assertTrue(e['ok'], '%s failed' % e['event'])
-            if rospy.get_param('~kill_on', 'install') == 'carrying':
+            if rospy.get_param('~kill_on', 'install') in ('carrying', 'installing'):
                 self.assertIsNotNone(e['carried'], '%s while the robot held nothing:\n%s'
                                      % (e['event'], summary))
+        if rospy.get_param('~kill_on', 'install') == 'installing':
+            # The install that finished unheard counts as installed: nothing is put back into
+            # storage from an empty gripper (what a resume without the record did).
+            failed_places = [b for b in rec['behaviours'] if b['kind'] == 'manipulate' and
+                             b.get('operation') == 'PLACE' and b['code'] != 'SUCCESS']
+            self.assertEqual(failed_places, [], summary)
+            places = [b for b in rec['behaviours'] if b.get('operation') == 'PLACE']
+            self.assertEqual(places, [], summary)
         expected_kills = sum(1 for k in ('~restart_executive_after', '~kill_planner_after')
                              if rospy.get_param(k, None) is not None)
         self.assertEqual(len(rec['events']), expected_kills, summary)

@@ -232,6 +232,13 @@ class RunMonitor(object):
             return next((c.id for c in self.state.components if c.location == goalcheck.CARRIED),
                         None)
 
+    def installing(self):
+        """True while the simulator runs an install (a Manipulate INSTALL goal without result)."""
+        with self.lock:
+            last = next((b for b in reversed(self.behaviours) if b['kind'] == 'manipulate'), None)
+            return (last is not None and last.get('operation') == 'INSTALL' and last['end'] is None
+                    and self.state is not None and self.state.behaviour_status == 'RUNNING')
+
     def installed_count(self):
         """Components installed in the simulated world now."""
         with self.lock:

@@ -75,15 +75,14 @@ def drive(monitor, goal, timeout=300.0, time_limit=60.0, restart_executive_after
     """Runs one assembly with `monitor` (a RunMonitor whose system is up) and returns its record.
 
     `restart_executive_after=K`: once the executive knows of K installed components (its
-    feedback; the simulator shows the K-th a moment earlier, and a kill in between restarts it
-    from a progress file without that install, which it does not recover from yet: see the
-    README's status),
-    kill the executive (it must be respawned by its launch file) and send the goal again (the
+    feedback; the simulator shows the K-th a moment earlier), kill the executive (it must be respawned by its launch file) and send the goal again (the
     executive resumes from its progress file). `kill_planner_after=K`: once K are installed, kill planner_node (respawned).
     `kill_delay`: seconds of simulated time between the K-th install and the kill (to land it
     in the middle of the next step: a drive, a grasp, a carrying drive). `kill_on='carrying'`:
     the delay starts once, after the K-th install, the robot holds a component (the kill lands
-    in a carrying drive, with the component in the gripper). `kill_hard`: SIGKILL, not a
+    in a carrying drive, with the component in the gripper). `kill_on='installing'`: the kill
+    lands in the next install the simulator runs (no delay), which finishes without the
+    executive. `kill_hard`: SIGKILL, not a
     shutdown request.
     `stop_on_operator`: an operator request beyond the first `operator_allowance` (answered by
     someone else) ends the run (cancelled; recorded as such)."""
@@ -100,6 +99,11 @@ def drive(monitor, goal, timeout=300.0, time_limit=60.0, restart_executive_after
                  else monitor.installed_count())
         if k is None or count < k:
             return False
+        if kill_on == 'installing':
+            # In the middle of an install the simulator runs: sent by the executive, not yet
+            # answered (the simulator finishes it alone, and the respawned executive must learn
+            # of it from the gripper).
+            return monitor.installing()
         if kill_on == 'carrying' and node not in due and not monitor.carried():
             return False
         if node not in due:
