@@ -530,10 +530,15 @@ std::unique_ptr<Task> TaskTemplate::buildBehaviour(const BehaviourParams& params
     look.kind = BehaviourKind::ALIGN;
     look.waypoints.clear();
     look.markers = landmarks();
-    retry->setPrepare(buildOptionalAlign(look),
-                      drives
-                          ? std::set<FailureType>{FailureType::BLOCKED, FailureType::COLLISION_STOP}
-                          : std::set<FailureType>{FailureType::MARKERS_NOT_VISIBLE});
+    std::set<FailureType> after{FailureType::MARKERS_NOT_VISIBLE};
+    if (drives)
+      after = {FailureType::BLOCKED, FailureType::COLLISION_STOP};
+    // A put-back whose slot was out of reach stopped where it believed the slot in reach: the
+    // retry drives there again from the corrected pose (campaign run 18: 22 cm short, three
+    // re-plans of the same put-back).
+    if (params.kind == BehaviourKind::RETURN_COMPONENT)
+      after.insert(FailureType::GRASP_FAILED);
+    retry->setPrepare(buildOptionalAlign(look), after);
   }
   t->addHandler(std::move(retry));
   return t;

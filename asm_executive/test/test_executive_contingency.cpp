@@ -159,3 +159,25 @@ TEST_F(RecoveryTest, BlindAlignAlignsOnAnyMarkerBeforeItsRetry)
   EXPECT_GT(align_markers[1], align_markers[0]);  // every marker of the plan
   EXPECT_EQ(ex->world().recoveries.contingency, 1);
 }
+
+TEST_F(RecoveryTest, APutBackOutOfReachAlignsOnAnyMarkerBeforeItsRetry)
+{
+  // Campaign run 18: the base stopped 22 cm short of the put-back pose it believed it stood
+  // at, and every retry of the put-down (the same drive, from the same belief) failed again.
+  ExecutiveConfig config;
+  config.relocalise_on_retry = true;
+  auto ex = make(config);
+  factory_.add(INSTALL_GOTO_C1, Script::fail(FailureType::BLOCKED), 3);
+  factory_.add("ReturnComponent/ReturnComponent/c1", Script::fail(FailureType::GRASP_FAILED), 1);
+  replanToGoal();
+  EXPECT_EQ(run(*ex), NodeStatus::SUCCEEDED);
+  std::vector<std::string> kinds;  // what ran for the put-back, in order
+  for (const BehaviourParams& p : factory_.params)
+    if (p.subtask == "ReturnComponent")
+      kinds.push_back(behaviourKindName(p.kind));
+  const std::vector<std::string> expected = {"ReturnComponent", "Align", "ReturnComponent"};
+  EXPECT_EQ(kinds, expected);
+  EXPECT_EQ(ex->world().carried, -1);
+  EXPECT_EQ(ex->world().installed, (std::set<int>{0, 1, 2}));
+  EXPECT_EQ(planner_.replan_calls, 1);  // the retry did it: no second re-plan
+}

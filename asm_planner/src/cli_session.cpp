@@ -29,6 +29,10 @@ const char* SESSION_FLAGS_HELP =
     "  --threads N              lazy motion search: evaluate N edges at once (default 1)\n"
     "  --drive-margin           motion: drives keep an 8 cm margin away from their ends (as\n"
     "                           planner_node's ~drive_margin in the whole loop)\n"
+    "  --fixed-clearance M      motion, with --drive-margin: every pose keeps M metres from\n"
+    "                           walls and obstacles, and drives keeping the margin from those\n"
+    "                           only keep M from the structure and storage (~fixed_clearance;\n"
+    "                           default 0: off)\n"
     "  --clearance-weight W     motion: cost of driving closer than clearance_soft (default:\n"
     "                           the goal's planner.weights.clearance_weight)\n";
 
@@ -123,6 +127,16 @@ int parseSessionFlag(int argc, char** argv, int& i, SessionFlags& flags, std::st
     flags.drive_margin = true;
     return 1;
   }
+  if (arg == "--fixed-clearance")
+  {
+    if (!value(v) || !parseDouble(v, flags.fixed_clearance) || !(flags.fixed_clearance >= 0) ||
+        flags.fixed_clearance > 0.5)
+    {
+      error = "--fixed-clearance takes a number of metres between 0 and 0.5";
+      return -1;
+    }
+    return 1;
+  }
   if (arg == "--clearance-weight")
   {
     if (!value(v) || !parseDouble(v, flags.clearance_weight) || !(flags.clearance_weight >= 0) ||
@@ -187,6 +201,7 @@ bool openSession(const std::string& goal_path, const SessionFlags& flags, bool j
   {
     MotionCostOptions mo = motionCostOptions(goal);
     mo.drive.drive_margin = flags.drive_margin;
+    mo.drive.fixed_clearance = flags.fixed_clearance;
     if (flags.clearance_weight >= 0)
       mo.clearance_weight = flags.clearance_weight;
     session.motion = std::make_unique<MotionEdgeEvaluator>(*session.model, mo);

@@ -219,8 +219,9 @@ std::string MotionEdgeEvaluator::evaluationsFingerprint() const
     << d.clearance_cap << " grid_resolution " << d.grid_resolution << " skid_steer " << d.skid_steer
     << " max_reverse " << d.max_reverse << " dock_distance " << d.dock_distance << " drive_margin "
     << d.drive_margin << " margin_exempt_radius " << d.margin_exempt_radius << " escape_distance "
-    << d.escape_distance << " escape_overlap " << d.escape_overlap << " fixed_clearance "
-    << d.fixed_clearance;
+    << d.escape_distance << " escape_overlap " << d.escape_overlap;
+  if (d.fixed_clearance > 0.0)  // off: the fingerprint of the files written before it existed
+    s << " fixed_clearance " << d.fixed_clearance;
   return s.str();
 }
 

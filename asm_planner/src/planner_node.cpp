@@ -40,11 +40,18 @@ bool PlannerNode::init()
   pnh_.param("count_max_states", count_max_states_, 5000000);
   pnh_.param("publish_markers", publish_markers_, true);
   pnh_.param("drive_margin", overrides_.drive_margin, false);
+  pnh_.param("fixed_clearance", overrides_.fixed_clearance, 0.0);
   pnh_.param("weight", weight_, 1.0);
   pnh_.param("anytime", anytime_, false);
   pnh_.param("threads", threads_, 1);
   pnh_.param("replan_escalate_after", replan_escalate_after_, 0.0);
   pnh_.param("replan_base_fallback_after", replan_base_fallback_after_, 0.0);
+  if (!(overrides_.fixed_clearance >= 0.0 && overrides_.fixed_clearance <= 0.5))
+  {
+    ROS_FATAL("~fixed_clearance must be a number of metres between 0 and 0.5 (got %g)",
+              overrides_.fixed_clearance);
+    return false;
+  }
   if (!std::isfinite(weight_) || weight_ < 1.0 || weight_ > MAX_WEIGHT)
   {
     ROS_FATAL("~weight must be a number between 1 and %g (got %g)", MAX_WEIGHT, weight_);

@@ -67,6 +67,7 @@ std::shared_ptr<GoalSession> makeSession(const GoalSpec& goal, const std::string
     weight("reposition_cost", mo.reposition_cost);
     weight("misalignment", mo.misalignment);
     mo.drive.drive_margin = overrides.drive_margin;
+    mo.drive.fixed_clearance = overrides.fixed_clearance;
     s->motion = std::make_unique<MotionEdgeEvaluator>(*s->model, mo);
     s->motion_bound = std::make_unique<MotionBoundCost>(*s->motion);
   }

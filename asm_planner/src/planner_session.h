@@ -23,6 +23,7 @@ struct GoalOverrides
   int seed = -1;                          ///< -1: the goal's planner.seed
   std::map<std::string, double> weights;  ///< the ~weights/* that are set (by name)
   bool drive_margin = false;              ///< ~drive_margin: drives keep DRIVE_MARGIN clearance
+  double fixed_clearance = 0.0;           ///< ~fixed_clearance (DriveOptions::fixed_clearance)
 };
 
 /// Everything built from one goal (with the overrides and one cost model), kept across calls so

@@ -159,8 +159,8 @@ TEST(DrivePlanner, WithTheMarginNoTurnSweepsACornerToAWall)
   // facing south-west, and its next drive turned the short way, clockwise, onto a heading
   // west-north-west: the corner's circle (0.64 m) passes 5 mm from the wall. The planner took
   // that at true size; the simulator's base (its believed pose a centimetre off) stopped at
-  // once, every time. With the drive margin the planner keeps DriveOptions::fixed_clearance
-  // from walls everywhere, and a start closer than that leaves by a motion that goes no closer.
+  // once, every time. With the drive margin and DriveOptions::fixed_clearance the planner keeps
+  // that much from walls everywhere, and a start closer leaves by a motion that goes no closer.
   GoalSpec g = lattice(1, 1);
   const double wall = g.environment.bounds.max[0];
   const AssemblyModel m(g);
@@ -189,6 +189,7 @@ TEST(DrivePlanner, WithTheMarginNoTurnSweepsACornerToAWall)
 
   DriveOptions margin;
   margin.drive_margin = true;
+  margin.fixed_clearance = 0.03;
   MotionWorld careful_world(m);
   careful_world.setScene({nullptr, -1, {}});
   DrivePlanner careful(careful_world, margin);

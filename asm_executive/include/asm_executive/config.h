@@ -56,8 +56,9 @@ struct ExecutiveConfig
   /// With dock_align: optional Aligns also at the waypoints of a drive where this much path (m)
   /// was driven since the last one (the drift grows with distance and turns). <= 0: off.
   double align_interval = 0.0;
-  /// Before each retry of a Goto (or ReturnComponent) that ended BLOCKED or COLLISION_STOP, and
-  /// of an Align that ended MARKERS_NOT_VISIBLE, an optional Align on every marker of the plan
+  /// Before each retry of a Goto (or ReturnComponent) that ended BLOCKED or COLLISION_STOP, of a
+  /// ReturnComponent whose put-down failed (GRASP_FAILED: the slot out of reach), and of an
+  /// Align that ended MARKERS_NOT_VISIBLE, an optional Align on every marker of the plan
   /// (whatever is in view where the base stands): such a base has often drifted off its path,
   /// and the retry (and a repair after it) then starts from where it really is. Off in the
   /// core's defaults; executive_node turns it on.

@@ -47,7 +47,8 @@ struct DriveOptions
   /// See drive_margin (m).
   double margin_exempt_radius = 0.4;
   /// With drive_margin: the clearance every pose keeps from walls and obstacles (the goal's and
-  /// observed ones), the docking segments and the ends of a drive included (m; the planner sets
+  /// observed ones), the docking segments and the ends of a drive included (m; 0: off, the
+  /// default: see asm_planner/README.md "fixed_clearance" for what 3 cm did; the planner sets
   /// it on its MotionWorld, MotionWorld::setFixedClearance). The simulator stops a base short
   /// of contact and a drifting base's believed pose is a centimetre or so off: a turn in place
   /// planned to pass a corner 5 mm from a wall was refused there every time, and the robot stood
@@ -56,7 +57,7 @@ struct DriveOptions
   /// obstacles only (see drive_margin) keep this clearance from the structure and the storage
   /// between their ends (a beam planned to thread past a node with its 1 cm CARRY_MARGIN was
   /// BLOCKED by it again and again, repairs included).
-  double fixed_clearance = 0.03;
+  double fixed_clearance = 0.0;
   /// A start pose in collision (odometry drift put the believed pose a few centimetres into
   /// what the robot stopped short of) is left by a short escape: a turn in place of at most 90
   /// degrees (15 degree steps) and a straight drive back or forward of at most this far (m,
