@@ -356,8 +356,8 @@ class ExecutiveNode
     if (!gripper_seen_ || robot_busy_)
     {
       error = what + " was in flight, and " +
-              (gripper_seen_ ? "the robot was still busy" : "no gripper state arrived on " +
-                                                                gripper_topic_) +
+              (gripper_seen_ ? "the robot was still busy"
+                             : "no gripper state arrived on " + gripper_topic_) +
               " after " + std::to_string(resume_wait_) + " s";
       return false;
     }

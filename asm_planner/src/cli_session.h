@@ -30,7 +30,7 @@ struct SessionFlags
   double escalate_after = 0;       ///< SearchOptions::escalate_after (0: off)
   double base_fallback_after = 0;  ///< SearchOptions::base_fallback_after (0: off)
   int threads = 1;                 ///< lazy search: edges evaluated together (one thread each)
-  bool drive_margin = false;  ///< motion: drives keep DRIVE_MARGIN where they can (as the loop)
+  bool drive_margin = false;     ///< motion: drives keep DRIVE_MARGIN where they can (as the loop)
   double fixed_clearance = 0.0;  ///< motion, with drive_margin: DriveOptions::fixed_clearance
   double clearance_weight = -1.0;  ///< motion: cost weight of low clearance; < 0: the goal's
 };

@@ -302,8 +302,8 @@ int MotionWorld::robotHit(const Pose2D& pose, bool carried, bool first_only) con
   if (exact >= 0 && first_only)
     return exact;
   // Walls and obstacles are always counted, so fixed_ needs no intersection with `counted`.
-  const int margin = robotHitWith(pose, carried, near ? Shape::NEAR : Shape::WIDE, fixed_.data(),
-                                  first_only);
+  const int margin =
+      robotHitWith(pose, carried, near ? Shape::NEAR : Shape::WIDE, fixed_.data(), first_only);
   if (exact < 0 || margin < 0)
     return std::max(exact, margin);
   return std::min(exact, margin);

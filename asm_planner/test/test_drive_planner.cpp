@@ -166,8 +166,8 @@ TEST(DrivePlanner, WithTheMarginNoTurnSweepsACornerToAWall)
   const AssemblyModel m(g);
   MotionWorld world(m);
   world.setScene({nullptr, -1, {}});
-  const double radius = std::hypot(0.5 * g.manipulator.footprint[0],
-                                   0.5 * g.manipulator.footprint[1]);
+  const double radius =
+      std::hypot(0.5 * g.manipulator.footprint[0], 0.5 * g.manipulator.footprint[1]);
   const Pose2D start{wall - radius - 0.0053, 9.5, -2.248};
   const Pose2D goal{start.x - 1.125, start.y + 0.523, 2.706};
   auto eastmost = [&g](const Pose2D& p)
@@ -183,7 +183,8 @@ TEST(DrivePlanner, WithTheMarginNoTurnSweepsACornerToAWall)
   const DriveResult tight = plain.plan(start, goal, 7);
   ASSERT_TRUE(tight.found) << tight.reason;
   double closest = 1e9;
-  forEachPoseDense(world, tight.path, [&](const Pose2D& p)
+  forEachPoseDense(world, tight.path,
+                   [&](const Pose2D& p)
                    { return (closest = std::min(closest, wall - eastmost(p))), true; });
   EXPECT_LT(closest, 0.01);
 

@@ -66,9 +66,9 @@ struct ExecutiveConfig
   /// With dock_align: before each retry of the Align at a run-in point that saw none of its
   /// markers, the base backs out this far (m) along the docking line, Aligns on any marker in
   /// view there (optional) and drives back to the run-in point; the same straight back from the
-  /// end of a drive without a run-in point, before the retries of the Align there. A base that drifted too close
-  /// to its markers, or beside them, has them out of its camera's view. <= 0: off (the retry
-  /// Aligns on the spot, after relocalise_on_retry's Align).
+  /// end of a drive without a run-in point, before the retries of the Align there. A base that
+  /// drifted too close to its markers, or beside them, has them out of its camera's view. <= 0: off
+  /// (the retry Aligns on the spot, after relocalise_on_retry's Align).
   double look_back_distance = 0.0;
 
   /// The retry limits of `kind`.
