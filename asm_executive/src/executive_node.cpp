@@ -361,8 +361,15 @@ class ExecutiveNode
               " after " + std::to_string(resume_wait_) + " s";
       return false;
     }
+    const int held = components_.index(gripper_held_);
+    if (!gripper_held_.empty() && held < 0)
+    {
+      error = what + " was in flight, and the gripper holds \"" + gripper_held_ +
+              "\", which is no component of the plan";
+      return false;
+    }
     std::string message;
-    if (!reconcileInFlight(saved, components_.index(gripper_held_), message))
+    if (!reconcileInFlight(saved, held, message))
     {
       error = message;
       return false;
