@@ -8,8 +8,8 @@ that level, and no later one unless `allow_higher`, must have happened); restart
 kill_planner_after (components installed before the kill); kill_delay (simulated s from that
 install to the kill); kill_on (install | carrying: the delay starts once the robot holds a
 component | installing: the kill lands in an install the simulator runs, which the respawned
-executive must learn of from the gripper); kill_hard (SIGKILL, not a shutdown request); operator_retry (answer operator
-requests with RETRY after CLEAR_ESTOP); timeout (wall s); plan_time_limit (wall s of the first
+executive must learn of from the gripper); kill_hard (SIGKILL, not a shutdown request);
+operator_retry (answer operator requests with RETRY after CLEAR_ESTOP); timeout (wall s); plan_time_limit (wall s of the first
 plan, default 60); log (write the run record there)."""
 import json
 import subprocess
@@ -82,9 +82,6 @@ class EndToEnd(unittest.TestCase):
         if rospy.get_param('~kill_on', 'install') == 'installing':
             # The install that finished unheard counts as installed: nothing is put back into
             # storage from an empty gripper (what a resume without the record did).
-            failed_places = [b for b in rec['behaviours'] if b['kind'] == 'manipulate' and
-                             b.get('operation') == 'PLACE' and b['code'] != 'SUCCESS']
-            self.assertEqual(failed_places, [], summary)
             places = [b for b in rec['behaviours'] if b.get('operation') == 'PLACE']
             self.assertEqual(places, [], summary)
         expected_kills = sum(1 for k in ('~restart_executive_after', '~kill_planner_after')

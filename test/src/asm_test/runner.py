@@ -75,15 +75,15 @@ def drive(monitor, goal, timeout=300.0, time_limit=60.0, restart_executive_after
     """Runs one assembly with `monitor` (a RunMonitor whose system is up) and returns its record.
 
     `restart_executive_after=K`: once the executive knows of K installed components (its
-    feedback; the simulator shows the K-th a moment earlier), kill the executive (it must be respawned by its launch file) and send the goal again (the
-    executive resumes from its progress file). `kill_planner_after=K`: once K are installed, kill planner_node (respawned).
+    feedback; the simulator shows the K-th a moment earlier), kill the executive (it must be
+    respawned by its launch file) and send the goal again (the executive resumes from its
+    progress file). `kill_planner_after=K`: once K are installed, kill planner_node (respawned).
     `kill_delay`: seconds of simulated time between the K-th install and the kill (to land it
     in the middle of the next step: a drive, a grasp, a carrying drive). `kill_on='carrying'`:
     the delay starts once, after the K-th install, the robot holds a component (the kill lands
     in a carrying drive, with the component in the gripper). `kill_on='installing'`: the kill
     lands in the next install the simulator runs (no delay), which finishes without the
-    executive. `kill_hard`: SIGKILL, not a
-    shutdown request.
+    executive. `kill_hard`: SIGKILL, not a shutdown request.
     `stop_on_operator`: an operator request beyond the first `operator_allowance` (answered by
     someone else) ends the run (cancelled; recorded as such)."""
     wall0 = time.monotonic()
