@@ -72,9 +72,7 @@ std::vector<std::vector<Pose2D>> DrivePlanner::escapes(const Pose2D& start, std:
     boxes.push_back(planar(o.box, 0.0));
     carried_counts.push_back(!(o.kind == WorldObjectKind::INSTALLED &&
                                std::find(joins.begin(), joins.end(), o.component) != joins.end()));
-    const bool fixed = o.kind == WorldObjectKind::WALL || o.kind == WorldObjectKind::OBSTACLE ||
-                       o.kind == WorldObjectKind::OBSERVED;
-    grow.push_back(fixed ? w.fixedClearance() : 0.0);
+    grow.push_back(w.isFixed(static_cast<int>(i)) ? w.fixedClearance() : 0.0);
   }
   auto hits = [&](const Pose2D& p, std::size_t i, double shrink)
   {
