@@ -41,10 +41,13 @@ timeouts: {}                  # behaviour timeouts in s per kind, e.g. {Goto: 12
 max_repairs_per_step: 2       # level 2 attempts per step
 max_replans: 3                # level 3 attempts per assembly
 operator_mode: false          # true: every failure past level 1 goes straight to the operator
-operator_only: [ESTOP, PREEMPTED, UNAVAILABLE]   # types that skip repair and re-plan
+operator_only: [ESTOP, PREEMPTED, UNAVAILABLE, DROPPED]   # types that skip repair and re-plan (DROPPED: not picked up where it fell)
+pickup_attempts: 3            # a component dropped in transit is grasped where it fell and the behaviour run again, up to this many times
 crane_parallel: false         # crane sub-tasks concurrent with RetrieveComponent
 dock_align: true              # drives stop at the run-in point, Align, then dock (corrects drift first)
 pre_align_distance: 1.5       # ... and Align on the way too, this far before the run-in point (if in view; 0: off)
 align_interval: 3.0           # ... and at waypoints every this many metres of path (if in view; 0: off)
 look_back_distance: 0.4       # ... a run-in (or run-in-less end) Align that saw nothing backs out this far, looks, drives back, before each retry (0: off)
 align_before_grasp: true      # RetrieveComponent: Align on the component's markers before the grasp (false: Goto, grasp)
+redock_distance: 0.15         # before a grasp or install: the base that an Align found further than this (m) from the drive's end drives back to it (0: off)
+redock_yaw: 0.2               # ... or turned more than this (rad) from it

@@ -62,6 +62,11 @@ std::string ExecutiveConfig::describe() const
     << (relocalise_on_retry ? "on" : "off") << "\n";
   s << "back out " << look_back_distance << " m and look again before retrying a blind docking "
     << "Align: " << (dock_align && look_back_distance > 0 ? "on" : "off") << "\n";
+  s << "pick up a dropped component where it fell: up to " << pickup_attempts << " times\n";
+  s << "drive back to the end of the drive before manipulating when the Align finds the base more "
+       "than "
+    << redock_distance << " m or " << redock_yaw
+    << " rad from it: " << (redock_distance > 0 ? "on" : "off") << "\n";
   return s.str();
 }
 

@@ -118,6 +118,22 @@ bool loadConfig(const ros::NodeHandle& pnh, ExecutiveConfig& config, std::string
         std::to_string(config.look_back_distance);
     return false;
   }
+  pnh.param("pickup_attempts", config.pickup_attempts, config.pickup_attempts);
+  if (config.pickup_attempts < 0 || config.pickup_attempts > 10)
+  {
+    error = "~pickup_attempts: must be an integer from 0 to 10, not " +
+            std::to_string(config.pickup_attempts);
+    return false;
+  }
+  pnh.param("redock_distance", config.redock_distance, 0.15);
+  pnh.param("redock_yaw", config.redock_yaw, 0.2);
+  if (!std::isfinite(config.redock_distance) || !std::isfinite(config.redock_yaw) ||
+      config.redock_distance > 1.5 || config.redock_yaw > M_PI)
+  {
+    error = "~redock_distance and ~redock_yaw: must be numbers, at most 1.5 m and pi rad (<= 0: "
+            "off)";
+    return false;
+  }
   if (config.retry_delay < 0.0)
   {
     error = "~retry_delay: must be >= 0";

@@ -123,7 +123,10 @@ std::unique_ptr<Task> TaskTemplate::buildSubTask(const StepParams& step, int ind
       go.waypoints = step.retrieve_path;
       const bool docked = addDrive(*t, go, step.retrieve_markers);
       if (context_.config->align_before_grasp)
+      {
         addFinalAlign(*t, base, step.retrieve_markers, docked, go.waypoints);
+        addRedock(*t, base, step.retrieve_markers, go.waypoints);
+      }
       BehaviourParams grasp = base;
       grasp.kind = BehaviourKind::MANIPULATE;
       grasp.mode = ManipulateMode::GRASP;
@@ -175,6 +178,7 @@ std::unique_ptr<Task> TaskTemplate::buildSubTask(const StepParams& step, int ind
       go.carrying = true;
       const bool docked = addDrive(*t, go, step.install_markers);
       addFinalAlign(*t, go, step.install_markers, docked, go.waypoints);
+      addRedock(*t, go, step.install_markers, go.waypoints);
       BehaviourParams put = base;
       put.kind = BehaviourKind::MANIPULATE;
       put.mode = ManipulateMode::INSTALL;
@@ -346,6 +350,48 @@ void TaskTemplate::addFinalAlign(SubTask& task, const BehaviourParams& base,
   task.addChild(buildOptionalAlign(align));
 }
 
+void TaskTemplate::addRedock(SubTask& task, const BehaviourParams& base,
+                            const std::vector<int>& markers, const std::vector<Pose2D>& path)
+{
+  const ExecutiveConfig& cfg = *context_.config;
+  if (cfg.redock_distance <= 0.0 || path.empty())
+    return;
+  // The Align at the end of a drive corrects the belief, not the base: after a long drive
+  // without a run-in point it found the base 0.5 m past its install pose, the install went on
+  // from there and left the base against the node it had placed (campaign run 39).
+  const Pose2D end = path.back();
+  const WorldState* world = context_.world;
+  const double far = cfg.redock_distance;
+  const double turned = cfg.redock_yaw > 0.0 ? cfg.redock_yaw : M_PI;
+  auto close_enough = [world, end, far, turned]
+  {
+    if (!world->has_robot_pose)
+      return true;
+    const Pose2D& p = world->robot_pose;
+    return std::hypot(p.x - end.x, p.y - end.y) <= far &&
+           std::fabs(std::remainder(p.yaw - end.yaw, 2.0 * M_PI)) <= turned;
+  };
+  auto redock = std::make_unique<SkipIfTask>("Redock", close_enough);
+  BehaviourParams go = base;
+  go.kind = BehaviourKind::GOTO;
+  go.waypoints = {end};
+  go.markers.clear();
+  redock->addChild(buildDrive(go));
+  if (!markers.empty())
+  {
+    BehaviourParams look = base;
+    look.kind = BehaviourKind::ALIGN;
+    look.waypoints.clear();
+    look.markers = markers;
+    redock->addChild(buildOptionalAlign(look));
+  }
+  // Optional: a base that cannot get there goes on from where it stands, as without it.
+  redock->addHandler(std::make_unique<IgnoreHandler>(
+      std::set<FailureType>{FailureType::BLOCKED, FailureType::COLLISION_STOP,
+                            FailureType::STALLED, FailureType::TIMEOUT}));
+  task.addChild(std::move(redock));
+}
+
 std::vector<int> TaskTemplate::withLandmarks(const std::vector<int>& markers) const
 {
   std::set<int> all(landmarks_.begin(), landmarks_.end());
@@ -381,17 +427,22 @@ std::unique_ptr<Task> TaskTemplate::lookAgain(const BehaviourParams& base, const
 
 std::unique_ptr<Task> TaskTemplate::buildDrive(const BehaviourParams& go)
 {
-  return buildBehaviour(go, {}, pickUpAgain(go, buildBehaviour(go)));
+  return buildBehaviour(
+      go, {},
+      pickUpAgain(go, [this, go](std::unique_ptr<FailureHandler> next)
+                  { return buildBehaviour(go, {}, std::move(next)); }));
 }
 
 std::unique_ptr<FailureHandler> TaskTemplate::pickUpAgain(const BehaviourParams& params,
-                                                          std::unique_ptr<Task> then)
+                                                          const Rebuild& then, int attempt)
 {
-  if (!params.carrying || params.component < 0)
+  const ExecutiveConfig& cfg = *context_.config;
+  if (!params.carrying || params.component < 0 || attempt > cfg.pickup_attempts)
     return nullptr;
   // A component dropped in transit lies on the floor in front of the gripper, whichever
   // behaviour was running (a Goto, or an Align on the way): grasp it there again and go on
-  // (level 1; when that fails the step is repaired).
+  // (level 1). A second drop on the way is picked up again too (campaign run 46: dropped twice
+  // on one drive, then fetched from its empty slot while it lay across the aisle).
   BehaviourParams regrasp = params;
   regrasp.kind = BehaviourKind::MANIPULATE;
   regrasp.mode = ManipulateMode::GRASP;
@@ -399,15 +450,15 @@ std::unique_ptr<FailureHandler> TaskTemplate::pickUpAgain(const BehaviourParams&
   regrasp.markers.clear();
   auto again = std::make_unique<SequenceTask>("PickUpAgain");
   const int c = params.component;
-  const ExecutiveConfig& cfg = *context_.config;
   auto grasp =
-      behaviourTask(regrasp, [c](WorldState& w, const BehaviourResult&) { w.carried = c; });
-  // Not graspable where it fell: still a drop, for the step's repair (fetch it anew).
+      buildBehaviour(regrasp, [c](WorldState& w, const BehaviourResult&) { w.carried = c; });
+  // Not graspable where it fell: the planner fetches components from their slots only, so the
+  // operator is asked (DROPPED is operator-only by default).
   grasp->addHandler(std::make_unique<EscalateHandler>(
       std::map<FailureType, FailureType>{{FailureType::GRASP_FAILED, FailureType::DROPPED}},
-      cfg.operator_only));
+      cfg.operator_only, params.component_id + " lies on the floor where it fell"));
   again->addChild(std::move(grasp));
-  again->addChild(std::move(then));
+  again->addChild(then(pickUpAgain(params, then, attempt + 1)));
   WorldState* world = context_.world;
   return std::make_unique<FallbackHandler>("PickUpAgain", std::move(again),
                                            std::set<FailureType>{FailureType::DROPPED}, 1,
@@ -433,10 +484,14 @@ std::unique_ptr<BehaviourTask> TaskTemplate::behaviourTask(const BehaviourParams
 
 std::unique_ptr<Task> TaskTemplate::buildOptionalAlign(const BehaviourParams& params)
 {
-  auto t = optionalAlign(params);
-  if (auto fallback = pickUpAgain(params, optionalAlign(params)))
-    t->addHandler(std::move(fallback));
-  return t;
+  const Rebuild align = [this, params](std::unique_ptr<FailureHandler> next)
+  {
+    std::unique_ptr<Task> t = optionalAlign(params);
+    if (next)
+      t->addHandler(std::move(next));
+    return t;
+  };
+  return align(pickUpAgain(params, align));
 }
 
 std::unique_ptr<BehaviourTask> TaskTemplate::optionalAlign(const BehaviourParams& params)
@@ -454,7 +509,8 @@ void TaskTemplate::addAlign(SubTask& task, const BehaviourParams& base,
   align.kind = BehaviourKind::ALIGN;
   align.waypoints.clear();
   align.markers = markers;
-  auto first = pickUpAgain(align, buildBehaviour(align));
+  auto first = pickUpAgain(align, [this, align](std::unique_ptr<FailureHandler> next)
+                           { return buildBehaviour(align, {}, std::move(next)); });
   task.addChild(buildBehaviour(align, {}, std::move(first), std::move(look_again)));
 }
 

@@ -28,6 +28,8 @@ struct Script
   FailureType type = FailureType::INTERNAL;
   double progress = 0.0;
   bool forever = false;  ///< never ends (stays RUNNING)
+  bool has_pose = false;  ///< report `pose` as the robot pose (else (polls, 2, 0))
+  Pose2D pose;
 
   static Script ok(int polls = 1) { return Script{polls, true, FailureType::INTERNAL, 1.0, false}; }
   static Script fail(FailureType t, int polls = 1, double progress = 0.3)
@@ -35,6 +37,14 @@ struct Script
     return Script{polls, false, t, progress, false};
   }
   static Script hang() { return Script{1, true, FailureType::INTERNAL, 0.0, true}; }
+  /// Succeeds, reporting the robot at `at`.
+  static Script okAt(const Pose2D& at)
+  {
+    Script s = ok();
+    s.has_pose = true;
+    s.pose = at;
+    return s;
+  }
 };
 
 class FakeFactory;
@@ -143,7 +153,7 @@ inline BehaviourResult FakeBehaviour::poll()
                           ? BehaviourResult::succeeded()
                           : BehaviourResult::failed(script_.type, "scripted", script_.progress);
   r.has_robot_pose = true;
-  r.robot_pose = Pose2D{1.0 * polls_, 2.0, 0.0};
+  r.robot_pose = script_.has_pose ? script_.pose : Pose2D{1.0 * polls_, 2.0, 0.0};
   return r;
 }
 

@@ -1,7 +1,7 @@
 /// @file test_executive_contingency.cpp
 /// Level 1, contingencies: retries (after relocalising Aligns), Reinstall and PickUpAgain (a
-/// misaligned placement, a drop noticed by a Goto, by an Align, during the install), and the
-/// repair when the component cannot be grasped where it fell.
+/// misaligned placement, drops noticed by a Goto, by an Align, during the install; the operator
+/// when the component cannot be picked up where it fell), and the Redock before an install.
 #include <algorithm>
 
 #include <gtest/gtest.h>
@@ -95,18 +95,107 @@ TEST_F(RecoveryTest, DropDuringTheInstallIsGraspedAgainAndReinstalled)
   EXPECT_EQ(ex->world().installed, (std::set<int>{0, 1, 2}));
 }
 
-TEST_F(RecoveryTest, DroppedComponentIsRetrievedAgainAfterRepair)
+TEST_F(RecoveryTest, ComponentDroppedTwiceOnOneDriveIsPickedUpTwice)
 {
-  // Not graspable where it fell: the step is repaired and the component fetched anew.
+  // Campaign run 46: the second drop went to a repair that fetched the component from its
+  // empty slot while it lay across the aisle.
+  auto ex = make();
+  factory_.add(INSTALL_GOTO_C1, Script::fail(FailureType::DROPPED), 2);
+  EXPECT_EQ(run(*ex), NodeStatus::SUCCEEDED);
+  EXPECT_EQ(planner_.repair_calls + planner_.replan_calls, 0);
+  EXPECT_TRUE(operator_.requests.empty());
+  EXPECT_EQ(modesOf("InstallComponent/Manipulate/c1"),
+            (std::vector<ManipulateMode>{ManipulateMode::GRASP, ManipulateMode::GRASP,
+                                         ManipulateMode::INSTALL}));
+  EXPECT_EQ(factory_.count(INSTALL_GOTO_C1), 3);
+  EXPECT_EQ(factory_.count("RetrieveComponent/Goto/c1"), 1);
+  EXPECT_EQ(ex->world().recoveries.contingency, 2);
+  EXPECT_EQ(ex->world().installed, (std::set<int>{0, 1, 2}));
+}
+
+TEST_F(RecoveryTest, ADropNotPickedUpWhereItFellGoesToTheOperatorNotThePlanner)
+{
+  // The grasp on the floor fails with its retries: the planner would fetch the component from
+  // its slot, where it is not.
   auto ex = make();
   factory_.add(INSTALL_GOTO_C1, Script::fail(FailureType::DROPPED));
-  factory_.add("InstallComponent/Manipulate/c1", Script::fail(FailureType::GRASP_FAILED), 1);
-  repairWith([](StepParams&) {});
+  factory_.add("InstallComponent/Manipulate/c1", Script::fail(FailureType::GRASP_FAILED), 3);
+  operator_.answers.push_back(Decision::abort());
+  EXPECT_EQ(run(*ex), NodeStatus::FAILED);
+  EXPECT_EQ(planner_.repair_calls + planner_.replan_calls, 0);
+  ASSERT_EQ(operator_.requests.size(), 1u);
+  const Failure& f = operator_.requests[0].failure;
+  EXPECT_EQ(f.type, FailureType::DROPPED);
+  EXPECT_EQ(f.component_id, "c1");
+  const std::string history = f.describe();
+  EXPECT_NE(history.find("c1 lies on the floor where it fell"), std::string::npos) << history;
+  EXPECT_EQ(modesOf("InstallComponent/Manipulate/c1"),
+            (std::vector<ManipulateMode>(3, ManipulateMode::GRASP)));
+  EXPECT_EQ(ex->world().carried, -1);
+}
+
+TEST_F(RecoveryTest, DropsBeyondThePickupAttemptsGoToTheOperator)
+{
+  ExecutiveConfig config;
+  config.pickup_attempts = 1;
+  auto ex = make(config);
+  factory_.add(INSTALL_GOTO_C1, Script::fail(FailureType::DROPPED), 2);
+  operator_.answers.push_back(Decision::abort());
+  EXPECT_EQ(run(*ex), NodeStatus::FAILED);
+  EXPECT_EQ(planner_.repair_calls + planner_.replan_calls, 0);
+  ASSERT_EQ(operator_.requests.size(), 1u);
+  EXPECT_EQ(operator_.requests[0].failure.type, FailureType::DROPPED);
+  EXPECT_EQ(modesOf("InstallComponent/Manipulate/c1"),
+            (std::vector<ManipulateMode>{ManipulateMode::GRASP}));
+}
+
+TEST_F(RecoveryTest, AnInstallAlignThatFindsTheBaseOffItsPoseDrivesBackFirst)
+{
+  // Campaign run 39: the Align after a 12 m drive found the base 0.5 m past its install pose,
+  // and the install went on from there.
+  ExecutiveConfig config;
+  config.redock_distance = 0.15;
+  config.redock_yaw = 0.2;
+  auto ex = make(config);
+  const Pose2D end = plan_.steps[1].install_path.back();
+  factory_.add("InstallComponent/Align/c1", Script::okAt(Pose2D{end.x + 0.5, end.y, end.yaw}));
   EXPECT_EQ(run(*ex), NodeStatus::SUCCEEDED);
-  EXPECT_EQ(planner_.repair_calls, 1);
-  EXPECT_FALSE(planner_.repair_failures[0].carrying);
-  EXPECT_EQ(factory_.count("RetrieveComponent/Goto/c1"), 2);
-  EXPECT_EQ(factory_.count("BraceStructure/Brace/c1"), 1);  // the brace held
+  EXPECT_EQ(startedFor("InstallComponent", "c1"),
+            (std::vector<std::string>{INSTALL_GOTO_C1, "InstallComponent/Align/c1",
+                                      INSTALL_GOTO_C1, "InstallComponent/Align/c1",
+                                      "InstallComponent/Manipulate/c1"}));
+  std::vector<BehaviourParams> gotos;
+  for (std::size_t i = 0; i < factory_.started.size(); ++i)
+    if (factory_.started[i] == INSTALL_GOTO_C1)
+      gotos.push_back(factory_.params[i]);
+  ASSERT_EQ(gotos.size(), 2u);
+  ASSERT_EQ(gotos[1].waypoints.size(), 1u);
+  EXPECT_DOUBLE_EQ(gotos[1].waypoints[0].x, end.x);
+  EXPECT_DOUBLE_EQ(gotos[1].waypoints[0].y, end.y);
+  EXPECT_TRUE(gotos[1].carrying);
+  EXPECT_EQ(planner_.repair_calls + planner_.replan_calls, 0);
+  EXPECT_EQ(ex->world().installed, (std::set<int>{0, 1, 2}));
+}
+
+TEST_F(RecoveryTest, ABaseCloseToItsPoseOrARedockThatCannotDriveGoesOnToTheInstall)
+{
+  ExecutiveConfig config;
+  config.redock_distance = 0.15;
+  config.redock_yaw = 0.2;
+  auto ex = make(config);
+  const Pose2D c1 = plan_.steps[1].install_path.back();
+  const Pose2D c2 = plan_.steps[2].install_path.back();
+  // c1: 10 cm off and turned 0.1 rad: within the tolerance. c2: turned 0.5 rad, and the drive
+  // back is blocked (with its retries): the install goes on from where the base stands.
+  factory_.add("InstallComponent/Align/c1", Script::okAt(Pose2D{c1.x, c1.y + 0.1, c1.yaw + 0.1}));
+  factory_.add("InstallComponent/Align/c2", Script::okAt(Pose2D{c2.x, c2.y, c2.yaw + 0.5}));
+  factory_.add("InstallComponent/Goto/c2", Script::ok());
+  factory_.add("InstallComponent/Goto/c2", Script::fail(FailureType::BLOCKED), 3);
+  EXPECT_EQ(run(*ex), NodeStatus::SUCCEEDED);
+  EXPECT_EQ(factory_.count(INSTALL_GOTO_C1), 1);
+  EXPECT_EQ(factory_.count("InstallComponent/Goto/c2"), 4);
+  EXPECT_EQ(factory_.count("InstallComponent/Manipulate/c2"), 1);
+  EXPECT_EQ(planner_.repair_calls + planner_.replan_calls, 0);
   EXPECT_EQ(ex->world().installed, (std::set<int>{0, 1, 2}));
 }
 

@@ -249,10 +249,10 @@ TEST_F(TemplateTest, SnapshotShowsTheTree)
   ex.tick();
   const auto nodes = ex.snapshot();
   // root + 2 x (AssembleComponent + 4 sub-tasks + 6 behaviours + the PickUpAgain fallbacks of
-  // the install drive and of the Align before the install (each a sequence of GRASP and the
-  // behaviour again) + the install's Reinstall fallback (a sequence of GRASP and INSTALL))
-  // + 1 Brace + 1 Reposition
-  ASSERT_EQ(nodes.size(), 1u + 2u * 20u + 2u);
+  // the install drive and of the Align before the install (each pickup_attempts = 3 nested
+  // sequences of GRASP and the behaviour again: 9 nodes) + the install's Reinstall fallback (a
+  // sequence of GRASP and INSTALL)) + 1 Brace + 1 Reposition
+  ASSERT_EQ(nodes.size(), 1u + 2u * (11u + 2u * 9u + 3u) + 2u);
   EXPECT_EQ(nodes[0].kind, "AssembleStructure");
   EXPECT_EQ(nodes[1].name, "AssembleComponent");
   EXPECT_EQ(nodes[1].parent, 0);

@@ -31,8 +31,14 @@ struct ExecutiveConfig
   bool operator_mode = false;
   /// Failure types that skip repair and re-plan and go to the operator (or fail the assembly):
   /// the planner cannot fix an emergency stop, a foreign preemption or a missing server.
+  /// DROPPED reaches them only when the component could not be picked up where it fell (see
+  /// pickup_attempts): the planner fetches components from their slots, and it lies elsewhere.
   std::set<FailureType> operator_only = {FailureType::ESTOP, FailureType::PREEMPTED,
-                                         FailureType::UNAVAILABLE};
+                                         FailureType::UNAVAILABLE, FailureType::DROPPED};
+  /// Level 1: how many times a component dropped in transit is grasped where it fell and the
+  /// interrupted behaviour run again, on one behaviour (each pick-up with the grasp's retries).
+  /// 0: never (the drop goes on up).
+  int pickup_attempts = 3;
   /// When true, BraceStructure / RepositionStructure run concurrently with RetrieveComponent
   /// (serial constraints: Brace before Reposition, both and Retrieve before Install).
   bool crane_parallel = false;
@@ -70,6 +76,15 @@ struct ExecutiveConfig
   /// drifted too close to its markers, or beside them, has them out of its camera's view. <= 0: off
   /// (the retry Aligns on the spot, after relocalise_on_retry's Align).
   double look_back_distance = 0.0;
+  /// Before the grasp at a slot (with align_before_grasp) and before the install: when the pose
+  /// the final Align corrected lies further than this (m) from the drive's end, or is turned
+  /// more than redock_yaw from it, the base drives straight back to the end (and Aligns there,
+  /// optional) before it manipulates. Optional: a drive there that fails is ignored. The
+  /// manipulation was planned from that pose, not from wherever the drift left the base.
+  /// <= 0: off (the core's default; executive_node turns it on).
+  double redock_distance = 0.0;
+  /// See redock_distance (rad; <= 0: the heading is not checked).
+  double redock_yaw = 0.0;
 
   /// The retry limits of `kind`.
   const RetryLimits& retryLimitsFor(BehaviourKind kind) const;

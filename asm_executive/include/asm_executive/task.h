@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -233,6 +234,33 @@ class ParallelTask : public TaskGroup
  public:
   /// An empty parallel group.
   explicit ParallelTask(std::string name) : TaskGroup(std::move(name), Mode::PARALLEL) {}
+};
+
+/// A sequence that is skipped when `skip` holds as it starts (checked again at every restart,
+/// e.g. after a retry): it then succeeds at once without starting its children. BehaviorTree's
+/// `_skipIf` precondition, for corrections that are only needed sometimes.
+class SkipIfTask : public SequenceTask
+{
+ public:
+  /// `skip` is asked at each start; a true answer makes the task succeed untouched.
+  SkipIfTask(std::string name, std::function<bool()> skip)
+      : SequenceTask(std::move(name)), skip_(std::move(skip))
+  {
+  }
+  std::string kind() const override { return "SkipIf"; }
+  /// True when the last start skipped the children.
+  bool skipped() const { return skipped_; }
+
+ protected:
+  void onStart() override { skipped_ = skip_ && skip_(); }
+  NodeStatus onTick() override
+  {
+    return skipped_ ? NodeStatus::SUCCEEDED : SequenceTask::onTick();
+  }
+
+ private:
+  std::function<bool()> skip_;
+  bool skipped_ = false;
 };
 
 }  // namespace asm_executive

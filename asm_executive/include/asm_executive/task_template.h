@@ -9,6 +9,7 @@
 ///       BraceStructure:      Brace(brace)            (no children when not needed)
 ///       RepositionStructure: Reposition(reposition)  (no children when not needed)
 ///       InstallComponent:    Goto(install_path) Align(install_markers)
+///                            [Redock: Goto(end of install_path) Align, when the base is off it]
 ///                            Manipulate(install_pose, connections)
 ///   every behaviour task:                  [Escalate(operator_only), Retry(limits of its kind)]
 #pragma once
@@ -100,11 +101,22 @@ class TaskTemplate
 
  private:
   void addLandmarks(const StepParams& step);
+  /// Builds the behaviour again for a pick-up: with `fallback` (the next pick-up) when not null.
+  using Rebuild = std::function<std::unique_ptr<Task>(std::unique_ptr<FailureHandler> fallback)>;
   /// For a behaviour that carries (`params.carrying`, a component): a level-1 fallback for
-  /// DROPPED that grasps the component where it fell, then runs `then` (the behaviour again);
-  /// nullptr for one that does not carry.
-  std::unique_ptr<FailureHandler> pickUpAgain(const BehaviourParams& params,
-                                              std::unique_ptr<Task> then);
+  /// DROPPED that grasps the component where it fell (with the grasp's retries), then runs
+  /// `then` (the behaviour again, itself with this fallback until
+  /// ExecutiveConfig::pickup_attempts pick-ups were made: `attempt` counts them). A grasp there
+  /// that fails after its retries is a DROPPED for the operator. nullptr for a behaviour that
+  /// does not carry.
+  std::unique_ptr<FailureHandler> pickUpAgain(const BehaviourParams& params, const Rebuild& then,
+                                              int attempt = 1);
+  /// With ExecutiveConfig::redock_distance: drive back to the end of `path` (then an optional
+  /// Align on `markers`) when the pose the last Align corrected is further from it than that
+  /// (or than redock_yaw), before the grasp or the install; skipped when close enough, and
+  /// optional (a drive there that fails leaves the base where it is, as without it).
+  void addRedock(SubTask& task, const BehaviourParams& base, const std::vector<int>& markers,
+                 const std::vector<Pose2D>& path);
   /// `markers` and landmarks(), sorted, without repeats.
   std::vector<int> withLandmarks(const std::vector<int>& markers) const;
   /// With ExecutiveConfig::look_back_distance: Goto `back`, an optional Align on withLandmarks
