@@ -130,8 +130,9 @@ bool loadConfig(const ros::NodeHandle& pnh, ExecutiveConfig& config, std::string
   if (!std::isfinite(config.redock_distance) || !std::isfinite(config.redock_yaw) ||
       config.redock_distance > 1.5 || config.redock_yaw > M_PI)
   {
-    error = "~redock_distance and ~redock_yaw: must be numbers, at most 1.5 m and pi rad (<= 0: "
-            "off)";
+    error =
+        "~redock_distance and ~redock_yaw: must be numbers, at most 1.5 m and pi rad (<= 0: "
+        "off)";
     return false;
   }
   if (config.retry_delay < 0.0)

@@ -351,7 +351,7 @@ void TaskTemplate::addFinalAlign(SubTask& task, const BehaviourParams& base,
 }
 
 void TaskTemplate::addRedock(SubTask& task, const BehaviourParams& base,
-                            const std::vector<int>& markers, const std::vector<Pose2D>& path)
+                             const std::vector<int>& markers, const std::vector<Pose2D>& path)
 {
   const ExecutiveConfig& cfg = *context_.config;
   if (cfg.redock_distance <= 0.0 || path.empty())
@@ -387,8 +387,8 @@ void TaskTemplate::addRedock(SubTask& task, const BehaviourParams& base,
   }
   // Optional: a base that cannot get there goes on from where it stands, as without it.
   redock->addHandler(std::make_unique<IgnoreHandler>(
-      std::set<FailureType>{FailureType::BLOCKED, FailureType::COLLISION_STOP,
-                            FailureType::STALLED, FailureType::TIMEOUT}));
+      std::set<FailureType>{FailureType::BLOCKED, FailureType::COLLISION_STOP, FailureType::STALLED,
+                            FailureType::TIMEOUT}));
   task.addChild(std::move(redock));
 }
 
@@ -427,10 +427,9 @@ std::unique_ptr<Task> TaskTemplate::lookAgain(const BehaviourParams& base, const
 
 std::unique_ptr<Task> TaskTemplate::buildDrive(const BehaviourParams& go)
 {
-  return buildBehaviour(
-      go, {},
-      pickUpAgain(go, [this, go](std::unique_ptr<FailureHandler> next)
-                  { return buildBehaviour(go, {}, std::move(next)); }));
+  return buildBehaviour(go, {},
+                        pickUpAgain(go, [this, go](std::unique_ptr<FailureHandler> next)
+                                    { return buildBehaviour(go, {}, std::move(next)); }));
 }
 
 std::unique_ptr<FailureHandler> TaskTemplate::pickUpAgain(const BehaviourParams& params,

@@ -27,7 +27,7 @@ struct Script
   bool succeed = true;
   FailureType type = FailureType::INTERNAL;
   double progress = 0.0;
-  bool forever = false;  ///< never ends (stays RUNNING)
+  bool forever = false;   ///< never ends (stays RUNNING)
   bool has_pose = false;  ///< report `pose` as the robot pose (else (polls, 2, 0))
   Pose2D pose;
 

@@ -160,10 +160,10 @@ TEST_F(RecoveryTest, AnInstallAlignThatFindsTheBaseOffItsPoseDrivesBackFirst)
   const Pose2D end = plan_.steps[1].install_path.back();
   factory_.add("InstallComponent/Align/c1", Script::okAt(Pose2D{end.x + 0.5, end.y, end.yaw}));
   EXPECT_EQ(run(*ex), NodeStatus::SUCCEEDED);
-  EXPECT_EQ(startedFor("InstallComponent", "c1"),
-            (std::vector<std::string>{INSTALL_GOTO_C1, "InstallComponent/Align/c1",
-                                      INSTALL_GOTO_C1, "InstallComponent/Align/c1",
-                                      "InstallComponent/Manipulate/c1"}));
+  EXPECT_EQ(
+      startedFor("InstallComponent", "c1"),
+      (std::vector<std::string>{INSTALL_GOTO_C1, "InstallComponent/Align/c1", INSTALL_GOTO_C1,
+                                "InstallComponent/Align/c1", "InstallComponent/Manipulate/c1"}));
   std::vector<BehaviourParams> gotos;
   for (std::size_t i = 0; i < factory_.started.size(); ++i)
     if (factory_.started[i] == INSTALL_GOTO_C1)

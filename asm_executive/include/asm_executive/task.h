@@ -253,10 +253,7 @@ class SkipIfTask : public SequenceTask
 
  protected:
   void onStart() override { skipped_ = skip_ && skip_(); }
-  NodeStatus onTick() override
-  {
-    return skipped_ ? NodeStatus::SUCCEEDED : SequenceTask::onTick();
-  }
+  NodeStatus onTick() override { return skipped_ ? NodeStatus::SUCCEEDED : SequenceTask::onTick(); }
 
  private:
   std::function<bool()> skip_;
