@@ -47,6 +47,8 @@ crane_parallel: false         # crane sub-tasks concurrent with RetrieveComponen
 dock_align: true              # drives stop at the run-in point, Align, then dock (corrects drift first)
 pre_align_distance: 1.5       # ... and Align on the way too, this far before the run-in point (if in view; 0: off)
 align_interval: 3.0           # ... and at waypoints every this many metres of path (if in view; 0: off)
+relocalise_on_retry: true     # before a retry of a blocked drive or a blind Align: an optional Align on every marker of the plan
+look_around: true             # a relocalising Align before a drive's retry that sees nothing: turn left, right, about and look again (without a load)
 look_back_distance: 0.4       # ... a run-in (or run-in-less end) Align that saw nothing backs out this far, looks, drives back, before each retry (0: off)
 align_before_grasp: true      # RetrieveComponent: Align on the component's markers before the grasp (false: Goto, grasp)
 redock_distance: 0.15         # before a grasp or install: the base that an Align found further than this (m) from the drive's end drives back to it (0: off)

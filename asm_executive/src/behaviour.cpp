@@ -160,6 +160,8 @@ void BehaviourTask::onStart()
   ++starts_;
   progress_ = 0.0;
   started_at_ = clock_.now();
+  if (bind_)
+    bind_(params_, world_);
   const InFlight::Op op = gripperOp(params_);
   if (op != InFlight::Op::NONE)
   {

@@ -60,6 +60,8 @@ std::string ExecutiveConfig::describe() const
     << " m of path: " << (dock_align && align_interval > 0 ? "on" : "off") << "\n";
   s << "align on any marker before retrying a blocked Goto or a blind Align: "
     << (relocalise_on_retry ? "on" : "off") << "\n";
+  s << "turn and look around when that Align sees nothing (without a load): "
+    << (relocalise_on_retry && look_around ? "on" : "off") << "\n";
   s << "back out " << look_back_distance << " m and look again before retrying a blind docking "
     << "Align: " << (dock_align && look_back_distance > 0 ? "on" : "off") << "\n";
   s << "pick up a dropped component where it fell: up to " << pickup_attempts << " times\n";

@@ -109,6 +109,7 @@ bool loadConfig(const ros::NodeHandle& pnh, ExecutiveConfig& config, std::string
   pnh.param("pre_align_distance", config.pre_align_distance, 1.5);
   pnh.param("align_interval", config.align_interval, 3.0);
   pnh.param("relocalise_on_retry", config.relocalise_on_retry, true);
+  pnh.param("look_around", config.look_around, true);
   pnh.param("look_back_distance", config.look_back_distance, 0.4);
   if (!std::isfinite(config.look_back_distance) || config.look_back_distance > 1.5)
   {

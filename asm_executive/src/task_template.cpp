@@ -425,6 +425,60 @@ std::unique_ptr<Task> TaskTemplate::lookAgain(const BehaviourParams& base, const
   return seq;
 }
 
+std::unique_ptr<Task> TaskTemplate::lookAround(const BehaviourParams& look)
+{
+  struct Sight
+  {
+    bool seen = false;
+    bool known = false;  ///< the base's pose is known (else it does not turn: to where?)
+    Pose2D from;
+  };
+  auto sight = std::make_shared<Sight>();
+  const WorldState* world = context_.world;
+  // Never skipped: its start forgets what an earlier use saw and where the base stood.
+  auto t = std::make_unique<SkipIfTask>(
+      "LookAround",
+      [sight, world]
+      {
+        *sight = Sight{false, world->has_robot_pose, world->robot_pose};
+        return false;
+      });
+  auto align = [this, &look, sight]
+  {
+    auto a =
+        behaviourTask(look, [sight](WorldState&, const BehaviourResult&) { sight->seen = true; });
+    a->addHandler(std::make_unique<IgnoreHandler>(
+        std::set<FailureType>{FailureType::MARKERS_NOT_VISIBLE, FailureType::MISALIGNED}));
+    return a;
+  };
+  t->addChild(align());
+  for (const double turn : {M_PI / 2.0, -M_PI / 2.0, M_PI})
+  {
+    auto again =
+        std::make_unique<SkipIfTask>("Turn", [sight] { return sight->seen || !sight->known; });
+    BehaviourParams go = look;
+    go.kind = BehaviourKind::GOTO;
+    go.markers.clear();
+    auto g = behaviourTask(go);
+    // In place, from the heading the base had when it began to look (odometry: no Align
+    // corrected it since).
+    g->setBind(
+        [sight, turn](BehaviourParams& p, const WorldState&)
+        {
+          p.waypoints = {Pose2D{sight->from.x, sight->from.y,
+                                std::remainder(sight->from.yaw + turn, 2.0 * M_PI)}};
+        });
+    again->addChild(std::move(g));
+    again->addChild(align());
+    // A turn the base cannot make (something beside it) is skipped.
+    again->addHandler(std::make_unique<IgnoreHandler>(
+        std::set<FailureType>{FailureType::BLOCKED, FailureType::COLLISION_STOP,
+                              FailureType::STALLED, FailureType::TIMEOUT}));
+    t->addChild(std::move(again));
+  }
+  return t;
+}
+
 std::unique_ptr<Task> TaskTemplate::buildDrive(const BehaviourParams& go)
 {
   return buildBehaviour(go, {},
@@ -593,7 +647,9 @@ std::unique_ptr<Task> TaskTemplate::buildBehaviour(const BehaviourParams& params
     // re-plans of the same put-back).
     if (params.kind == BehaviourKind::RETURN_COMPONENT)
       after.insert(FailureType::GRASP_FAILED);
-    retry->setPrepare(buildOptionalAlign(look), after);
+    retry->setPrepare(
+        drives && cfg.look_around && !params.carrying ? lookAround(look) : buildOptionalAlign(look),
+        after);
   }
   t->addHandler(std::move(retry));
   return t;

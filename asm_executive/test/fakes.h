@@ -31,12 +31,22 @@ struct Script
   bool has_pose = false;  ///< report `pose` as the robot pose (else (polls, 2, 0))
   Pose2D pose;
 
-  static Script ok(int polls = 1) { return Script{polls, true, FailureType::INTERNAL, 1.0, false}; }
+  static Script make(int polls, bool succeed, FailureType type, double progress, bool forever)
+  {
+    Script s;
+    s.polls = polls;
+    s.succeed = succeed;
+    s.type = type;
+    s.progress = progress;
+    s.forever = forever;
+    return s;
+  }
+  static Script ok(int polls = 1) { return make(polls, true, FailureType::INTERNAL, 1.0, false); }
   static Script fail(FailureType t, int polls = 1, double progress = 0.3)
   {
-    return Script{polls, false, t, progress, false};
+    return make(polls, false, t, progress, false);
   }
-  static Script hang() { return Script{1, true, FailureType::INTERNAL, 0.0, true}; }
+  static Script hang() { return make(1, true, FailureType::INTERNAL, 0.0, true); }
   /// Succeeds, reporting the robot at `at`.
   static Script okAt(const Pose2D& at)
   {

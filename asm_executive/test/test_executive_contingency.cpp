@@ -3,6 +3,7 @@
 /// misaligned placement, drops noticed by a Goto, by an Align, during the install; the operator
 /// when the component cannot be picked up where it fell), and the Redock before an install.
 #include <algorithm>
+#include <cmath>
 
 #include <gtest/gtest.h>
 
@@ -269,4 +270,56 @@ TEST_F(RecoveryTest, APutBackOutOfReachAlignsOnAnyMarkerBeforeItsRetry)
   EXPECT_EQ(ex->world().carried, -1);
   EXPECT_EQ(ex->world().installed, (std::set<int>{0, 1, 2}));
   EXPECT_EQ(planner_.replan_calls, 1);  // the retry did it: no second re-plan
+}
+
+TEST_F(RecoveryTest, ABlindBaseBlockedWithoutALoadTurnsAndLooksAroundBeforeItsRetry)
+{
+  // Campaign run 34: blocked facing away from every marker, 35 cm from where it believed, the
+  // base kept its belief through every retry, repair and re-plan.
+  ExecutiveConfig config;
+  config.relocalise_on_retry = true;
+  config.look_around = true;
+  auto ex = make(config);
+  const std::string retrieve_goto = "RetrieveComponent/Goto/c1";
+  const std::string retrieve_align = "RetrieveComponent/Align/c1";
+  factory_.add(retrieve_goto, Script::fail(FailureType::BLOCKED));  // stops at (1, 2, 0)
+  // Blind on the spot and after the quarter turn left; the quarter turn right sees a marker.
+  factory_.add(retrieve_align, Script::fail(FailureType::MARKERS_NOT_VISIBLE), 2);
+  EXPECT_EQ(run(*ex), NodeStatus::SUCCEEDED);
+  EXPECT_EQ(startedFor("RetrieveComponent", "c1"),
+            (std::vector<std::string>{retrieve_goto, retrieve_align, retrieve_goto, retrieve_align,
+                                      retrieve_goto, retrieve_align, retrieve_goto, retrieve_align,
+                                      "RetrieveComponent/Manipulate/c1"}));
+  std::vector<BehaviourParams> gotos;
+  for (std::size_t i = 0; i < factory_.started.size(); ++i)
+    if (factory_.started[i] == retrieve_goto)
+      gotos.push_back(factory_.params[i]);
+  ASSERT_EQ(gotos.size(), 4u);
+  for (int k : {1, 2})  // the turns: in place where the Goto stopped
+  {
+    ASSERT_EQ(gotos[k].waypoints.size(), 1u);
+    EXPECT_DOUBLE_EQ(gotos[k].waypoints[0].x, 1.0);
+    EXPECT_DOUBLE_EQ(gotos[k].waypoints[0].y, 2.0);
+  }
+  EXPECT_NEAR(gotos[1].waypoints[0].yaw, M_PI / 2.0, 1e-12);
+  EXPECT_NEAR(gotos[2].waypoints[0].yaw, -M_PI / 2.0, 1e-12);
+  ASSERT_EQ(gotos[3].waypoints.size(), gotos[0].waypoints.size());  // the retry: the plan's
+  EXPECT_DOUBLE_EQ(gotos[3].waypoints.back().x, gotos[0].waypoints.back().x);
+  EXPECT_EQ(ex->world().recoveries.contingency, 1);
+  EXPECT_EQ(planner_.repair_calls + planner_.replan_calls, 0);
+}
+
+TEST_F(RecoveryTest, ABlindBaseWithALoadDoesNotTurnAround)
+{
+  ExecutiveConfig config;
+  config.relocalise_on_retry = true;
+  config.look_around = true;
+  auto ex = make(config);
+  factory_.add(INSTALL_GOTO_C1, Script::fail(FailureType::BLOCKED));
+  factory_.add("InstallComponent/Align/c1", Script::fail(FailureType::MARKERS_NOT_VISIBLE));
+  EXPECT_EQ(run(*ex), NodeStatus::SUCCEEDED);
+  EXPECT_EQ(
+      startedFor("InstallComponent", "c1"),
+      (std::vector<std::string>{INSTALL_GOTO_C1, "InstallComponent/Align/c1", INSTALL_GOTO_C1,
+                                "InstallComponent/Align/c1", "InstallComponent/Manipulate/c1"}));
 }

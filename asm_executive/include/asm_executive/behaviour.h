@@ -128,7 +128,13 @@ class BehaviourTask : public Task
                 const Clock& clock, double timeout = 0.0, Effect on_success = {},
                 const std::function<void()>* journal = nullptr);
 
-  /// The parameters it runs with.
+  /// Fills parameters from the world as the behaviour starts (e.g. a turn from where the base
+  /// stands then).
+  using Bind = std::function<void(BehaviourParams&, const WorldState&)>;
+  /// Sets the Bind run at each start, before the goal goes out.
+  void setBind(Bind bind) { bind_ = std::move(bind); }
+
+  /// The parameters it runs with (as bound at the last start).
   const BehaviourParams& params() const { return params_; }
   /// How many times it was started (1 + retries).
   int starts() const { return starts_; }
@@ -148,6 +154,7 @@ class BehaviourTask : public Task
   const Clock& clock_;
   double timeout_;
   Effect on_success_;
+  Bind bind_;
   const std::function<void()>* journal_;
   std::unique_ptr<Behaviour> behaviour_;
   double started_at_ = 0.0;

@@ -69,6 +69,14 @@ struct ExecutiveConfig
   /// and the retry (and a repair after it) then starts from where it really is. Off in the
   /// core's defaults; executive_node turns it on.
   bool relocalise_on_retry = false;
+  /// With relocalise_on_retry, for a drive without a load: when that Align sees no marker, the
+  /// base turns in place a quarter turn left, a quarter turn right of where it faced, then about,
+  /// with an optional Align after each turn, until one sees a marker (turns it cannot make are
+  /// skipped). A base blocked facing away from every marker kept its wrong belief through
+  /// every retry, repair and re-plan (campaign run 34: 35 cm off, 18 blind Aligns). Not with a
+  /// load: a carried beam swept round was never checked. Off in the core's defaults;
+  /// executive_node turns it on.
+  bool look_around = false;
   /// With dock_align: before each retry of the Align at a run-in point that saw none of its
   /// markers, the base backs out this far (m) along the docking line, Aligns on any marker in
   /// view there (optional) and drives back to the run-in point; the same straight back from the

@@ -124,6 +124,10 @@ class TaskTemplate
   /// beside them, sees them from further back); nullptr when off.
   std::unique_ptr<Task> lookAgain(const BehaviourParams& base, const Pose2D& back,
                                   const Pose2D& here, const std::vector<int>& markers);
+  /// ExecutiveConfig::look_around: the optional Align `look`, then while none has seen a
+  /// marker: turn in place a quarter left, a quarter right, about (from the heading at the
+  /// start; a turn that fails is skipped), each followed by `look`.
+  std::unique_ptr<Task> lookAround(const BehaviourParams& look);
   /// buildOptionalAlign without the fallback.
   std::unique_ptr<BehaviourTask> optionalAlign(const BehaviourParams& params);
   /// The behaviour task alone, with only the escalation of ExecutiveConfig::operator_only (every
