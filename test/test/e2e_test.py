@@ -10,7 +10,8 @@ install to the kill); kill_on (install | carrying: the delay starts once the rob
 component | installing: the kill lands in an install the simulator runs, which the respawned
 executive must learn of from the gripper); kill_hard (SIGKILL, not a shutdown request);
 operator_retry (answer operator requests with RETRY after CLEAR_ESTOP); timeout (wall s); plan_time_limit (wall s of the first
-plan, default 60); log (write the run record there)."""
+plan, default 60); expect_applied (every fault must also have taken effect, not only fired); log
+(write the run record there)."""
 import json
 import subprocess
 import sys
@@ -74,6 +75,9 @@ class EndToEnd(unittest.TestCase):
         for f in rec['faults']:
             self.assertTrue(f['fired'], 'fault %d %s never fired:\n%s' % (f['id'], f['type'],
                                                                          summary))
+            if rospy.get_param('~expect_applied', False):
+                self.assertTrue(f['applied'], 'fault %d %s fired but never took effect:\n%s'
+                                % (f['id'], f['type'], summary))
         for e in rec['events']:
             self.assertTrue(e['ok'], '%s failed' % e['event'])
             if rospy.get_param('~kill_on', 'install') in ('carrying', 'installing'):
