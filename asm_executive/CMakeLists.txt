@@ -29,6 +29,7 @@ add_library(asm_executive_core
   src/recovery_handlers.cpp
   src/assembly_tasks.cpp
   src/task_template.cpp
+  src/task_template_contingency.cpp
   src/snapshot.cpp
   src/progress.cpp
   src/executive.cpp
