@@ -57,6 +57,10 @@ class RunMonitor(object):
         self.operator_requests = []
         self._last_counts = None
         self._step_states = {}
+        # Results heard before their goals: the goal and result topics are separate
+        # connections, and a behaviour that ends at once (an install, an Align) can have its
+        # result delivered first. Kept by goal id until the goal arrives.
+        self._early_results = {}
         self._subs = []
         for kind, (goal_t, result_t) in BEHAVIOURS.items():
             self._subs.append(rospy.Subscriber('/sim/%s/goal' % kind, goal_t, self._on_goal,
@@ -108,11 +112,15 @@ class RunMonitor(object):
                 entry['pose_start'] = _pose(self.state.true_pose)
             self.behaviours.append(entry)
             self.by_goal_id[msg.goal_id.id] = entry
+            early = self._early_results.pop(msg.goal_id.id, None)
+        if early is not None:
+            self._on_result(early, kind)
 
     def _on_result(self, msg, kind):
         with self.lock:
             entry = self.by_goal_id.get(msg.status.goal_id.id)
             if entry is None:
+                self._early_results[msg.status.goal_id.id] = msg
                 return
             entry['end'] = msg.header.stamp.to_sec() or self._now()
             entry['code'] = msg.result.outcome.name or GoalStatus.to_string(msg.status.status)
