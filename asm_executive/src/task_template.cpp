@@ -382,9 +382,10 @@ std::unique_ptr<Task> TaskTemplate::buildOptionalAlign(const BehaviourParams& pa
   return align(pickUpAgain(params, align));
 }
 
-std::unique_ptr<BehaviourTask> TaskTemplate::optionalAlign(const BehaviourParams& params)
+std::unique_ptr<BehaviourTask> TaskTemplate::optionalAlign(const BehaviourParams& params,
+                                                           BehaviourTask::Effect on_seen)
 {
-  auto t = behaviourTask(params);
+  auto t = behaviourTask(params, std::move(on_seen));
   t->addHandler(std::make_unique<IgnoreHandler>(
       std::set<FailureType>{FailureType::MARKERS_NOT_VISIBLE, FailureType::MISALIGNED}));
   return t;

@@ -3,11 +3,20 @@
 /// PickUpAgain and Redock (and buildDrive, a Goto with its PickUpAgain).
 #include <cmath>
 #include <memory>
+#include <set>
 
 #include "asm_executive/task_template.h"
 
 namespace asm_executive
 {
+namespace
+{
+/// The ways a drive fails when the base cannot make it (something in the way, wheels stuck,
+/// too slow): what an optional correction drive (Redock, a LookAround turn) may ignore.
+const std::set<FailureType> DRIVE_NOT_MADE = {FailureType::BLOCKED, FailureType::COLLISION_STOP,
+                                              FailureType::STALLED, FailureType::TIMEOUT};
+}  // namespace
+
 void TaskTemplate::addRedock(SubTask& task, const BehaviourParams& base,
                              const std::vector<int>& markers, const std::vector<Pose2D>& path)
 {
@@ -44,9 +53,7 @@ void TaskTemplate::addRedock(SubTask& task, const BehaviourParams& base,
     redock->addChild(buildOptionalAlign(look));
   }
   // Optional: a base that cannot get there goes on from where it stands, as without it.
-  redock->addHandler(std::make_unique<IgnoreHandler>(
-      std::set<FailureType>{FailureType::BLOCKED, FailureType::COLLISION_STOP, FailureType::STALLED,
-                            FailureType::TIMEOUT}));
+  redock->addHandler(std::make_unique<IgnoreHandler>(DRIVE_NOT_MADE));
   task.addChild(std::move(redock));
 }
 
@@ -96,11 +103,8 @@ std::unique_ptr<Task> TaskTemplate::lookAround(const BehaviourParams& look)
       });
   auto align = [this, &look, sight]
   {
-    auto a =
-        behaviourTask(look, [sight](WorldState&, const BehaviourResult&) { sight->seen = true; });
-    a->addHandler(std::make_unique<IgnoreHandler>(
-        std::set<FailureType>{FailureType::MARKERS_NOT_VISIBLE, FailureType::MISALIGNED}));
-    return a;
+    return optionalAlign(look,
+                         [sight](WorldState&, const BehaviourResult&) { sight->seen = true; });
   };
   t->addChild(align());
   for (const double turn : {M_PI / 2.0, -M_PI / 2.0, M_PI})
@@ -122,9 +126,7 @@ std::unique_ptr<Task> TaskTemplate::lookAround(const BehaviourParams& look)
     again->addChild(std::move(g));
     again->addChild(align());
     // A turn the base cannot make (something beside it) is skipped.
-    again->addHandler(std::make_unique<IgnoreHandler>(
-        std::set<FailureType>{FailureType::BLOCKED, FailureType::COLLISION_STOP,
-                              FailureType::STALLED, FailureType::TIMEOUT}));
+    again->addHandler(std::make_unique<IgnoreHandler>(DRIVE_NOT_MADE));
     t->addChild(std::move(again));
   }
   return t;

@@ -248,8 +248,6 @@ class SkipIfTask : public SequenceTask
   {
   }
   std::string kind() const override { return "SkipIf"; }
-  /// True when the last start skipped the children.
-  bool skipped() const { return skipped_; }
 
  protected:
   void onStart() override { skipped_ = skip_ && skip_(); }

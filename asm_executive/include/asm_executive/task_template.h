@@ -128,8 +128,9 @@ class TaskTemplate
   /// marker: turn in place a quarter left, a quarter right, about (from the heading at the
   /// start; a turn that fails is skipped), each followed by `look`.
   std::unique_ptr<Task> lookAround(const BehaviourParams& look);
-  /// buildOptionalAlign without the fallback.
-  std::unique_ptr<BehaviourTask> optionalAlign(const BehaviourParams& params);
+  /// buildOptionalAlign without the fallback; `on_seen` runs when the Align saw its markers.
+  std::unique_ptr<BehaviourTask> optionalAlign(const BehaviourParams& params,
+                                               BehaviourTask::Effect on_seen = {});
   /// The behaviour task alone, with only the escalation of ExecutiveConfig::operator_only (every
   /// behaviour task has it; buildBehaviour adds the retries, buildOptionalAlign its ignore).
   std::unique_ptr<BehaviourTask> behaviourTask(const BehaviourParams& params,
