@@ -91,22 +91,48 @@ std::vector<Pose2D> retracePath(const Pose2D& from, const std::vector<Pose2D>& d
   return out;
 }
 
+PreparedMotion DrivePlanner::prepare(const Pose2D& a, const Pose2D& b) const
+{
+  PreparedMotion p;
+  p.a = a;
+  p.b = b;
+  p.radius = world_.footprintRadius();
+  if (!options_.skid_steer)
+  {
+    p.yaw_change = std::remainder(b.yaw - a.yaw, 2.0 * M_PI);
+    return p;
+  }
+  p.motion = segmentMotion(a, b, options_.max_reverse);
+  const double r = std::max(p.radius, 1e-3);
+  p.turn_start_length = std::fabs(p.motion.turn_start) * r;
+  p.turn_end_length = std::fabs(p.motion.turn_end) * r;
+  p.total = p.turn_start_length + p.motion.length + p.turn_end_length;
+  return p;
+}
+
 Pose2D DrivePlanner::interpolate(const Pose2D& a, const Pose2D& b, double t) const
 {
   if (t >= 1.0)
     return b;
+  return interpolate(prepare(a, b), t);
+}
+
+Pose2D DrivePlanner::interpolate(const PreparedMotion& p, double t) const
+{
+  const Pose2D& a = p.a;
+  const Pose2D& b = p.b;
+  if (t >= 1.0)
+    return b;
   if (!options_.skid_steer)
     return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y),
-            std::remainder(a.yaw + t * std::remainder(b.yaw - a.yaw, 2.0 * M_PI), 2.0 * M_PI)};
-  const SegmentMotion m = segmentMotion(a, b, options_.max_reverse);
-  const double r = std::max(world_.footprintRadius(), 1e-3);
-  const double t1 = std::fabs(m.turn_start) * r;
+            std::remainder(a.yaw + t * p.yaw_change, 2.0 * M_PI)};
+  const SegmentMotion& m = p.motion;
+  const double t1 = p.turn_start_length;
   const double t2 = m.length;
-  const double t3 = std::fabs(m.turn_end) * r;
-  const double total = t1 + t2 + t3;
-  if (total <= 0.0)
+  const double t3 = p.turn_end_length;
+  if (p.total <= 0.0)
     return b;
-  double s = t * total;
+  double s = t * p.total;
   if (s <= t1)
     return {a.x, a.y, std::remainder(a.yaw + m.turn_start * (s / t1), 2.0 * M_PI)};
   s -= t1;
@@ -121,18 +147,18 @@ Pose2D DrivePlanner::interpolate(const Pose2D& a, const Pose2D& b, double t) con
 
 int DrivePlanner::steps(const Pose2D& a, const Pose2D& b, double step) const
 {
+  return steps(prepare(a, b), step);
+}
+
+int DrivePlanner::steps(const PreparedMotion& p, double step) const
+{
   // Translation plus radius times rotation bounds every footprint point's displacement.
-  const double radius = world_.footprintRadius();
-  double d = std::hypot(b.x - a.x, b.y - a.y);
+  const double radius = p.radius;
+  double d;
   if (options_.skid_steer)
-  {
-    const SegmentMotion m = segmentMotion(a, b, options_.max_reverse);
-    d = m.length + radius * (std::fabs(m.turn_start) + std::fabs(m.turn_end));
-  }
+    d = p.motion.length + radius * (std::fabs(p.motion.turn_start) + std::fabs(p.motion.turn_end));
   else
-  {
-    d += radius * std::fabs(std::remainder(b.yaw - a.yaw, 2.0 * M_PI));
-  }
+    d = std::hypot(p.b.x - p.a.x, p.b.y - p.a.y) + radius * std::fabs(p.yaw_change);
   return std::max(1, static_cast<int>(std::ceil(d / step - EPS)));
 }
 

@@ -166,16 +166,15 @@ class WorldMotionValidator : public ob::MotionValidator
       ++invalid_;
       return false;
     }
-    const Pose2D a = poseOf(s1);
-    const Pose2D b = poseOf(s2);
-    const int n = planner_.steps(a, b, planner_.options().resolution);
+    const PreparedMotion m = planner_.prepare(poseOf(s1), poseOf(s2));
+    const int n = planner_.steps(m, planner_.options().resolution);
     for (int i = 1; i <= n; ++i)
     {
-      if (planner_.poseFree(planner_.interpolate(a, b, static_cast<double>(i) / n)))
+      if (planner_.poseFree(planner_.interpolate(m, static_cast<double>(i) / n)))
         continue;
       last_valid.second = static_cast<double>(i - 1) / n;
       if (last_valid.first)
-        setPose(last_valid.first, planner_.interpolate(a, b, last_valid.second));
+        setPose(last_valid.first, planner_.interpolate(m, last_valid.second));
       ++invalid_;
       return false;
     }
@@ -241,8 +240,9 @@ double DrivePlanner::pathLength(const std::vector<Pose2D>& path)
 
 bool DrivePlanner::marginExempt(const Pose2D& p) const
 {
+  const double r2 = options_.margin_exempt_radius * options_.margin_exempt_radius;
   for (const Pose2D& e : exempt_)
-    if (std::hypot(p.x - e.x, p.y - e.y) < options_.margin_exempt_radius)
+    if ((p.x - e.x) * (p.x - e.x) + (p.y - e.y) * (p.y - e.y) < r2)
       return true;
   return false;
 }
@@ -266,21 +266,22 @@ bool DrivePlanner::motionFree(const Pose2D& a, const Pose2D& b) const
 {
   if (!poseFree(b))
     return false;
+  const PreparedMotion m = prepare(a, b);
   if (options_.skid_steer)
   {
     // The poses where the turns meet the drive are the sweep's extremes: always checked.
-    const SegmentMotion m = segmentMotion(a, b, options_.max_reverse);
-    if (m.length > 0.0 && (!poseFree({a.x, a.y, m.heading}) || !poseFree({b.x, b.y, m.heading})))
+    const SegmentMotion& s = m.motion;
+    if (s.length > 0.0 && (!poseFree({a.x, a.y, s.heading}) || !poseFree({b.x, b.y, s.heading})))
       return false;
   }
-  const int n = steps(a, b, options_.resolution);
+  const int n = steps(m, options_.resolution);
   // Coarse to fine (odd multiples of each power of two): collisions show up early.
   int top = 1;
   while (2 * top < n)
     top *= 2;
   for (int stride = top; stride >= 1; stride /= 2)
     for (int i = stride; i < n; i += 2 * stride)
-      if (!poseFree(interpolate(a, b, static_cast<double>(i) / n)))
+      if (!poseFree(interpolate(m, static_cast<double>(i) / n)))
         return false;
   return true;
 }
@@ -295,9 +296,10 @@ double DrivePlanner::pathClearance(const std::vector<Pose2D>& path, double cap) 
   {
     const Pose2D& a = path[k - 1];
     const Pose2D& b = path[k];
-    const int n = steps(a, b, options_.clearance_step);
+    const PreparedMotion m = prepare(a, b);
+    const int n = steps(m, options_.clearance_step);
     for (int i = 1; i <= n && best > 0.0; ++i)
-      best = world_.clearance(interpolate(a, b, static_cast<double>(i) / n), best);
+      best = world_.clearance(interpolate(m, static_cast<double>(i) / n), best);
   }
   return best;
 }

@@ -5,7 +5,6 @@
 #include <cstdint>
 #include <limits>
 
-#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
@@ -18,12 +17,50 @@ using Object = fcl::CollisionObjectd;
 
 constexpr double MIN_EXTENT = 0.01;  // no degenerate FCL boxes
 
-fcl::Transform3d transformOf(const WorldBox& b)
+/// cos and sin of the last yaw asked for: a pose check places the base and the carried
+/// component (twice each with two query shapes) at the same few yaws.
+struct Trig
 {
+  double yaw = std::numeric_limits<double>::quiet_NaN();
+  double c = 1.0;
+  double s = 0.0;
+
+  void of(double angle)
+  {
+    if (angle == yaw)
+      return;
+    yaw = angle;
+    c = std::cos(angle);
+    s = std::sin(angle);
+  }
+};
+
+/// The box's pose, rotated by the yaw whose cosine and sine are c and s. The rotation is
+/// computed term by term as Eigen::AngleAxisd(yaw, UnitZ()).toRotationMatrix() computes it, so
+/// that every collision answer is bit for bit what it was with it.
+fcl::Transform3d transformOf(const WorldBox& b, double c, double s)
+{
+  const double sx = s * 0.0, sy = s * 0.0, sz = s * 1.0;
+  const double c1x = (1.0 - c) * 0.0, c1y = (1.0 - c) * 0.0, c1z = (1.0 - c) * 1.0;
   fcl::Transform3d t = fcl::Transform3d::Identity();
-  t.linear() = Eigen::AngleAxisd(b.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  Eigen::Matrix3d r;
+  r(0, 1) = c1x * 0.0 - sz;
+  r(1, 0) = c1x * 0.0 + sz;
+  r(0, 2) = c1x * 1.0 + sy;
+  r(2, 0) = c1x * 1.0 - sy;
+  r(1, 2) = c1y * 1.0 - sx;
+  r(2, 1) = c1y * 1.0 + sx;
+  r(0, 0) = c1x * 0.0 + c;
+  r(1, 1) = c1y * 0.0 + c;
+  r(2, 2) = c1z * 1.0 + c;
+  t.linear() = r;
   t.translation() = fcl::Vector3d(b.x, b.y, 0.5 * b.height);
   return t;
+}
+
+fcl::Transform3d transformOf(const WorldBox& b)
+{
+  return transformOf(b, std::cos(b.yaw), std::sin(b.yaw));
 }
 
 std::shared_ptr<fcl::Boxd> shapeOf(const WorldBox& b, double shrink = 0.0)
@@ -47,60 +84,47 @@ void place(Object& o, const WorldBox& b)
   o.computeAABB();
 }
 
-/// World objects carry index + 1 as user data; query objects carry none (-1).
-int indexOf(const Object* o)
+void place(Object& o, const WorldBox& b, Trig& trig)
 {
-  return static_cast<int>(reinterpret_cast<intptr_t>(o->getUserData())) - 1;
+  trig.of(b.yaw);
+  o.setTransform(transformOf(b, trig.c, trig.s));
+  o.computeAABB();
 }
 
-struct CollideData
+/// An object's AABB in the plane (every box spans z from the floor up, so z always overlaps).
+struct FlatBox
 {
-  const char* active;
-  bool first_only;
-  int best = -1;  // lowest colliding index so far
+  double min_x, min_y, max_x, max_y;
 };
 
-bool collideCallback(Object* a, Object* b, void* cdata)
+FlatBox flatBox(const fcl::AABBd& b)
 {
-  auto* d = static_cast<CollideData*>(cdata);
-  const int i = std::max(indexOf(a), indexOf(b));
-  if (i < 0 || !d->active[i] || (d->best >= 0 && i >= d->best))
-    return false;
-  fcl::CollisionRequestd request;
-  fcl::CollisionResultd result;
-  if (fcl::collide(a, b, request, result) == 0)
-    return false;
-  d->best = i;
-  return d->first_only;
+  return {b.min_[0], b.min_[1], b.max_[0], b.max_[1]};
 }
 
-struct DistanceData
+/// Lowest-index object among `active` colliding with `query`, or -1. `list` holds the counted
+/// objects' indices in ascending order, so the first hit is the lowest. (A flat scan of the
+/// objects' AABBs: with a few dozen boxes it is several times cheaper than FCL's dynamic AABB
+/// tree, and it asks the narrow phase the same pairs, in the tree's argument order.)
+int collide(const std::vector<int>& list, const std::vector<FlatBox>& boxes,
+            const std::vector<std::unique_ptr<Object>>& objects, Object& query, const char* active)
 {
-  const char* active;
-  double min;
-};
-
-bool distanceCallback(Object* a, Object* b, void* cdata, double& dist)
-{
-  auto* d = static_cast<DistanceData*>(cdata);
-  const int i = std::max(indexOf(a), indexOf(b));
-  if (i >= 0 && d->active[i])
+  const FlatBox q = flatBox(query.getAABB());
+  for (std::size_t k = 0; k < list.size(); ++k)
   {
-    fcl::DistanceRequestd request;
-    fcl::DistanceResultd result;
-    d->min = std::min(d->min, std::max(0.0, fcl::distance(a, b, request, result)));
+    const FlatBox& b = boxes[k];
+    // fcl::AABB::overlap in the plane.
+    if (b.min_x > q.max_x || b.min_y > q.max_y || b.max_x < q.min_x || b.max_y < q.min_y)
+      continue;
+    const int i = list[k];
+    if (!active[i])
+      continue;
+    fcl::CollisionRequestd request;
+    fcl::CollisionResultd result;
+    if (fcl::collide(objects[i].get(), &query, request, result) != 0)
+      return i;
   }
-  dist = d->min;
-  return d->min <= 0.0;
-}
-
-/// Lowest-index object among `active` colliding with `query`, or -1; any one when `first_only`.
-int collide(const fcl::DynamicAABBTreeCollisionManagerd& manager, Object& query, const char* active,
-            bool first_only)
-{
-  CollideData data{active, first_only};
-  manager.collide(&query, &data, collideCallback);
-  return data.best;
+  return -1;
 }
 
 double topOf(const Component& c)
@@ -112,7 +136,10 @@ double topOf(const Component& c)
 
 struct MotionWorld::Impl
 {
-  fcl::DynamicAABBTreeCollisionManagerd manager;
+  std::vector<int> counted;                      // indices of the counted objects, ascending
+  std::vector<FlatBox> counted_boxes;            // their AABBs, parallel to `counted`
+  Trig robot_trig;                               // the base's yaw
+  Trig carried_trig;                             // the carried component's yaw
   std::vector<std::unique_ptr<Object>> objects;  // parallel to MotionWorld::objects_
   std::unique_ptr<Object> robot;
   std::shared_ptr<fcl::Boxd> probe_shape;  // the robot box grown by a clearance cap
@@ -122,7 +149,8 @@ struct MotionWorld::Impl
   std::vector<std::unique_ptr<Object>> carried_wide;
   std::unique_ptr<Object> robot_near;  // grown by the fixed clearance (setFixedClearance)
   std::vector<std::unique_ptr<Object>> carried_near;
-  std::vector<char> registered;  // per object: in `manager`
+  std::vector<char> registered;   // per object: in `counted`
+  double footprint_radius = 0.0;  // footprintRadius() of the scene
 };
 
 MotionWorld::MotionWorld(const AssemblyModel& model) : model_(model), impl_(new Impl)
@@ -228,21 +256,23 @@ void MotionWorld::setScene(const WorldScene& scene)
         active_[i] && !(o.kind == WorldObjectKind::INSTALLED &&
                         std::binary_search(touching.begin(), touching.end(), o.component));
   }
+  impl_->footprint_radius = computeFootprintRadius();
   syncManager();
 }
 
 void MotionWorld::syncManager()
 {
-  // The manager holds exactly the counted objects: inactive ones would cost tree traversal.
+  // The list holds exactly the counted objects: inactive ones would cost a scan.
   if (impl_->registered == active_)
     return;
-  std::vector<Object*> objects;
+  impl_->counted.clear();
+  impl_->counted_boxes.clear();
   for (std::size_t i = 0; i < objects_.size(); ++i)
     if (active_[i])
-      objects.push_back(impl_->objects[i].get());
-  impl_->manager.clear();
-  impl_->manager.registerObjects(objects);
-  impl_->manager.setup();
+    {
+      impl_->counted.push_back(static_cast<int>(i));
+      impl_->counted_boxes.push_back(flatBox(impl_->objects[i]->getAABB()));
+    }
   impl_->registered = active_;
 }
 
@@ -295,37 +325,45 @@ int MotionWorld::robotHit(const Pose2D& pose, bool carried, bool first_only) con
   const char* counted = carried ? carried_active_.data() : active_.data();
   const bool near = !wide_ && fixed_clearance_ > 0.0;
   if (!(wide_ && wide_fixed_only_) && !near)
-    return robotHitWith(pose, carried, wide_ ? Shape::WIDE : Shape::EXACT, counted, first_only);
+    return robotHitWith(pose, carried, wide_ ? Shape::WIDE : Shape::EXACT, counted);
   // Keeping the margin from walls and obstacles only, the rest keeps the fixed clearance.
   const Shape inner = wide_ && fixed_clearance_ > 0.0 ? Shape::NEAR : Shape::EXACT;
-  const int exact = robotHitWith(pose, carried, inner, counted, first_only);
+  const int exact = robotHitWith(pose, carried, inner, counted);
   if (exact >= 0 && first_only)
     return exact;
   // Walls and obstacles are always counted, so fixed_ needs no intersection with `counted`.
-  const int margin =
-      robotHitWith(pose, carried, near ? Shape::NEAR : Shape::WIDE, fixed_.data(), first_only);
+  const int margin = robotHitWith(pose, carried, near ? Shape::NEAR : Shape::WIDE, fixed_.data());
   if (exact < 0 || margin < 0)
     return std::max(exact, margin);
   return std::min(exact, margin);
 }
 
-int MotionWorld::robotHitWith(const Pose2D& pose, bool carried, Shape shape, const char* mask,
-                              bool first_only) const
+int MotionWorld::robotHitWith(const Pose2D& pose, bool carried, Shape shape, const char* mask) const
 {
   if (!carried)
   {
     Object& r = shape == Shape::WIDE   ? *impl_->robot_wide
                 : shape == Shape::NEAR ? *impl_->robot_near
                                        : *impl_->robot;
-    place(r, robotBox(pose));
-    return collide(impl_->manager, r, mask, first_only);
+    place(r, robotBox(pose), impl_->robot_trig);
+    return collide(impl_->counted, impl_->counted_boxes, impl_->objects, r, mask);
   }
   const int c = scene_.carried.component;
   Object& o = shape == Shape::WIDE   ? *impl_->carried_wide[c]
               : shape == Shape::NEAR ? *impl_->carried_near[c]
                                      : *impl_->carried[c];
-  place(o, carriedBox(pose, scene_.carried));
-  return collide(impl_->manager, o, mask, first_only);
+  impl_->robot_trig.of(pose.yaw);
+  const Component& component = model_.component(c);
+  const double standoff = model_.goal().manipulator.approach_standoff;
+  // carriedBox(pose, scene_.carried), with the base's cos and sin.
+  const WorldBox box{pose.x + standoff * impl_->robot_trig.c,
+                     pose.y + standoff * impl_->robot_trig.s,
+                     pose.yaw + scene_.carried.yaw,
+                     component.size[0],
+                     component.size[1],
+                     topOf(component)};
+  place(o, box, impl_->carried_trig);
+  return collide(impl_->counted, impl_->counted_boxes, impl_->objects, o, mask);
 }
 
 bool MotionWorld::robotFree(const Pose2D& pose) const
@@ -352,12 +390,12 @@ int MotionWorld::boxCollision(const WorldBox& box, bool with_structure) const
   o.setUserData(nullptr);
   o.computeAABB();
   if (with_structure)
-    return collide(impl_->manager, o, active_.data(), false);
+    return collide(impl_->counted, impl_->counted_boxes, impl_->objects, o, active_.data());
   std::vector<char> environment = active_;
   for (std::size_t i = 0; i < objects_.size(); ++i)
     if (objects_[i].kind == WorldObjectKind::INSTALLED)
       environment[i] = 0;
-  return collide(impl_->manager, o, environment.data(), false);
+  return collide(impl_->counted, impl_->counted_boxes, impl_->objects, o, environment.data());
 }
 
 double MotionWorld::clearance(const Pose2D& pose, double cap) const
@@ -370,15 +408,33 @@ double MotionWorld::clearance(const Pose2D& pose, double cap) const
       fcl::Vector3d(robot.length + 2.0 * cap, robot.width + 2.0 * cap, robot.height);
   impl_->probe_shape->computeLocalAABB();
   place(*impl_->probe, robot);
-  if (collide(impl_->manager, *impl_->probe, active_.data(), true) < 0)
+  if (collide(impl_->counted, impl_->counted_boxes, impl_->objects, *impl_->probe, active_.data()) <
+      0)
     return cap;
   place(*impl_->robot, robot);
-  DistanceData data{active_.data(), cap};
-  impl_->manager.distance(impl_->robot.get(), &data, distanceCallback);
-  return std::min(cap, data.min);
+  const fcl::AABBd& box = impl_->robot->getAABB();
+  double best = cap;
+  for (const int i : impl_->counted)
+  {
+    Object& o = *impl_->objects[i];
+    // Boxes whose AABBs are this far apart are no nearer (as FCL's tree prunes them).
+    if (o.getAABB().distance(box) >= best)
+      continue;
+    fcl::DistanceRequestd request;
+    fcl::DistanceResultd result;
+    best = std::min(best, std::max(0.0, fcl::distance(&o, impl_->robot.get(), request, result)));
+    if (best <= 0.0)
+      break;
+  }
+  return std::min(cap, best);
 }
 
 double MotionWorld::footprintRadius() const
+{
+  return impl_->footprint_radius;
+}
+
+double MotionWorld::computeFootprintRadius() const
 {
   const ManipulatorSpec& m = model_.goal().manipulator;
   double r = 0.5 * std::hypot(m.footprint[0], m.footprint[1]);

@@ -88,6 +88,20 @@ struct SegmentMotion
 /// The skid-steer motion of the segment a -> b.
 SegmentMotion segmentMotion(const Pose2D& a, const Pose2D& b, double max_reverse);
 
+/// A motion a -> b prepared once for its many samples (DrivePlanner::prepare): the skid-steer
+/// motion and the lengths its interpolation needs, so that sampling it costs no trigonometry.
+struct PreparedMotion
+{
+  Pose2D a;
+  Pose2D b;
+  SegmentMotion motion;            ///< skid-steer only
+  double radius = 0.0;             ///< the world's footprint radius when prepared
+  double turn_start_length = 0.0;  ///< skid-steer: |turn_start| * max(radius, 1 mm)
+  double turn_end_length = 0.0;    ///< skid-steer: |turn_end| * max(radius, 1 mm)
+  double total = 0.0;              ///< skid-steer: the three lengths' sum
+  double yaw_change = 0.0;         ///< holonomic: b.yaw - a.yaw along the shorter arc
+};
+
 /// The way back along `drive` (waypoints, start first, under the skid-steer contract) for a
 /// robot standing at `from` on it or near it: from the nearest segment back to the drive's
 /// start, every segment in reverse order and driven with the heading it was driven with (so
@@ -163,6 +177,12 @@ class DrivePlanner
   Pose2D interpolate(const Pose2D& a, const Pose2D& b, double t) const;
   /// Poses checked along the motion a -> b so that no footprint point moves more than `step`.
   int steps(const Pose2D& a, const Pose2D& b, double step) const;
+  /// The motion a -> b in the world's current scene, for interpolate() and steps() below.
+  PreparedMotion prepare(const Pose2D& a, const Pose2D& b) const;
+  /// interpolate(m.a, m.b, t), bit for bit.
+  Pose2D interpolate(const PreparedMotion& m, double t) const;
+  /// steps(m.a, m.b, step), bit for bit.
+  int steps(const PreparedMotion& m, double step) const;
   /// Necessary condition for any path a -> b in the current scene: the centres of the base's
   /// inscribed disc connect them on a grid of DriveOptions::grid_resolution that
   /// over-approximates the free space (false is a proof that no path exists).

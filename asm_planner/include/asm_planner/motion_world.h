@@ -164,11 +164,13 @@ class MotionWorld
     WIDE,   ///< grown by DRIVE_MARGIN
     NEAR,   ///< grown by fixedClearance()
   };
-  /// robotHit() with the shape `shape`, among the objects `mask` marks.
-  int robotHitWith(const Pose2D& pose, bool carried, Shape shape, const char* mask,
-                   bool first_only) const;
+  /// The lowest-index object among those `mask` marks that the robot's query shape `shape`
+  /// (its base, or the carried component) collides with at `pose`, or -1.
+  int robotHitWith(const Pose2D& pose, bool carried, Shape shape, const char* mask) const;
   void addObject(const WorldObject& object);
   void syncManager();
+  /// footprintRadius() computed (setScene() keeps it).
+  double computeFootprintRadius() const;
 
   const AssemblyModel& model_;
   std::vector<WorldObject> objects_;
