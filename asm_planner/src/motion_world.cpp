@@ -78,17 +78,16 @@ std::unique_ptr<Object> queryObject(const std::shared_ptr<fcl::Boxd>& shape)
   return o;
 }
 
+// A query object's FCL AABB is never read (flatBoxOf() replaces it), so it is not computed.
 void place(Object& o, const WorldBox& b)
 {
   o.setTransform(transformOf(b));
-  o.computeAABB();
 }
 
 void place(Object& o, const WorldBox& b, Trig& trig)
 {
   trig.of(b.yaw);
   o.setTransform(transformOf(b, trig.c, trig.s));
-  o.computeAABB();
 }
 
 /// An object's AABB in the plane (every box spans z from the floor up, so z always overlaps).
@@ -97,35 +96,128 @@ struct FlatBox
   double min_x, min_y, max_x, max_y;
 };
 
-FlatBox flatBox(const fcl::AABBd& b)
+/// The tight planar AABB of a box object, grown by a micrometre. (FCL's own AABB of a rotated
+/// object is the cube round its bounding sphere: for a carried beam several times the area, and
+/// as many more narrow-phase calls. Growing it keeps every pair the narrow phase could call
+/// touching.)
+FlatBox flatBoxOf(const Object& o)
 {
-  return {b.min_[0], b.min_[1], b.max_[0], b.max_[1]};
+  constexpr double GROW = 1e-6;
+  const fcl::Vector3d& side = static_cast<const fcl::Boxd*>(o.collisionGeometry().get())->side;
+  const fcl::Transform3d& t = o.getTransform();
+  const fcl::Matrix3d& r = t.linear();
+  const fcl::Vector3d& c = t.translation();
+  double e[2];
+  for (int i = 0; i < 2; ++i)
+    e[i] = 0.5 * (std::fabs(r(i, 0)) * side[0] + std::fabs(r(i, 1)) * side[1] +
+                  std::fabs(r(i, 2)) * side[2]) +
+           GROW;
+  return {c[0] - e[0], c[1] - e[1], c[0] + e[0], c[1] + e[1]};
 }
 
-/// Lowest-index object among `active` colliding with `query`, or -1. `list` holds the counted
-/// objects' indices in ascending order, so the first hit is the lowest. (A flat scan of the
-/// objects' AABBs: with a few dozen boxes it is several times cheaper than FCL's dynamic AABB
-/// tree, and it asks the narrow phase the same pairs, in the tree's argument order.)
-int collide(const std::vector<int>& list, const std::vector<FlatBox>& boxes,
-            const std::vector<std::unique_ptr<Object>>& objects, Object& query, const char* active)
+/// Distance between two planar AABBs (0 when they overlap).
+double flatDistance(const FlatBox& a, const FlatBox& b)
 {
-  const FlatBox q = flatBox(query.getAABB());
-  for (std::size_t k = 0; k < list.size(); ++k)
-  {
-    const FlatBox& b = boxes[k];
-    // fcl::AABB::overlap in the plane.
-    if (b.min_x > q.max_x || b.min_y > q.max_y || b.max_x < q.min_x || b.max_y < q.min_y)
-      continue;
-    const int i = list[k];
-    if (!active[i])
-      continue;
-    fcl::CollisionRequestd request;
-    fcl::CollisionResultd result;
-    if (fcl::collide(objects[i].get(), &query, request, result) != 0)
-      return i;
-  }
-  return -1;
+  const double dx = std::max({0.0, a.min_x - b.max_x, b.min_x - a.max_x});
+  const double dy = std::max({0.0, a.min_y - b.max_y, b.min_y - a.max_y});
+  return std::hypot(dx, dy);
 }
+
+/// The counted objects, for collision queries: their planar AABBs, and a grid of 1 m cells
+/// over the room whose every cell has a bitset of the objects overlapping it (positions in
+/// `counted`, so that a query meets its candidates in ascending index order). With a few dozen
+/// boxes this is several times cheaper than FCL's dynamic AABB tree; the narrow phase is asked
+/// the same pairs, in the tree's argument order (world object first).
+struct Broadphase
+{
+  static constexpr double CELL = 1.0;  // m
+
+  std::vector<int> counted;    // indices of the counted objects, ascending
+  std::vector<FlatBox> boxes;  // their AABBs, parallel to `counted`
+  double min_x = 0.0, min_y = 0.0;
+  int nx = 1, ny = 1;
+  std::size_t words = 1;
+  std::vector<uint64_t> grid;          // nx * ny cells of `words` words
+  mutable std::vector<uint64_t> bits;  // a query's candidates
+
+  void setRoom(const Rect& room)
+  {
+    min_x = room.min[0];
+    min_y = room.min[1];
+    nx = std::max(1, static_cast<int>(std::ceil((room.max[0] - room.min[0]) / CELL)));
+    ny = std::max(1, static_cast<int>(std::ceil((room.max[1] - room.min[1]) / CELL)));
+  }
+
+  /// The cells a box overlaps; cells beyond the room are clamped to its edge cells (a box
+  /// beyond an edge and a query beyond it meet there).
+  void cells(const FlatBox& b, int& x0, int& x1, int& y0, int& y1) const
+  {
+    auto cx = [&](double x)
+    { return std::clamp(static_cast<int>(std::floor((x - min_x) / CELL)), 0, nx - 1); };
+    auto cy = [&](double y)
+    { return std::clamp(static_cast<int>(std::floor((y - min_y) / CELL)), 0, ny - 1); };
+    x0 = cx(b.min_x);
+    x1 = cx(b.max_x);
+    y0 = cy(b.min_y);
+    y1 = cy(b.max_y);
+  }
+
+  void build(const std::vector<std::unique_ptr<Object>>& objects, const std::vector<char>& active)
+  {
+    counted.clear();
+    boxes.clear();
+    for (std::size_t i = 0; i < objects.size(); ++i)
+      if (active[i])
+      {
+        counted.push_back(static_cast<int>(i));
+        boxes.push_back(flatBoxOf(*objects[i]));
+      }
+    words = std::max<std::size_t>(1, (counted.size() + 63) / 64);
+    grid.assign(static_cast<std::size_t>(nx) * ny * words, 0);
+    bits.assign(words, 0);
+    for (std::size_t k = 0; k < counted.size(); ++k)
+    {
+      int x0, x1, y0, y1;
+      cells(boxes[k], x0, x1, y0, y1);
+      for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x)
+          grid[(static_cast<std::size_t>(y) * nx + x) * words + k / 64] |= uint64_t{1} << (k % 64);
+    }
+  }
+
+  /// Lowest-index object among `active` colliding with `query`, or -1.
+  int collide(const std::vector<std::unique_ptr<Object>>& objects, Object& query,
+              const char* active) const
+  {
+    const FlatBox q = flatBoxOf(query);
+    int x0, x1, y0, y1;
+    cells(q, x0, x1, y0, y1);
+    std::fill(bits.begin(), bits.end(), 0);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x)
+      {
+        const uint64_t* cell = &grid[(static_cast<std::size_t>(y) * nx + x) * words];
+        for (std::size_t w = 0; w < words; ++w)
+          bits[w] |= cell[w];
+      }
+    for (std::size_t w = 0; w < words; ++w)
+      for (uint64_t m = bits[w]; m != 0; m &= m - 1)
+      {
+        const std::size_t k = w * 64 + static_cast<std::size_t>(__builtin_ctzll(m));
+        const FlatBox& b = boxes[k];
+        if (b.min_x > q.max_x || b.min_y > q.max_y || b.max_x < q.min_x || b.max_y < q.min_y)
+          continue;
+        const int i = counted[k];
+        if (!active[i])
+          continue;
+        fcl::CollisionRequestd request;
+        fcl::CollisionResultd result;
+        if (fcl::collide(objects[i].get(), &query, request, result) != 0)
+          return i;
+      }
+    return -1;
+  }
+};
 
 double topOf(const Component& c)
 {
@@ -136,8 +228,7 @@ double topOf(const Component& c)
 
 struct MotionWorld::Impl
 {
-  std::vector<int> counted;                      // indices of the counted objects, ascending
-  std::vector<FlatBox> counted_boxes;            // their AABBs, parallel to `counted`
+  Broadphase broadphase;                         // the counted objects
   Trig robot_trig;                               // the base's yaw
   Trig carried_trig;                             // the carried component's yaw
   std::vector<std::unique_ptr<Object>> objects;  // parallel to MotionWorld::objects_
@@ -158,6 +249,7 @@ MotionWorld::MotionWorld(const AssemblyModel& model) : model_(model), impl_(new 
   const GoalSpec& goal = model.goal();
   const EnvironmentSpec& env = goal.environment;
   const Rect& r = env.bounds;
+  impl_->broadphase.setRoom(r);
   const double t = std::max(MIN_EXTENT, env.wall_thickness);
   const double h = std::max(MIN_EXTENT, env.wall_height);
   const double w = r.max[0] - r.min[0];
@@ -262,17 +354,10 @@ void MotionWorld::setScene(const WorldScene& scene)
 
 void MotionWorld::syncManager()
 {
-  // The list holds exactly the counted objects: inactive ones would cost a scan.
+  // The broad phase holds exactly the counted objects: inactive ones would cost a scan.
   if (impl_->registered == active_)
     return;
-  impl_->counted.clear();
-  impl_->counted_boxes.clear();
-  for (std::size_t i = 0; i < objects_.size(); ++i)
-    if (active_[i])
-    {
-      impl_->counted.push_back(static_cast<int>(i));
-      impl_->counted_boxes.push_back(flatBox(impl_->objects[i]->getAABB()));
-    }
+  impl_->broadphase.build(impl_->objects, active_);
   impl_->registered = active_;
 }
 
@@ -346,7 +431,7 @@ int MotionWorld::robotHitWith(const Pose2D& pose, bool carried, Shape shape, con
                 : shape == Shape::NEAR ? *impl_->robot_near
                                        : *impl_->robot;
     place(r, robotBox(pose), impl_->robot_trig);
-    return collide(impl_->counted, impl_->counted_boxes, impl_->objects, r, mask);
+    return impl_->broadphase.collide(impl_->objects, r, mask);
   }
   const int c = scene_.carried.component;
   Object& o = shape == Shape::WIDE   ? *impl_->carried_wide[c]
@@ -363,7 +448,7 @@ int MotionWorld::robotHitWith(const Pose2D& pose, bool carried, Shape shape, con
                      component.size[1],
                      topOf(component)};
   place(o, box, impl_->carried_trig);
-  return collide(impl_->counted, impl_->counted_boxes, impl_->objects, o, mask);
+  return impl_->broadphase.collide(impl_->objects, o, mask);
 }
 
 bool MotionWorld::robotFree(const Pose2D& pose) const
@@ -390,12 +475,12 @@ int MotionWorld::boxCollision(const WorldBox& box, bool with_structure) const
   o.setUserData(nullptr);
   o.computeAABB();
   if (with_structure)
-    return collide(impl_->counted, impl_->counted_boxes, impl_->objects, o, active_.data());
+    return impl_->broadphase.collide(impl_->objects, o, active_.data());
   std::vector<char> environment = active_;
   for (std::size_t i = 0; i < objects_.size(); ++i)
     if (objects_[i].kind == WorldObjectKind::INSTALLED)
       environment[i] = 0;
-  return collide(impl_->counted, impl_->counted_boxes, impl_->objects, o, environment.data());
+  return impl_->broadphase.collide(impl_->objects, o, environment.data());
 }
 
 double MotionWorld::clearance(const Pose2D& pose, double cap) const
@@ -408,17 +493,17 @@ double MotionWorld::clearance(const Pose2D& pose, double cap) const
       fcl::Vector3d(robot.length + 2.0 * cap, robot.width + 2.0 * cap, robot.height);
   impl_->probe_shape->computeLocalAABB();
   place(*impl_->probe, robot);
-  if (collide(impl_->counted, impl_->counted_boxes, impl_->objects, *impl_->probe, active_.data()) <
-      0)
+  if (impl_->broadphase.collide(impl_->objects, *impl_->probe, active_.data()) < 0)
     return cap;
   place(*impl_->robot, robot);
-  const fcl::AABBd& box = impl_->robot->getAABB();
+  const FlatBox box = flatBoxOf(*impl_->robot);
   double best = cap;
-  for (const int i : impl_->counted)
+  const Broadphase& bp = impl_->broadphase;
+  for (std::size_t k = 0; k < bp.counted.size(); ++k)
   {
-    Object& o = *impl_->objects[i];
-    // Boxes whose AABBs are this far apart are no nearer (as FCL's tree prunes them).
-    if (o.getAABB().distance(box) >= best)
+    Object& o = *impl_->objects[bp.counted[k]];
+    // Boxes whose AABBs are this far apart are no nearer.
+    if (flatDistance(bp.boxes[k], box) >= best)
       continue;
     fcl::DistanceRequestd request;
     fcl::DistanceResultd result;

@@ -5,7 +5,12 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <random>
 #include <thread>
+
+#include <fcl/geometry/shape/box.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
 
 #include "asm_planner/assembly_graph.h"
 #include "asm_planner/lattice.h"
@@ -40,7 +45,98 @@ void expectSame(const EdgeCost& a, const EdgeCost& b)
   }
 }
 
+/// A world box as an FCL object, its sides grown by `grow` (negative: shrunk), as MotionWorld
+/// builds its boxes.
+fcl::CollisionObjectd fclBox(const WorldBox& b, double grow)
+{
+  auto shape =
+      std::make_shared<fcl::Boxd>(std::max(0.01, b.length + 2.0 * grow),
+                                  std::max(0.01, b.width + 2.0 * grow), std::max(0.01, b.height));
+  fcl::Transform3d t = fcl::Transform3d::Identity();
+  t.linear() = Eigen::AngleAxisd(b.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  t.translation() = fcl::Vector3d(b.x, b.y, 0.5 * b.height);
+  return fcl::CollisionObjectd(shape, t);
+}
+
+bool fclCollide(const WorldBox& a, double grow, const WorldBox& b)
+{
+  fcl::CollisionObjectd oa = fclBox(a, grow);
+  fcl::CollisionObjectd ob = fclBox(b, 0.0);
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  return fcl::collide(&ob, &oa, request, result) != 0;
+}
+
 }  // namespace
+
+TEST(MotionWorld, BroadPhaseAnswersAsEveryPairAskedOfFcl)
+{
+  // MotionWorld's own broad phase (a grid of planar AABBs) against asking FCL about every
+  // counted object, at random poses in the room and beyond its walls (where the grid clamps).
+  GoalSpec g = lattice(2, 2);
+  g.environment.obstacles.push_back(box("crate", 3.0, 6.3, 0.6, 0.6));
+  const AssemblyModel m(g);
+  MotionWorld world(m);
+  const std::vector<Word> s = state(m, {"n0_0", "n1_0", "n0_1", "bx0_0", "by0_0"});
+  const int beam = m.indexOf("bx1_1");
+  const CarriedComponent carried{beam, MotionWorld::carriedYaw(m, beam, 0)};
+  world.setScene({s.data(), beam, carried});
+  const std::vector<int>& touching = m.neighbours(beam);
+  const Rect& room = g.environment.bounds;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> ux(room.min[0] - 1.0, room.max[0] + 1.0);
+  std::uniform_real_distribution<double> uy(room.min[1] - 1.0, room.max[1] + 1.0);
+  std::uniform_real_distribution<double> uyaw(-M_PI, M_PI);
+  int hits = 0, frees = 0, carried_only = 0;
+  for (const bool wide : {false, true})
+  {
+    world.setWide(wide);
+    const double grow = wide ? DRIVE_MARGIN : 0.0;
+    for (int n = 0; n < 3000; ++n)
+    {
+      const Pose2D p{ux(rng), uy(rng), uyaw(rng)};
+      int base = -1, load = -1;
+      double nearest = 1.0;
+      for (std::size_t i = 0; i < world.objects().size(); ++i)
+      {
+        if (!world.counts(static_cast<int>(i)))
+          continue;
+        const WorldObject& o = world.objects()[i];
+        if (base < 0 && fclCollide(world.robotBox(p), grow, o.box))
+          base = static_cast<int>(i);
+        const bool joins =
+            o.kind == WorldObjectKind::INSTALLED &&
+            std::find(touching.begin(), touching.end(), o.component) != touching.end();
+        if (load < 0 && !joins &&
+            fclCollide(world.carriedBox(p, carried), wide ? grow : -CARRY_MARGIN, o.box))
+          load = static_cast<int>(i);
+        if (!wide)
+        {
+          fcl::CollisionObjectd robot = fclBox(world.robotBox(p), 0.0);
+          fcl::CollisionObjectd other = fclBox(o.box, 0.0);
+          fcl::DistanceRequestd request;
+          fcl::DistanceResultd result;
+          nearest =
+              std::min(nearest, std::max(0.0, fcl::distance(&other, &robot, request, result)));
+        }
+      }
+      const int expected = base < 0 ? load : load < 0 ? base : std::min(base, load);
+      bool by_carried = false;
+      ASSERT_EQ(world.robotCollision(p, &by_carried), expected)
+          << "wide " << wide << " at (" << p.x << ", " << p.y << ", " << p.yaw << ")";
+      EXPECT_EQ(by_carried, base < 0 && load >= 0);
+      EXPECT_EQ(world.robotFree(p), expected < 0);
+      if (!wide)
+        EXPECT_NEAR(world.clearance(p, 1.0), nearest, 1e-9);
+      (expected < 0 ? frees : hits)++;
+      carried_only += base < 0 && load >= 0;
+    }
+  }
+  // The poses met both answers, and the carried beam on its own.
+  EXPECT_GT(hits, 500);
+  EXPECT_GT(frees, 500);
+  EXPECT_GT(carried_only, 50);
+}
 
 TEST(MotionWorld, WallsObstaclesStorageAndStructure)
 {
