@@ -51,6 +51,7 @@ add_library(asm_planner_core
   src/drive_candidates.cpp
   src/drive_motion.cpp
   src/drive_escape.cpp
+  src/drive_lattice.cpp
   src/crane_rules.cpp
   src/motion_cost.cpp
   src/motion_evaluator.cpp

@@ -1,6 +1,7 @@
 #include "asm_planner/drive_planner.h"
 
 #include "drive_internal.h"
+#include "reachability_internal.h"
 
 #include <algorithm>
 #include <chrono>
@@ -36,11 +37,19 @@ Pose2D poseOf(const ob::State* s)
   return {se2->getX(), se2->getY(), se2->getYaw()};
 }
 
+/// A yaw in SO2StateSpace's bounds, [-pi, pi): std::remainder keeps pi itself (the yaw of a
+/// lattice heading facing -x), which OMPL's SO(2) distance refuses.
+double so2Yaw(double yaw)
+{
+  const double y = std::remainder(yaw, 2.0 * M_PI);
+  return y >= M_PI ? -M_PI : y;
+}
+
 void setPose(ob::State* s, const Pose2D& p)
 {
   auto* se2 = s->as<SE2>();
   se2->setXY(p.x, p.y);
-  se2->setYaw(std::remainder(p.yaw, 2.0 * M_PI));
+  se2->setYaw(so2Yaw(p.yaw));
 }
 
 /// Uniform SE(2) sampler with its own seeded generator (OMPL's default samplers draw their seed
@@ -79,7 +88,7 @@ class SeededSampler : public ob::StateSampler
   {
     s->as<SE2>()->setXY(std::clamp(x, bounds_.low[0], bounds_.high[0]),
                         std::clamp(y, bounds_.low[1], bounds_.high[1]));
-    s->as<SE2>()->setYaw(std::remainder(yaw, 2.0 * M_PI));
+    s->as<SE2>()->setYaw(so2Yaw(yaw));
   }
 
   ob::RealVectorBounds bounds_;
@@ -327,7 +336,10 @@ std::vector<Pose2D> DrivePlanner::sampledPath(const Pose2D& start, const Pose2D&
   const ob::PlannerStatus status = planner->solve(ptc);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (status != ob::PlannerStatus::EXACT_SOLUTION)
+  std::vector<Pose2D> lattice;
+  if (status != ob::PlannerStatus::EXACT_SOLUTION && lattice_allowed_)
+    lattice = latticePath(start, goal);
+  if (status != ob::PlannerStatus::EXACT_SOLUTION && lattice.empty())
   {
     // No measured time in the reason: it must be a deterministic function of the query.
     char buf[128];
@@ -338,7 +350,15 @@ std::vector<Pose2D> DrivePlanner::sampledPath(const Pose2D& start, const Pose2D&
     reason = buf;
     return {};
   }
-  og::PathGeometric& solution = *pdef->getSolutionPath()->as<og::PathGeometric>();
+  og::PathGeometric lattice_solution(impl_->si);
+  for (const Pose2D& p : lattice)
+  {
+    ob::ScopedState<ob::SE2StateSpace> st(impl_->space);
+    setPose(st.get(), p);
+    lattice_solution.append(st.get());
+  }
+  og::PathGeometric& solution =
+      lattice.empty() ? *pdef->getSolutionPath()->as<og::PathGeometric>() : lattice_solution;
   auto waypoints = [&](const og::PathGeometric& p)
   {
     std::vector<Pose2D> w;
@@ -379,7 +399,8 @@ std::vector<Pose2D> DrivePlanner::sampledPath(const Pose2D& start, const Pose2D&
     path = waypoints(reduced);
   if (const std::size_t i = blocked(path))  // guard: should never trigger
   {
-    reason = "RRTConnect path failed its re-check at waypoint " + std::to_string(i);
+    reason = std::string(lattice.empty() ? "RRTConnect" : "lattice") +
+             " path failed its re-check at waypoint " + std::to_string(i);
     return {};
   }
   return path;
@@ -469,12 +490,19 @@ DriveResult DrivePlanner::planFrom(const Pose2D& start, const Pose2D& goal, uint
   // makes drives longer than their lower bounds far more often: the four-square search then
   // expands ten times as many states.)
   const bool framed_both = back_out && run_in;
+  // The lattice search keeps the margin from walls and obstacles only: it is the last resort of
+  // the last attempt.
+  lattice_allowed_ = options_.lattice_states > 0 && !options_.drive_margin;
   attempt(framed_both, options_.drive_margin, false);
   // Tight against the structure or the storage (the corridors between them, the last cell of
   // a row) is how drives dock; tight against a wall or an obstacle is where a drifting base
   // gets BLOCKED (the simulator stops 3 cm short), so the margin from those is never given up.
   if (!r.found && options_.drive_margin && poseFree(start) && poseFree(goal))
+  {
+    lattice_allowed_ = options_.lattice_states > 0;
     attempt(framed_both, true, true);
+  }
+  lattice_allowed_ = false;
   if (r.found)
   {
     r.length = std::max(pathLength(r.path), distance(start, goal));

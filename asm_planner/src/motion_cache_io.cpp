@@ -222,6 +222,7 @@ std::string MotionEdgeEvaluator::evaluationsFingerprint() const
     << d.escape_distance << " escape_overlap " << d.escape_overlap;
   if (d.fixed_clearance > 0.0)  // off: the fingerprint of the files written before it existed
     s << " fixed_clearance " << d.fixed_clearance;
+  s << " lattice_states " << d.lattice_states;
   return s.str();
 }
 

@@ -213,3 +213,49 @@ TEST(DrivePlanner, WithTheMarginNoTurnSweepsACornerToAWall)
   EXPECT_TRUE(kept);
   EXPECT_TRUE(left);
 }
+
+TEST(DrivePlanner, TheLatticeFindsTheOneLineThroughAGapThatSamplingMisses)
+{
+  // A barrier across the room, 1.5 m thick, with one gap 6 cm wider than a beam carried
+  // crosswise: the beam passes only driven straight through, square to the barrier and within 3 cm
+  // of the gap's middle, a line that RRTConnect's uniform samples miss. The skid-steer lattice
+  // search finds it (DriveOptions::lattice_states); an independent dense re-check finds the path
+  // free.
+  GoalSpec g = lattice(1, 1);
+  constexpr double LONG = 1.5;  // the gap's length along the way through (m)
+  const AssemblyModel probe(g);
+  const Component& beam = probe.component(probe.indexOf("bx0_0"));
+  const Rect room = g.environment.bounds;
+  const double gap = beam.size[0] + 2 * 0.03, gap_x = 0.5 * (room.min[0] + room.max[0]) + 0.13;
+  const double y = 0.5 * (room.min[1] + room.max[1]);
+  const double west = gap_x - 0.5 * gap - room.min[0], east = room.max[0] - gap_x - 0.5 * gap;
+  g.environment.obstacles = {box("barrier_w", room.min[0] + 0.5 * west, y, west, LONG),
+                             box("barrier_e", room.max[0] - 0.5 * east, y, east, LONG)};
+  const AssemblyModel m(g);
+  MotionWorld world(m);
+  const int c = m.indexOf("bx0_0");
+  world.setScene({nullptr, c, {c, MotionWorld::carriedYaw(m, c, 0)}});
+  const Pose2D a{gap_x - 1.0, y - 0.5 * LONG - 2.4, 0.5 * M_PI};
+  const Pose2D b{gap_x + 1.0, y + 0.5 * LONG + 2.4, 0.5 * M_PI};
+  ASSERT_TRUE(world.robotFree(a));
+  ASSERT_TRUE(world.robotFree(b));
+  DriveOptions sampling_only;
+  sampling_only.lattice_states = 0;
+  DrivePlanner rrt(world, sampling_only);
+  const DriveResult missed = rrt.plan(a, b, 7);
+  EXPECT_FALSE(missed.found) << missed.path.size() << " sampled " << missed.sampled;
+  DrivePlanner planner(world, DriveOptions());
+  const DriveResult through = planner.plan(a, b, 7);
+  ASSERT_TRUE(through.found) << through.reason;
+  EXPECT_TRUE(through.sampled);
+  EXPECT_TRUE(pathFreeDense(world, through.path));
+  // Deterministic: the same drive again.
+  const DriveResult again = planner.plan(a, b, 7);
+  ASSERT_EQ(again.path.size(), through.path.size());
+  for (std::size_t i = 0; i < through.path.size(); ++i)
+  {
+    EXPECT_EQ(again.path[i].x, through.path[i].x);
+    EXPECT_EQ(again.path[i].y, through.path[i].y);
+    EXPECT_EQ(again.path[i].yaw, through.path[i].yaw);
+  }
+}

@@ -69,6 +69,14 @@ struct DriveOptions
   double escape_distance = 0.5;
   /// See escape_distance (m): a start deeper in collision than this is refused.
   double escape_overlap = 0.1;
+  /// Skid-steer: when RRTConnect finds nothing, the skid-steer lattice search of the
+  /// reachability check (reachability.h: turns in place between 16 headings and straight
+  /// drives along them on a 5 cm lattice, exhaustive at that resolution) looks for the drive,
+  /// at most this many lattice states; its path is simplified as RRTConnect's are. A carried
+  /// beam often passes a box or a gap only along one line, which uniform samples miss (campaign
+  /// runs 37 and 43: a box in the west lane). 0: off. The lattice keeps 2 cm from what the
+  /// drive otherwise passes at true size, as a turn checked every few centimetres could clip.
+  uint64_t lattice_states = 600000;
 };
 
 /// How the base moves along one waypoint segment a -> b under the skid-steer model (the
@@ -205,6 +213,10 @@ class DrivePlanner
   std::vector<Pose2D> candidatePath(const Pose2D& start, const Pose2D& goal, bool detours) const;
   std::vector<Pose2D> sampledPath(const Pose2D& start, const Pose2D& goal, uint32_t seed,
                                   std::string& reason);
+  /// The skid-steer lattice search's path start -> goal in the current scene (its straight
+  /// runs merged into waypoints, backward runs cut to max_reverse), or empty
+  /// (DriveOptions::lattice_states).
+  std::vector<Pose2D> latticePath(const Pose2D& start, const Pose2D& goal);
   /// Skid-steer: gives every interior waypoint the heading of the segment after it (so that the
   /// base turns there exactly as a Goto controller turns between segments), keeping each
   /// segment's direction; false when the path is then no longer free (its reason in `why`).
@@ -217,6 +229,8 @@ class DrivePlanner
   DriveOptions options_;
   /// The drive plan() works on: positions near which the margin is not required.
   std::vector<Pose2D> exempt_;
+  /// sampledPath() may fall back on latticePath() (the last attempt of planFrom()).
+  bool lattice_allowed_ = false;
   std::unique_ptr<Impl> impl_;
 };
 

@@ -47,6 +47,9 @@ struct ReachabilityOptions
   double dock_distance = 0.6;
   /// Most grid states to classify in all (0: no limit); then TIMEOUT and no verdict.
   uint64_t max_states = 0;
+  /// SKID_STEER: keep DRIVE_MARGIN from walls and obstacles (as the drive planner's drives with
+  /// DriveOptions::drive_margin do); false: true size everywhere.
+  bool drive_margin = true;
 };
 
 /// The world of the proof: what stands where when the question is asked.

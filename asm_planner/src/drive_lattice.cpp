@@ -1,0 +1,111 @@
+// DrivePlanner::latticePath(): the skid-steer lattice search of the reachability check as the
+// drive planner's last resort (see DriveOptions::lattice_states).
+#include <algorithm>
+#include <cmath>
+
+#include "asm_planner/drive_planner.h"
+#include "reachability_internal.h"
+
+namespace asm_planner
+{
+namespace
+{
+constexpr double LATTICE_RESOLUTION = 0.05;  // m
+// The lattice's paths keep this from the structure and the storage between their ends (m): its
+// drives are as tight as the geometry allows, and a turn checked every few centimetres of sweep
+// could clip a corner between two checks by a millimetre or two.
+constexpr double LATTICE_CLEARANCE = 0.02;
+constexpr double SAME = 1e-9;
+
+bool samePlace(const Pose2D& a, const Pose2D& b)
+{
+  return std::fabs(a.x - b.x) < SAME && std::fabs(a.y - b.y) < SAME;
+}
+}  // namespace
+
+std::vector<Pose2D> DrivePlanner::latticePath(const Pose2D& start, const Pose2D& goal)
+{
+  if (!options_.skid_steer || options_.lattice_states == 0)
+    return {};
+  ReachabilityOptions o;
+  o.model = ReachabilityModel::SKID_STEER;
+  o.resolution = LATTICE_RESOLUTION;
+  o.dock_distance = options_.margin_exempt_radius;
+  o.drive_margin = options_.drive_margin;
+  const bool wide = world_.wide();
+  const bool fixed_only = world_.wideFixedOnly();
+  const double clearance = world_.fixedClearance();
+  world_.setFixedClearance(std::max(clearance, LATTICE_CLEARANCE));
+  reachability_detail::LatticeSearch search(world_, o);
+  search.budget_.limit = options_.lattice_states;
+  uint64_t states = 0;
+  std::vector<Pose2D> lattice;
+  const bool found = search.connects(start, goal, states, lattice);
+  world_.setWide(wide);
+  world_.setWideFixedOnly(fixed_only);
+  world_.setFixedClearance(clearance);
+  // start, the lattice poses (the first at start's place), goal (off the lattice by at most
+  // half a cell diagonal).
+  if (!found || lattice.size() < 3)
+    return {};
+  lattice.pop_back();
+  // The lattice poses at the last lattice place stand at the goal's place instead: the last
+  // straight run then drives to it directly (a degree or two off its heading) instead of
+  // ending with a hop of a few centimetres that would need a turn in place towards it.
+  const Pose2D end = lattice.back();
+  for (std::size_t k = lattice.size(); k-- > 1 && samePlace(lattice[k], end);)
+  {
+    lattice[k].x = goal.x;
+    lattice[k].y = goal.y;
+  }
+  // Waypoints: a straight run of steps along one heading (in one direction) is one segment,
+  // driven backwards ones at most max_reverse long; turns in place are merged while they turn
+  // one way by less than half a turn (a waypoint segment turns the shorter way).
+  enum class Kind
+  {
+    NONE,
+    TURN,
+    FORWARD,
+    BACKWARD
+  };
+  std::vector<Pose2D> path{lattice.front()};
+  Kind last = Kind::NONE;
+  double turned = 0.0;  // the merged turn so far (signed)
+  Pose2D run_start = lattice.front();
+  for (std::size_t k = 1; k < lattice.size(); ++k)
+  {
+    const Pose2D& a = lattice[k - 1];
+    const Pose2D& b = lattice[k];
+    Kind kind = Kind::TURN;
+    double turn = 0.0;
+    if (samePlace(a, b))
+      turn = std::remainder(b.yaw - a.yaw, 2.0 * M_PI);
+    else
+      kind = (b.x - a.x) * std::cos(a.yaw) + (b.y - a.y) * std::sin(a.yaw) > 0.0 ? Kind::FORWARD
+                                                                                 : Kind::BACKWARD;
+    bool merge = kind == last;
+    if (merge && kind == Kind::TURN)
+      merge = turn * turned > 0.0 && std::fabs(turned + turn) < M_PI - 0.05;
+    if (merge && kind == Kind::BACKWARD)
+      merge = std::hypot(b.x - run_start.x, b.y - run_start.y) <= options_.max_reverse - SAME;
+    if (merge)
+    {
+      path.back() = b;
+      turned += turn;
+      continue;
+    }
+    run_start = path.back();
+    path.push_back(b);
+    last = kind;
+    turned = turn;
+  }
+  path.front() = start;
+  if (std::fabs(std::remainder(goal.yaw - path.back().yaw, 2.0 * M_PI)) > SAME ||
+      !samePlace(goal, path.back()))
+    path.push_back(goal);
+  else
+    path.back() = goal;
+  return path;
+}
+
+}  // namespace asm_planner
