@@ -34,7 +34,10 @@ const char* SESSION_FLAGS_HELP =
     "                           only keep M from the structure and storage (~fixed_clearance;\n"
     "                           default 0: off)\n"
     "  --clearance-weight W     motion: cost of driving closer than clearance_soft (default:\n"
-    "                           the goal's planner.weights.clearance_weight)\n";
+    "                           the goal's planner.weights.clearance_weight)\n"
+    "  --lattice N              motion: a drive RRTConnect does not find is looked for by the\n"
+    "                           skid-steer lattice search, at most N states (600000 is about\n"
+    "                           0.3 s; DriveOptions::lattice_states; default 0: off)\n";
 
 int parseSessionFlag(int argc, char** argv, int& i, SessionFlags& flags, std::string& error)
 {
@@ -137,6 +140,17 @@ int parseSessionFlag(int argc, char** argv, int& i, SessionFlags& flags, std::st
     }
     return 1;
   }
+  if (arg == "--lattice")
+  {
+    long n = 0;
+    if (!value(v) || !parseInt(v, n) || n < 0 || n > 100000000)
+    {
+      error = "--lattice takes a number of lattice states between 0 and 100000000";
+      return -1;
+    }
+    flags.lattice_states = static_cast<uint64_t>(n);
+    return 1;
+  }
   if (arg == "--clearance-weight")
   {
     if (!value(v) || !parseDouble(v, flags.clearance_weight) || !(flags.clearance_weight >= 0) ||
@@ -202,6 +216,7 @@ bool openSession(const std::string& goal_path, const SessionFlags& flags, bool j
     MotionCostOptions mo = motionCostOptions(goal);
     mo.drive.drive_margin = flags.drive_margin;
     mo.drive.fixed_clearance = flags.fixed_clearance;
+    mo.drive.lattice_states = flags.lattice_states;
     if (flags.clearance_weight >= 0)
       mo.clearance_weight = flags.clearance_weight;
     session.motion = std::make_unique<MotionEdgeEvaluator>(*session.model, mo);

@@ -2,6 +2,8 @@
 /// What every planning CLI sets up from a goal file: the model, the graph and the evaluators.
 #pragma once
 
+#include <cstdint>
+
 #include <memory>
 #include <string>
 
@@ -32,6 +34,7 @@ struct SessionFlags
   int threads = 1;                 ///< lazy search: edges evaluated together (one thread each)
   bool drive_margin = false;     ///< motion: drives keep DRIVE_MARGIN where they can (as the loop)
   double fixed_clearance = 0.0;  ///< motion, with drive_margin: DriveOptions::fixed_clearance
+  uint64_t lattice_states = 0;   ///< motion: DriveOptions::lattice_states
   double clearance_weight = -1.0;  ///< motion: cost weight of low clearance; < 0: the goal's
 };
 

@@ -11,9 +11,8 @@ namespace asm_planner
 namespace
 {
 constexpr double LATTICE_RESOLUTION = 0.05;  // m
-// The lattice's paths keep this from the structure and the storage between their ends (m): its
-// drives are as tight as the geometry allows, and a turn checked every few centimetres of sweep
-// could clip a corner between two checks by a millimetre or two.
+// Near their ends the lattice's paths keep this from walls and obstacles (m): a turn checked
+// every few centimetres of sweep could clip a corner between two checks by a millimetre or two.
 constexpr double LATTICE_CLEARANCE = 0.02;
 constexpr double SAME = 1e-9;
 
@@ -31,7 +30,12 @@ std::vector<Pose2D> DrivePlanner::latticePath(const Pose2D& start, const Pose2D&
   o.model = ReachabilityModel::SKID_STEER;
   o.resolution = LATTICE_RESOLUTION;
   o.dock_distance = options_.margin_exempt_radius;
-  o.drive_margin = options_.drive_margin;
+  // The margin from everything between the drive's ends, as the preferred drives keep it (the
+  // lattice's drives are as tight as its geometry allows, and a base that drifts a few
+  // centimetres was BLOCKED on them at the structure again and again), even without
+  // drive_margin.
+  o.drive_margin = true;
+  o.margin_everywhere = true;
   const bool wide = world_.wide();
   const bool fixed_only = world_.wideFixedOnly();
   const double clearance = world_.fixedClearance();

@@ -490,19 +490,16 @@ DriveResult DrivePlanner::planFrom(const Pose2D& start, const Pose2D& goal, uint
   // makes drives longer than their lower bounds far more often: the four-square search then
   // expands ten times as many states.)
   const bool framed_both = back_out && run_in;
-  // The lattice search keeps the margin from walls and obstacles only: it is the last resort of
-  // the last attempt.
-  lattice_allowed_ = options_.lattice_states > 0 && !options_.drive_margin;
+  // The lattice search keeps the margin from everything between the drive's ends: it is the
+  // last resort of the first attempt (the second would repeat it).
+  lattice_allowed_ = options_.lattice_states > 0;
   attempt(framed_both, options_.drive_margin, false);
+  lattice_allowed_ = false;
   // Tight against the structure or the storage (the corridors between them, the last cell of
   // a row) is how drives dock; tight against a wall or an obstacle is where a drifting base
   // gets BLOCKED (the simulator stops 3 cm short), so the margin from those is never given up.
   if (!r.found && options_.drive_margin && poseFree(start) && poseFree(goal))
-  {
-    lattice_allowed_ = options_.lattice_states > 0;
     attempt(framed_both, true, true);
-  }
-  lattice_allowed_ = false;
   if (r.found)
   {
     r.length = std::max(pathLength(r.path), distance(start, goal));

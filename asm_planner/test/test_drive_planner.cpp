@@ -216,17 +216,17 @@ TEST(DrivePlanner, WithTheMarginNoTurnSweepsACornerToAWall)
 
 TEST(DrivePlanner, TheLatticeFindsTheOneLineThroughAGapThatSamplingMisses)
 {
-  // A barrier across the room, 1.5 m thick, with one gap 6 cm wider than a beam carried
-  // crosswise: the beam passes only driven straight through, square to the barrier and within 3 cm
-  // of the gap's middle, a line that RRTConnect's uniform samples miss. The skid-steer lattice
-  // search finds it (DriveOptions::lattice_states); an independent dense re-check finds the path
-  // free.
+  // A barrier across the room, 1.5 m thick, with one gap 20 cm wider than a beam carried
+  // crosswise: keeping the 8 cm drive margin, the beam passes only driven straight through, square
+  // to the barrier and within 3 cm of the gap's middle, a line that RRTConnect's uniform samples
+  // miss. The skid-steer lattice search finds it (DriveOptions::lattice_states); an independent
+  // dense re-check finds the path free.
   GoalSpec g = lattice(1, 1);
   constexpr double LONG = 1.5;  // the gap's length along the way through (m)
   const AssemblyModel probe(g);
   const Component& beam = probe.component(probe.indexOf("bx0_0"));
   const Rect room = g.environment.bounds;
-  const double gap = beam.size[0] + 2 * 0.03, gap_x = 0.5 * (room.min[0] + room.max[0]) + 0.13;
+  const double gap = beam.size[0] + 2 * 0.1, gap_x = 0.5 * (room.min[0] + room.max[0]) + 0.13;
   const double y = 0.5 * (room.min[1] + room.max[1]);
   const double west = gap_x - 0.5 * gap - room.min[0], east = room.max[0] - gap_x - 0.5 * gap;
   g.environment.obstacles = {box("barrier_w", room.min[0] + 0.5 * west, y, west, LONG),
@@ -239,12 +239,15 @@ TEST(DrivePlanner, TheLatticeFindsTheOneLineThroughAGapThatSamplingMisses)
   const Pose2D b{gap_x + 1.0, y + 0.5 * LONG + 2.4, 0.5 * M_PI};
   ASSERT_TRUE(world.robotFree(a));
   ASSERT_TRUE(world.robotFree(b));
-  DriveOptions sampling_only;
+  DriveOptions options;
+  options.drive_margin = true;
+  options.lattice_states = 600000;
+  DriveOptions sampling_only = options;
   sampling_only.lattice_states = 0;
   DrivePlanner rrt(world, sampling_only);
   const DriveResult missed = rrt.plan(a, b, 7);
   EXPECT_FALSE(missed.found) << missed.path.size() << " sampled " << missed.sampled;
-  DrivePlanner planner(world, DriveOptions());
+  DrivePlanner planner(world, options);
   const DriveResult through = planner.plan(a, b, 7);
   ASSERT_TRUE(through.found) << through.reason;
   EXPECT_TRUE(through.sampled);

@@ -72,11 +72,14 @@ struct DriveOptions
   /// Skid-steer: when RRTConnect finds nothing, the skid-steer lattice search of the
   /// reachability check (reachability.h: turns in place between 16 headings and straight
   /// drives along them on a 5 cm lattice, exhaustive at that resolution) looks for the drive,
-  /// at most this many lattice states; its path is simplified as RRTConnect's are. A carried
-  /// beam often passes a box or a gap only along one line, which uniform samples miss (campaign
-  /// runs 37 and 43: a box in the west lane). 0: off. The lattice keeps 2 cm from what the
-  /// drive otherwise passes at true size, as a turn checked every few centimetres could clip.
-  uint64_t lattice_states = 600000;
+  /// at most this many lattice states (600,000: about 0.3 s when it finds nothing); its path is
+  /// simplified as RRTConnect's are. A carried beam often passes a box or a gap only along one
+  /// line, which uniform samples miss. Its drives keep DRIVE_MARGIN from everything between
+  /// their ends (with or without drive_margin) and 2 cm from walls and obstacles near them.
+  /// 0 (the default): off. It plans the four squares in a quarter of the time, but the loop
+  /// then fails (its drives are the tightest the margin allows, past the cabinet and the
+  /// pillar, and a drifting base is BLOCKED there): see asm_planner/README.md.
+  uint64_t lattice_states = 0;
 };
 
 /// How the base moves along one waypoint segment a -> b under the skid-steer model (the

@@ -50,6 +50,9 @@ struct ReachabilityOptions
   /// SKID_STEER: keep DRIVE_MARGIN from walls and obstacles (as the drive planner's drives with
   /// DriveOptions::drive_margin do); false: true size everywhere.
   bool drive_margin = true;
+  /// SKID_STEER with drive_margin: keep it from everything, the structure and the storage too
+  /// (the drive planner's preferred drives, which a drifting base can follow).
+  bool margin_everywhere = false;
 };
 
 /// The world of the proof: what stands where when the question is asked.
