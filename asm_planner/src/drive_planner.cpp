@@ -348,6 +348,9 @@ std::vector<Pose2D> DrivePlanner::sampledPath(const Pose2D& start, const Pose2D&
     else
       std::snprintf(buf, sizeof buf, "RRTConnect: none in %u iterations", options_.max_iterations);
     reason = buf;
+    if (lattice_allowed_ && options_.lattice_states > 0)
+      reason += "; skid-steer lattice: none within " + std::to_string(options_.lattice_states) +
+                " states";
     return {};
   }
   og::PathGeometric lattice_solution(impl_->si);
@@ -397,7 +400,9 @@ std::vector<Pose2D> DrivePlanner::sampledPath(const Pose2D& start, const Pose2D&
   path = waypoints(solution);
   if (blocked(path) != 0)
     path = waypoints(reduced);
-  if (const std::size_t i = blocked(path))  // guard: should never trigger
+  // A guard for RRTConnect's paths (never seen to trigger); a lattice path can fail here where
+  // its coarser checks passed a motion the planner's do not.
+  if (const std::size_t i = blocked(path))
   {
     reason = std::string(lattice.empty() ? "RRTConnect" : "lattice") +
              " path failed its re-check at waypoint " + std::to_string(i);
