@@ -34,7 +34,6 @@ std::vector<Pose2D> DrivePlanner::latticePath(const Pose2D& start, const Pose2D&
   // lattice's drives are as tight as its geometry allows, and a base that drifts a few
   // centimetres was BLOCKED on them at the structure again and again), even without
   // drive_margin.
-  o.drive_margin = true;
   o.margin_everywhere = true;
   const bool wide = world_.wide();
   const bool fixed_only = world_.wideFixedOnly();

@@ -348,7 +348,7 @@ std::vector<Pose2D> DrivePlanner::sampledPath(const Pose2D& start, const Pose2D&
     else
       std::snprintf(buf, sizeof buf, "RRTConnect: none in %u iterations", options_.max_iterations);
     reason = buf;
-    if (lattice_allowed_ && options_.lattice_states > 0)
+    if (lattice_allowed_)
       reason += "; skid-steer lattice: none within " + std::to_string(options_.lattice_states) +
                 " states";
     return {};

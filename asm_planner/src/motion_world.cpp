@@ -70,12 +70,10 @@ std::shared_ptr<fcl::Boxd> shapeOf(const WorldBox& b, double shrink = 0.0)
                                      std::max(MIN_EXTENT, b.height));
 }
 
-/// A query object (FCL leaves the user data uninitialised).
+/// A query object, placed before each query.
 std::unique_ptr<Object> queryObject(const std::shared_ptr<fcl::Boxd>& shape)
 {
-  auto o = std::make_unique<Object>(shape);
-  o->setUserData(nullptr);
-  return o;
+  return std::make_unique<Object>(shape);
 }
 
 // A query object's FCL AABB is never read (flatBoxOf() replaces it), so it is not computed.
@@ -224,6 +222,16 @@ double topOf(const Component& c)
   return std::max(MIN_EXTENT, c.center[2] + 0.5 * c.size[2]);
 }
 
+/// MotionWorld::carriedBox() for a base whose yaw has cosine c and sine s.
+WorldBox carriedBoxAt(const AssemblyModel& model, const Pose2D& pose,
+                      const CarriedComponent& carried, double c, double s)
+{
+  const Component& comp = model.component(carried.component);
+  const double standoff = model.goal().manipulator.approach_standoff;
+  return {pose.x + standoff * c, pose.y + standoff * s, pose.yaw + carried.yaw,
+          comp.size[0],          comp.size[1],          topOf(comp)};
+}
+
 }  // namespace
 
 struct MotionWorld::Impl
@@ -298,10 +306,7 @@ MotionWorld::~MotionWorld() = default;
 void MotionWorld::addObject(const WorldObject& object)
 {
   objects_.push_back(object);
-  auto o = std::make_unique<Object>(shapeOf(object.box), transformOf(object.box));
-  o->setUserData(reinterpret_cast<void*>(static_cast<intptr_t>(objects_.size())));
-  o->computeAABB();
-  impl_->objects.push_back(std::move(o));
+  impl_->objects.push_back(std::make_unique<Object>(shapeOf(object.box), transformOf(object.box)));
   impl_->registered.push_back(0);
   active_.push_back(1);
   carried_active_.push_back(1);
@@ -316,7 +321,7 @@ int MotionWorld::addObstacle(const ObstacleSpec& o)
              -1,
              "observed obstacle " + o.id,
              {o.center[0], o.center[1], o.yaw, o.size[0], o.size[1], o.height}});
-  syncManager();
+  syncBroadphase();
   return static_cast<int>(objects_.size()) - 1;
 }
 
@@ -349,10 +354,10 @@ void MotionWorld::setScene(const WorldScene& scene)
                         std::binary_search(touching.begin(), touching.end(), o.component));
   }
   impl_->footprint_radius = computeFootprintRadius();
-  syncManager();
+  syncBroadphase();
 }
 
-void MotionWorld::syncManager()
+void MotionWorld::syncBroadphase()
 {
   // The broad phase holds exactly the counted objects: inactive ones would cost a scan.
   if (impl_->registered == active_)
@@ -369,14 +374,7 @@ WorldBox MotionWorld::robotBox(const Pose2D& pose) const
 
 WorldBox MotionWorld::carriedBox(const Pose2D& pose, const CarriedComponent& carried) const
 {
-  const Component& c = model_.component(carried.component);
-  const double s = model_.goal().manipulator.approach_standoff;
-  return {pose.x + s * std::cos(pose.yaw),
-          pose.y + s * std::sin(pose.yaw),
-          pose.yaw + carried.yaw,
-          c.size[0],
-          c.size[1],
-          topOf(c)};
+  return carriedBoxAt(model_, pose, carried, std::cos(pose.yaw), std::sin(pose.yaw));
 }
 
 WorldBox MotionWorld::installedBox(int component) const
@@ -438,16 +436,8 @@ int MotionWorld::robotHitWith(const Pose2D& pose, bool carried, Shape shape, con
               : shape == Shape::NEAR ? *impl_->carried_near[c]
                                      : *impl_->carried[c];
   impl_->robot_trig.of(pose.yaw);
-  const Component& component = model_.component(c);
-  const double standoff = model_.goal().manipulator.approach_standoff;
-  // carriedBox(pose, scene_.carried), with the base's cos and sin.
-  const WorldBox box{pose.x + standoff * impl_->robot_trig.c,
-                     pose.y + standoff * impl_->robot_trig.s,
-                     pose.yaw + scene_.carried.yaw,
-                     component.size[0],
-                     component.size[1],
-                     topOf(component)};
-  place(o, box, impl_->carried_trig);
+  place(o, carriedBoxAt(model_, pose, scene_.carried, impl_->robot_trig.c, impl_->robot_trig.s),
+        impl_->carried_trig);
   return impl_->broadphase.collide(impl_->objects, o, mask);
 }
 
@@ -472,8 +462,6 @@ int MotionWorld::robotCollision(const Pose2D& pose, bool* by_carried) const
 int MotionWorld::boxCollision(const WorldBox& box, bool with_structure) const
 {
   Object o(shapeOf(box), transformOf(box));
-  o.setUserData(nullptr);
-  o.computeAABB();
   if (with_structure)
     return impl_->broadphase.collide(impl_->objects, o, active_.data());
   std::vector<char> environment = active_;

@@ -86,8 +86,8 @@ class LatticeSearch
       return false;
     const bool near_end = std::hypot(p.x - from_.x, p.y - from_.y) <= opt_.dock_distance ||
                           std::hypot(p.x - to_.x, p.y - to_.y) <= opt_.dock_distance;
-    world_.setWide(opt_.drive_margin && !near_end);
-    world_.setWideFixedOnly(opt_.drive_margin && !near_end && !opt_.margin_everywhere);
+    world_.setWide(!near_end);
+    world_.setWideFixedOnly(!near_end && !opt_.margin_everywhere);
     return world_.robotFree(p);
   }
   bool sweepFree(const Pose2D& at, double yaw0, double yaw1)

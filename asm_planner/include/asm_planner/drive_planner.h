@@ -232,7 +232,7 @@ class DrivePlanner
   DriveOptions options_;
   /// The drive plan() works on: positions near which the margin is not required.
   std::vector<Pose2D> exempt_;
-  /// sampledPath() may fall back on latticePath() (the last attempt of planFrom()).
+  /// sampledPath() may fall back on latticePath() (the first attempt of planFrom()).
   bool lattice_allowed_ = false;
   std::unique_ptr<Impl> impl_;
 };

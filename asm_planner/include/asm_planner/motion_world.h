@@ -168,7 +168,7 @@ class MotionWorld
   /// (its base, or the carried component) collides with at `pose`, or -1.
   int robotHitWith(const Pose2D& pose, bool carried, Shape shape, const char* mask) const;
   void addObject(const WorldObject& object);
-  void syncManager();
+  void syncBroadphase();
   /// footprintRadius() computed (setScene() keeps it).
   double computeFootprintRadius() const;
 

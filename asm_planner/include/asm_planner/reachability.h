@@ -47,11 +47,9 @@ struct ReachabilityOptions
   double dock_distance = 0.6;
   /// Most grid states to classify in all (0: no limit); then TIMEOUT and no verdict.
   uint64_t max_states = 0;
-  /// SKID_STEER: keep DRIVE_MARGIN from walls and obstacles (as the drive planner's drives with
-  /// DriveOptions::drive_margin do); false: true size everywhere.
-  bool drive_margin = true;
-  /// SKID_STEER with drive_margin: keep it from everything, the structure and the storage too
-  /// (the drive planner's preferred drives, which a drifting base can follow).
+  /// SKID_STEER: keep the drive margin from everything, the structure and the storage too (the
+  /// drive planner's preferred drives, which a drifting base can follow), not from walls and
+  /// obstacles only.
   bool margin_everywhere = false;
 };
 
