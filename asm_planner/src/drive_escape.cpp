@@ -59,8 +59,6 @@ std::vector<std::vector<Pose2D>> DrivePlanner::escapes(const Pose2D& start, std:
   // robot standing in truth a few centimetres off would hit.)
   const MotionWorld& w = world_;
   const CarriedComponent& held = w.scene().carried;
-  const std::vector<int> joins =
-      held.component >= 0 ? w.model().neighbours(held.component) : std::vector<int>();
   std::vector<geometry::OrientedBox> boxes;
   std::vector<char> carried_counts;
   std::vector<double> grow;  // the world's fixed clearance round walls and obstacles
@@ -70,8 +68,7 @@ std::vector<std::vector<Pose2D>> DrivePlanner::escapes(const Pose2D& start, std:
       continue;
     const WorldObject& o = w.objects()[i];
     boxes.push_back(planar(o.box, 0.0));
-    carried_counts.push_back(!(o.kind == WorldObjectKind::INSTALLED &&
-                               std::find(joins.begin(), joins.end(), o.component) != joins.end()));
+    carried_counts.push_back(w.countsForCarried(static_cast<int>(i)));
     grow.push_back(w.isFixed(static_cast<int>(i)) ? w.fixedClearance() : 0.0);
   }
   auto hits = [&](const Pose2D& p, std::size_t i, double shrink)

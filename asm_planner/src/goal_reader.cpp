@@ -176,7 +176,7 @@ void Parser::parseRobots(const Item& at, GoalSpec& goal)
   const Item* man = find(f, "manipulator");
   if (man && openMap(*man,
                      {"footprint", "reach", "approach_standoff", "approach_positions", "max_speed",
-                      "start"},
+                      "carry_height", "start"},
                      {"start"}, mf))
   {
     ManipulatorSpec& m = goal.manipulator;
@@ -196,6 +196,11 @@ void Parser::parseRobots(const Item& at, GoalSpec& goal)
     }
     if (const Item* it = find(mf, "max_speed"))
       readPositive(*it, m.max_speed);
+    if (const Item* it = find(mf, "carry_height"); it && readNonNegative(*it, m.carry_height) &&
+                                                   m.carry_height >= goal.environment.wall_height)
+      error(*it, "must be below environment.wall_height (" +
+                     detail::formatNumber(goal.environment.wall_height) +
+                     "): a carried component would pass over the walls");
     if (const Item* it = find(mf, "start"))
       readPose(*it, m.start);
   }

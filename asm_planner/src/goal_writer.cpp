@@ -100,6 +100,8 @@ std::string goalToYaml(const GoalSpec& goal)
   out << "    approach_standoff: " << formatNumber(man.approach_standoff) << "\n";
   out << "    approach_positions: " << man.approach_positions << "\n";
   out << "    max_speed: " << formatNumber(man.max_speed) << "\n";
+  if (man.carry_height > 0.0)  // 0: as the files (and their fingerprints) before it existed
+    out << "    carry_height: " << formatNumber(man.carry_height) << "\n";
   out << "    start: " << pose(man.start) << "\n";
   out << "  crane:\n";
   out << "    workspace: " << rect(goal.crane.workspace) << "\n";

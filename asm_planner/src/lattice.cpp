@@ -19,6 +19,7 @@ constexpr int MAX_CELLS = 64;
 constexpr double MIN_SPACING = 0.5;
 constexpr double MAX_SPACING = 20.0;
 constexpr double MAX_NODE_HEIGHT = 10.0;
+constexpr double MAX_CARRY_HEIGHT = 1.5;  // below the generated walls (2 m) with a node on top
 constexpr double MIN_MARGIN = 1.0;  // the robot (0.8 m wide) must fit between storage and structure
 constexpr double MAX_MARGIN = 50.0;
 constexpr double MIN_STORAGE_DEPTH = 0.5;
@@ -86,6 +87,9 @@ Outcome checkOptions(const LatticeOptions& o, double node_size)
       o.storage_depth > MAX_STORAGE_DEPTH)
     return bad("storage_depth must be between " + range(MIN_STORAGE_DEPTH, MAX_STORAGE_DEPTH) +
                " m, found " + formatNumber(o.storage_depth));
+  if (!std::isfinite(o.carry_height) || o.carry_height < 0.0 || o.carry_height > MAX_CARRY_HEIGHT)
+    return bad("carry_height must be between " + range(0.0, MAX_CARRY_HEIGHT) + " m, found " +
+               formatNumber(o.carry_height));
   if (o.obstacles < 0 || o.obstacles > MAX_OBSTACLES)
     return bad("obstacles must be between 0 and " + std::to_string(MAX_OBSTACLES) + ", found " +
                std::to_string(o.obstacles));
@@ -233,6 +237,7 @@ Outcome makeLatticeGoal(const LatticeOptions& options, GoalSpec& goal)
   g.manipulator.start = {tidy(g.placement.x + 0.5 * w * s), tidy(depth + 0.5 * options.margin),
                          0.0};
   g.crane.workspace = g.environment.bounds;
+  g.manipulator.carry_height = options.carry_height;
 
   const Rect foot{{{g.placement.x - 0.5 * st.node_size[0], g.placement.y - 0.5 * st.node_size[1]}},
                   {{g.placement.x - 0.5 * st.node_size[0] + foot_w,

@@ -17,7 +17,7 @@ namespace cli = asm_planner::cli;
 
 const char* const USAGE =
     "usage: lattice W H [--spacing M] [--margin M] [--storage-depth M] [--node-height M]\n"
-    "               [--obstacles N] [--seed S] [--name NAME] [--help]\n"
+    "               [--carry-height M] [--obstacles N] [--seed S] [--name NAME] [--help]\n"
     "Prints a goal file (YAML) for a W x H square lattice on stdout.\n"
     "  W, H               cells along x and y (1..64)\n"
     "  --spacing M        node centre to node centre, metres (default 2)\n"
@@ -25,6 +25,8 @@ const char* const USAGE =
     "  --storage-depth M  depth of the storage strip along the south wall (default 2; grows\n"
     "                     when the slots need more)\n"
     "  --node-height M    height of the node centres (default 0.5)\n"
+    "  --carry-height M   the robot carries components with their underside this high\n"
+    "                     (robots.manipulator.carry_height; default 0: carried low)\n"
     "  --obstacles N      random box obstacles in the free floor (default 0)\n"
     "  --seed S           seed of the obstacle placement (default 0)\n"
     "  --name NAME        goal name (default lattice_WxH)\n"
@@ -76,7 +78,8 @@ int main(int argc, char** argv)
       arg = arg.substr(0, eq);
     }
     else if (arg == "--spacing" || arg == "--margin" || arg == "--storage-depth" ||
-             arg == "--node-height" || arg == "--obstacles" || arg == "--seed" || arg == "--name")
+             arg == "--node-height" || arg == "--carry-height" || arg == "--obstacles" ||
+             arg == "--seed" || arg == "--name")
     {
       if (i + 1 >= argc)
         return usageError("option " + arg + " needs a value");
@@ -89,14 +92,15 @@ int main(int argc, char** argv)
     double d = 0.0;
     long n = 0;
     if (arg == "--spacing" || arg == "--margin" || arg == "--storage-depth" ||
-        arg == "--node-height")
+        arg == "--node-height" || arg == "--carry-height")
     {
       if (!cli::parseDouble(value, d))
         return usageError("option " + arg + " needs a number, found '" + value + "'");
       (arg == "--spacing"         ? options.spacing
        : arg == "--margin"        ? options.margin
        : arg == "--storage-depth" ? options.storage_depth
-                                  : options.node_height) = d;
+       : arg == "--node-height"   ? options.node_height
+                                  : options.carry_height) = d;
     }
     else if (arg == "--obstacles")
     {

@@ -348,10 +348,11 @@ void MotionWorld::setScene(const WorldScene& scene)
       default:
         active_[i] = 1;
     }
-    // The carried component may touch the components it is installed against.
-    carried_active_[i] =
-        active_[i] && !(o.kind == WorldObjectKind::INSTALLED &&
-                        std::binary_search(touching.begin(), touching.end(), o.component));
+    // The carried component may touch the components it is installed against, and passes
+    // over what is no higher than its underside (every box stands on the floor).
+    carried_active_[i] = active_[i] && o.box.height > model_.goal().manipulator.carry_height &&
+                         !(o.kind == WorldObjectKind::INSTALLED &&
+                           std::binary_search(touching.begin(), touching.end(), o.component));
   }
   impl_->footprint_radius = computeFootprintRadius();
   syncBroadphase();

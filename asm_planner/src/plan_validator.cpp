@@ -87,10 +87,19 @@ Outcome validatePlanPaths(const AssemblyModel& model, const Plan& plan, double r
   const GoalSpec& goal = model.goal();
   const geometry::Vec2 half{goal.manipulator.footprint[0] / 2, goal.manipulator.footprint[1] / 2};
   std::vector<std::pair<std::string, OrientedBox>> fixed;
+  std::vector<double> fixed_top;
   for (const ObstacleSpec& o : goal.environment.obstacles)
+  {
     fixed.emplace_back(
         "obstacle " + o.id,
         OrientedBox{{o.center[0], o.center[1]}, {o.size[0] / 2, o.size[1] / 2}, o.yaw});
+    fixed_top.push_back(o.height);
+  }
+  // The carried component passes over what is no higher than its underside.
+  const double lift = goal.manipulator.carry_height;
+  auto under = [&](double top) { return lift > 0.0 && top <= lift; };
+  auto installed_top = [&](int c)
+  { return model.component(c).center[2] + model.component(c).size[2] / 2; };
   auto box_of = [&](int c)
   {
     const Component& comp = model.component(c);
@@ -180,19 +189,20 @@ Outcome validatePlanPaths(const AssemblyModel& model, const Plan& plan, double r
           if (!geometry::inside(held, goal.environment.bounds))
             return Outcome::failure(StatusCode::INVALID_REQUEST,
                                     where() + ": the carried " + cc.id + " leaves the room");
-          for (const auto& [name, box] : fixed)
-            if (geometry::overlap(held, box))
-              return Outcome::failure(StatusCode::INVALID_REQUEST,
-                                      where() + ": the carried " + cc.id + " hits " + name);
+          for (std::size_t f = 0; f < fixed.size(); ++f)
+            if (!under(fixed_top[f]) && geometry::overlap(held, fixed[f].second))
+              return Outcome::failure(
+                  StatusCode::INVALID_REQUEST,
+                  where() + ": the carried " + cc.id + " hits " + fixed[f].first);
           const std::vector<int>& joins = model.neighbours(carried);
           for (int c : installed)
             if (std::find(joins.begin(), joins.end(), c) == joins.end() &&
-                geometry::overlap(held, box_of(c)))
+                !under(installed_top(c)) && geometry::overlap(held, box_of(c)))
               return Outcome::failure(
                   StatusCode::INVALID_REQUEST,
                   where() + ": the carried " + cc.id + " hits installed " + model.component(c).id);
           for (int c : stored)
-            if (geometry::overlap(held, stored_box(c)))
+            if (!under(model.component(c).size[2]) && geometry::overlap(held, stored_box(c)))
               return Outcome::failure(
                   StatusCode::INVALID_REQUEST,
                   where() + ": the carried " + cc.id + " hits stored " + model.component(c).id);

@@ -378,8 +378,12 @@ ReachabilityResult checkInstallable(const AssemblyModel& model, const Reachabili
           // The carried box as the planner's world holds it: CARRY_MARGIN smaller each side.
           const OrientedBox part =
               eroded(toOriented(world.carriedBox(Pose2D{0.0, 0.0, 0.0}, held)), CARRY_MARGIN);
-          connected = search.connects(obstacles, {toOriented(base), part}, comp.pick,
-                                      comp.approaches[k], states[c]);
+          std::vector<OrientedBox> parts{toOriented(base)};
+          // A lifted component passes over some of the boxes (carry_height); leaving it out
+          // keeps the proof sound: only more poses are free.
+          if (!(model.goal().manipulator.carry_height > 0.0))
+            parts.push_back(part);
+          connected = search.connects(obstacles, parts, comp.pick, comp.approaches[k], states[c]);
         }
         else
         {

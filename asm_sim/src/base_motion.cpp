@@ -391,6 +391,17 @@ void SimWorld::driveBase(double v_target, double w_target, double h)
   };
   integrate(truth_, v_actual_, w_actual_);
   integrate(odom_, v_meas, w_meas);
+  if (config_.localise_every > 0.0)
+  {
+    travelled_ += (std::fabs(v_meas) + std::fabs(w_meas) * track / 2) * h;
+    if (travelled_ >= config_.localise_every)
+    {
+      travelled_ = 0.0;
+      odom_.x = truth_.x + rng_.normal(config_.localise_std);
+      odom_.y = truth_.y + rng_.normal(config_.localise_std);
+      odom_.yaw = wrapAngle(truth_.yaw + rng_.normal(config_.localise_std / 5));
+    }
+  }
   if (!robotContacts(truth_).empty() && robotContacts(before).empty())
   {
     const int hit = robotContacts(truth_).front();

@@ -317,7 +317,9 @@ void SimWorld::completeManipulate()
       carried_ = c;
       carried_yaw_ = asm_planner::MotionWorld::carriedYaw(*model_, c, r.approach);
       s.location = ComponentLocation::CARRIED;
-      s.pose.z = comp.center[2];
+      // Carried at its installed height, or lifted over the structure (carry_height).
+      const double lift = model_->goal().manipulator.carry_height;
+      s.pose.z = lift > 0.0 ? lift + comp.size[2] / 2 + 1e-3 : comp.center[2];
       collision_->setGroup(s.body, GROUP_ROBOT);
       updateCarried();
       finish(ResultCode::SUCCESS, "holding " + comp.id);

@@ -115,6 +115,8 @@ bool setConfigValue(SimConfig& config, const std::string& name, double value, st
       {"slip_bias_std", &SimConfig::slip_bias_std},
       {"slip_noise_std", &SimConfig::slip_noise_std},
       {"turn_slip", &SimConfig::turn_slip},
+      {"localise_every", &SimConfig::localise_every},
+      {"localise_std", &SimConfig::localise_std},
       {"pick_tolerance", &SimConfig::pick_tolerance},
       {"pick_yaw_tolerance", &SimConfig::pick_yaw_tolerance},
       {"install_tolerance", &SimConfig::install_tolerance},

@@ -91,7 +91,13 @@ struct ManipulatorSpec
   double approach_standoff = 1.0;  ///< base-centre distance from the component when installing
   int approach_positions = 2;      ///< discrete approach positions per component (extended graph)
   double max_speed = 0.5;          ///< m/s, for time estimates
-  Pose2D start;                    ///< where the robot stands before the first step (world)
+  /// Height of a carried component's underside while the robot drives with it (m): the arm
+  /// lifts it after the grasp and lowers it onto its place at the approach pose, so it passes
+  /// over anything whose top is no higher (the structure, the storage, low obstacles). 0 (the
+  /// default, the paper's model): carried at its installed height and counted as reaching
+  /// down to the floor.
+  double carry_height = 0.0;
+  Pose2D start;  ///< where the robot stands before the first step (world)
 };
 
 /// The overhead crane that braces and repositions the partial structure.

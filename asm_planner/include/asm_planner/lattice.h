@@ -20,8 +20,13 @@ struct LatticeOptions
   double margin = 3.0;         ///< free floor between the structure and the walls (m)
   double storage_depth = 2.0;  ///< depth of the storage strip along the room's south wall (m)
   int obstacles = 0;           ///< number of seeded random box obstacles placed in free floor
-  unsigned seed = 0;           ///< seed of the obstacle placement
-  std::string name;            ///< goal name (default "lattice_WxH")
+  /// ManipulatorSpec::carry_height of the goal (m; 0: carried low, as the paper's robot). Above
+  /// the nodes' tops, a beam held crosswise passes over the rows of nodes between which it
+  /// cannot be carried (spacing minus a node is shorter than a beam), so lattices larger than
+  /// a few cells can be built.
+  double carry_height = 0.0;
+  unsigned seed = 0;  ///< seed of the obstacle placement
+  std::string name;   ///< goal name (default "lattice_WxH")
 };
 
 /// Builds a lattice goal. INVALID_REQUEST when an option is out of range (message names it).

@@ -121,6 +121,9 @@ class MotionWorld
 
   /// True when object `i` counts as an obstacle for the robot base in the current scene.
   bool counts(int i) const { return active_[i] != 0; }
+  /// True when object `i` counts as an obstacle for the carried component in the current scene
+  /// (not the components it joins, nor what is no higher than ManipulatorSpec::carry_height).
+  bool countsForCarried(int i) const { return carried_active_[i] != 0; }
   /// True when object `i` is a wall or an obstacle (the goal's or observed): what the drive
   /// margin in its fixed-only mode, and the fixed clearance, are kept from.
   bool isFixed(int i) const { return fixed_[i] != 0; }

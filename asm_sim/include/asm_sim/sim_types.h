@@ -174,6 +174,12 @@ struct SimConfig
   double slip_bias_std = 0.002;  ///< per-wheel constant slip (fraction), drawn once per seed
   double slip_noise_std = 0.02;  ///< per-substep wheel slip noise (fraction)
   double turn_slip = 0.005;      ///< skid-steer yaw-rate loss while turning (fraction)
+  // localiser (a map-based one, such as AMCL on the room's walls)
+  /// The believed pose is replaced by a fix (the true pose with localise_std of noise) every
+  /// this many metres travelled (turns counted at half the track per radian); 0: odometry
+  /// only, corrected by Align alone. Odometry alone drifts a metre over a 40 m drive.
+  double localise_every = 0.0;
+  double localise_std = 0.02;  ///< std of a fix's position error (m; /5 in rad)
   // manipulator
   double pick_tolerance = 0.3;          ///< base distance from the pick pose to grasp (m)
   double pick_yaw_tolerance = 0.35;     ///< rad

@@ -200,6 +200,7 @@ class SimWorld
   double v_cmd_ = 0.0, w_cmd_ = 0.0;  ///< commanded (after acceleration limits)
   double v_actual_ = 0.0, w_actual_ = 0.0;
   std::array<double, 2> slip_bias_{{0.0, 0.0}};
+  double travelled_ = 0.0;  ///< since the localiser's last fix (SimConfig::localise_every)
   int robot_body_ = -1;
   // components, crane
   std::vector<ComponentState> components_;
