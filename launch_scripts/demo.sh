@@ -4,7 +4,9 @@
 # every automatic recovery level, printing a progress line per step and a summary, and writes
 # results/run.svg (the run's top view), results/timeline.svg, results/run.json and results/run.bag.
 # Usage: ./launch_scripts/demo.sh [--scenario NAME | --goal FILE] [--faults FILE|none] [--rviz]
-#        [--seed N] [plan options...]
+#        [--seed N] [--sim-config FILE] [plan options...]
+# --sim-config: simulator overrides (default launch_scripts/config/sim_default.yaml; for large
+# rooms config/sim_localised.yaml adds a localiser, see asm_sim/README.md).
 set -euo pipefail
 export PATH="/usr/bin:/bin:/usr/sbin:/sbin:${PATH}"
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -30,6 +32,9 @@ while [ $# -gt 0 ]; do
     --faults) faults="${2:?--faults needs a file or none}"; shift 2 ;;
     --rviz) run_args+=(--rviz); shift ;;
     --seed) run_args+=(--seed "${2:?--seed needs a number}"); shift 2 ;;
+    --sim-config)
+      [ -f "${2:?--sim-config needs a file}" ] || { echo "demo: no such simulator config: $2" >&2; exit 2; }
+      run_args+=(--sim-config "$2"); shift 2 ;;
     *) extra+=("$1"); shift ;;
   esac
 done

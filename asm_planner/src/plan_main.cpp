@@ -20,7 +20,8 @@ const std::string USAGE =
         "usage: plan GOAL.yaml [options]\n"
         "  Plans the assembly of GOAL.yaml and prints the plan; every edge the plan uses\n"
         "  was evaluated by the motion planner before the plan is printed.\n"
-        "  --count      also walk the whole graph: vertices, edges, traces\n"
+        "  --count      also walk the whole graph: vertices, edges, traces (up to 5,000,000\n"
+        "               states; larger graphs are reported as not counted)\n"
         "  --json       end stdout with one JSON line of the results\n"
         "  --out FILE   write the plan as YAML (whole or not at all)\n"
         "  --svg FILE   write a top view of the plan as SVG\n"
@@ -32,6 +33,9 @@ const std::string USAGE =
 
 /// Extended-graph edges for edges_total: counted when the graph has at most this many states.
 constexpr uint64_t EDGES_TOTAL_STATE_LIMIT = 300000;
+/// --count walks at most this many states (the four squares have 65,566 extended vertices; a
+/// 6 x 6 lattice has more than memory holds): past it the figures are reported as not counted.
+constexpr uint64_t COUNT_STATE_LIMIT = 5000000;
 }  // namespace
 
 int main(int argc, char** argv)
@@ -87,12 +91,16 @@ int main(int argc, char** argv)
   GraphCounts counts;
   bool counted = false;
   {
-    const Outcome co = countGraph(graph, counts, count ? 0 : EDGES_TOTAL_STATE_LIMIT);
+    const Outcome co =
+        countGraph(graph, counts, count ? COUNT_STATE_LIMIT : EDGES_TOTAL_STATE_LIMIT);
     counted = co.ok();
-    if (count && !co.ok())
+    if (count && !co.ok() && co.code != StatusCode::TIMEOUT)
       return cli::invalidRequest(json, "counting failed: " + co.message);
   }
-  if (count)
+  if (count && !counted)
+    std::printf("graph figures for '%s': not counted (more than %llu states)\n",
+                session.goal.name.c_str(), static_cast<unsigned long long>(COUNT_STATE_LIMIT));
+  if (count && counted)
   {
     std::printf("graph figures for '%s' (%d components, %d approach positions each, %s rule):\n",
                 session.goal.name.c_str(), counts.components, counts.approach_positions,
@@ -192,7 +200,11 @@ int main(int argc, char** argv)
                                                                              : counts.ext_edges));
     else
       line.addRaw("edges_total", "null");
-    if (count)
+    if (count && !counted)
+      for (const char* k :
+           {"vertices", "edges", "traces", "ext_vertices", "ext_edges", "ext_traces"})
+        line.addRaw(k, "null");
+    if (count && counted)
       line.add("vertices", static_cast<int64_t>(counts.vertices))
           .add("edges", static_cast<int64_t>(counts.edges))
           .addRaw("traces", formatCount(counts.traces))

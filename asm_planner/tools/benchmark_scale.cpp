@@ -1,4 +1,5 @@
 // rosrun asm_planner benchmark_scale [--sizes 2,4,6,10] [--weight W] [--cost proxy|motion]
+//                                    [--carry-height M] [--threads N]
 //                                    [--time-limit S] [--seed N]
 // Plans `lattice N N` goals (weighted A*, the proxy evaluator by default) and prints, per size:
 // components, plan time, edges evaluated, peak memory, plan cost, the proven lower bound and
@@ -43,11 +44,13 @@ double since(std::chrono::steady_clock::time_point t0)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-Row run(int size, double weight, const std::string& cost_name, double time_limit, unsigned seed)
+Row run(int size, double weight, const std::string& cost_name, double time_limit, unsigned seed,
+        double carry_height, int threads)
 {
   Row row;
   LatticeOptions lo;
   lo.width = lo.height = size;
+  lo.carry_height = carry_height;
   GoalSpec goal;
   if (!makeLatticeGoal(lo, goal).ok())
   {
@@ -70,6 +73,7 @@ Row run(int size, double weight, const std::string& cost_name, double time_limit
   o.weight = weight;
   o.time_limit = time_limit;
   o.seed = seed;
+  o.threads = threads;
   AssemblyPlanner planner(graph, costs, bound.get());
   planner.setup(o);
   const PlanResult r = planner.solve();
@@ -136,6 +140,8 @@ int main(int argc, char** argv)
   double time_limit = 300.0;
   std::string cost = "proxy";
   unsigned seed = 0;
+  double carry_height = 0.0;
+  int threads = 1;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -150,27 +156,32 @@ int main(int argc, char** argv)
       cost = argv[++i];
     else if (a == "--seed" && has)
       seed = static_cast<unsigned>(std::atol(argv[++i]));
+    else if (a == "--carry-height" && has)
+      carry_height = std::atof(argv[++i]);
+    else if (a == "--threads" && has)
+      threads = std::atoi(argv[++i]);
     else
     {
       std::fprintf(stderr,
                    "usage: benchmark_scale [--sizes 2,4,6,10] [--weight W] [--cost proxy|motion] "
-                   "[--time-limit S] [--seed N]\n(unknown or incomplete argument '%s')\n",
+                   "[--time-limit S] [--seed N] [--carry-height M] [--threads N]\n(unknown or incomplete argument '%s')\n",
                    a.c_str());
       return 2;
     }
   }
   if (sizes.empty() || !(weight >= 1.0 && weight <= MAX_WEIGHT) || !(time_limit > 0.0) ||
-      (cost != "proxy" && cost != "motion"))
+      (cost != "proxy" && cost != "motion") || !(carry_height >= 0.0 && carry_height <= 1.5) ||
+      threads < 1 || threads > 64)
   {
     std::fprintf(stderr,
                  "benchmark_scale: --sizes takes N,N,... (1..64), --weight 1..100, "
-                 "--time-limit > 0, --cost proxy or motion\n");
+                 "--time-limit > 0, --cost proxy or motion, --carry-height 0..1.5, --threads 1..64\n");
     return 2;
   }
   std::printf(
-      "lattice planning, weighted A* (weight %g), %s costs, extended graph; one child "
-      "process per size\n",
-      weight, cost.c_str());
+      "lattice planning, weighted A* (weight %g), %s costs, carry height %g m, %d thread(s), "
+      "extended graph; one child process per size\n",
+      weight, cost.c_str(), carry_height, threads);
   std::printf("%-6s %6s %9s %10s %9s %11s %11s %7s %9s %9s  %s\n", "size", "comps", "plan_s",
               "evaluated", "peak_MB", "cost", "bound", "ratio", "repair_s", "replan_s", "status");
   int failures = 0;
@@ -183,7 +194,7 @@ int main(int argc, char** argv)
     if (pid == 0)
     {
       close(fd[0]);
-      const Row row = run(size, weight, cost, time_limit, seed);
+      const Row row = run(size, weight, cost, time_limit, seed, carry_height, threads);
       const ssize_t written = write(fd[1], &row, sizeof row);
       _exit(written == static_cast<ssize_t>(sizeof row) ? 0 : 1);
     }

@@ -105,6 +105,34 @@ TEST(SimManipulation, MisplacementIsReportedAndStaysVisible)
   EXPECT_EQ(test::run(sim), ResultCode::SUCCESS) << sim.behaviour().message;
 }
 
+TEST(SimManipulation, ALiftedComponentPassesOverTheStructure)
+{
+  for (const double lift : {0.0, 0.8})
+  {
+    SCOPED_TRACE("carry_height " + std::to_string(lift));
+    asm_planner::GoalSpec g = loadScenario("single_square");
+    g.manipulator.carry_height = lift;
+    SimWorld sim(g, test::idealConfig(), 1);
+    const int node = sim.model().indexOf("n0_0");
+    ASSERT_EQ(test::teleportInstall(sim, node), ResultCode::SUCCESS);
+    const int c = sim.model().indexOf("bx0_1");  // does not join n0_0
+    const auto& comp = sim.model().component(c);
+    sim.resetRobot(comp.pick);
+    ManipulateRequest grasp;
+    grasp.component = c;
+    sim.startManipulate(grasp);
+    ASSERT_EQ(test::run(sim), ResultCode::SUCCESS) << sim.behaviour().message;
+    EXPECT_NEAR(sim.component(c).pose.z, lift > 0.0 ? lift + comp.size[2] / 2 : comp.center[2],
+                2e-3);
+    // The base west of the node, the beam held over it.
+    const auto& n = sim.model().component(node);
+    const Pose2D over{n.center[0] - g.manipulator.approach_standoff, n.center[1], 0.0};
+    const std::vector<int> hits = sim.robotContacts(over);
+    const bool hits_node = std::find(hits.begin(), hits.end(), sim.component(node).body) != hits.end();
+    EXPECT_EQ(hits_node, lift == 0.0);
+  }
+}
+
 TEST(SimManipulation, ReturnPutsItBackInItsSlot)
 {
   SimWorld sim(loadScenario("single_square"), test::idealConfig(), 1);
@@ -147,6 +175,17 @@ TEST(SimCrane, BracesRepositionsAndReleases)
   // Later installs follow the moved structure frame.
   const BodyPose w = sim.structureToWorld({{0, 0, 0.5, 0}});
   EXPECT_NEAR(w.x, sim.model().goal().placement.x + 0.2, 1e-9);
+  // Every offset is from the placement: the structure does not walk off with each reposition.
+  const Pose2D& home = sim.model().goal().placement;
+  sim.startReposition({0.2, -0.1});
+  ASSERT_EQ(test::run(sim), ResultCode::SUCCESS) << sim.behaviour().message;
+  EXPECT_NEAR(sim.structurePlacement().x, home.x + 0.2, 1e-9);
+  EXPECT_NEAR(sim.structurePlacement().y, home.y - 0.1, 1e-9);
+  sim.startReposition({-0.1, 0.0});
+  ASSERT_EQ(test::run(sim), ResultCode::SUCCESS) << sim.behaviour().message;
+  EXPECT_NEAR(sim.structurePlacement().x, home.x - 0.1, 1e-9);
+  EXPECT_NEAR(sim.structurePlacement().y, home.y, 1e-9);
+  EXPECT_NEAR(sim.component(n1).pose.x, before.x - 0.1, 1e-9);
   sim.startBrace({n0, true});
   ASSERT_EQ(test::run(sim), ResultCode::SUCCESS);
   EXPECT_EQ(sim.braced(), -1);

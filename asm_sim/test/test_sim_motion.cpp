@@ -87,6 +87,29 @@ TEST(SimMotion, SlipMakesOdometryDrift)
   EXPECT_LT(drift, 0.5);
 }
 
+TEST(SimMotion, TheLocaliserBoundsTheDrift)
+{
+  // A strong wheel bias; the same drive and seed with and without a fix every metre.
+  double drift[2] = {0.0, 0.0};
+  for (const int localised : {0, 1})
+  {
+    SimConfig cfg;
+    cfg.slip_bias_std = 0.02;
+    cfg.localise_every = localised ? 1.0 : 0.0;
+    cfg.localise_std = 0.005;
+    SimWorld sim(loadScenario("single_square"), cfg, 5);
+    GotoRequest req;
+    req.waypoints = {fromStart(sim, 1.85, 0.0, 0.0), fromStart(sim, 1.85, 3.7, M_PI / 2),
+                     fromStart(sim, -1.65, 3.7, M_PI)};
+    drive(sim, req);
+    ASSERT_EQ(sim.behaviour().status, BehaviourStatus::SUCCEEDED) << sim.behaviour().message;
+    drift[localised] =
+        std::hypot(sim.odomPose().x - sim.truePose().x, sim.odomPose().y - sim.truePose().y);
+  }
+  EXPECT_GT(drift[0], 0.1);
+  EXPECT_LT(drift[1], 0.05);
+}
+
 TEST(SimMotion, ReversesOnBackOutSegments)
 {
   const SimConfig cfg = test::idealConfig();
