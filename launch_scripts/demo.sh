@@ -5,8 +5,7 @@
 # results/run.svg (the run's top view), results/timeline.svg, results/run.json and results/run.bag.
 # Usage: ./launch_scripts/demo.sh [--scenario NAME | --goal FILE] [--faults FILE|none] [--rviz]
 #        [--seed N] [--sim-config FILE] [plan options...]
-# --sim-config: simulator overrides (default launch_scripts/config/sim_default.yaml; for large
-# rooms config/sim_localised.yaml adds a localiser, see asm_sim/README.md).
+# --sim-config: simulator overrides (default launch_scripts/config/sim_default.yaml).
 set -euo pipefail
 export PATH="/usr/bin:/bin:/usr/sbin:/sbin:${PATH}"
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

@@ -8,4 +8,8 @@
 #   at the nearest segment (the simulator's default, 0.5 m) is the better rule in general, but
 #   on single_square it turns a recoverable BLOCKED into an unrecoverable one today (see the
 #   README's status).
-config: {stop_margin: 0.03, corner_angle: 0.2, rejoin_distance: 0.0}
+# - localise_every 3 m: a localiser's pose fix (2 cm of noise) every 3 m travelled, as a base
+#   running AMCL on the room's walls has (asm_sim/README.md "Localiser"). Odometry alone drifts
+#   about a metre over the 20-40 m drives of a 6 x 6 lattice's room; Align still corrects the
+#   last few centimetres before every grasp and install.
+config: {stop_margin: 0.03, corner_angle: 0.2, rejoin_distance: 0.0, localise_every: 3.0}
