@@ -37,6 +37,16 @@ std::string hitAt(MotionWorld& world, const AssemblyModel& m, const std::vector<
   const int hit = world.robotCollision(p, by_carried);
   return hit < 0 ? "" : world.objects()[hit].name;
 }
+
+/// `lattice W H --carry-height 0.8` options.
+LatticeOptions liftedLattice(int w, int h)
+{
+  LatticeOptions o;
+  o.width = w;
+  o.height = h;
+  o.carry_height = 0.8;
+  return o;
+}
 }  // namespace
 
 TEST(CarryHeight, TheLiftedComponentPassesOverWhatIsNoHigher)
@@ -104,10 +114,7 @@ TEST(CarryHeight, GoalFilesKeepItAndRefuseItAtTheWalls)
 
 TEST(CarryHeight, TheLatticeGeneratorSetsItAndRefusesBadValues)
 {
-  LatticeOptions o;
-  o.width = 2;
-  o.height = 2;
-  o.carry_height = 0.8;
+  LatticeOptions o = liftedLattice(2, 2);
   GoalSpec g;
   ASSERT_TRUE(makeLatticeGoal(o, g).ok());
   EXPECT_EQ(g.manipulator.carry_height, 0.8);
@@ -120,17 +127,13 @@ TEST(CarryHeight, TheLatticeGeneratorSetsItAndRefusesBadValues)
   }
 }
 
-// A 3 x 3 lattice (40 components) carried lifted: its plan holds beams over the
-// structure, which the validator accepts only with the lift (and the same plan is refused for
-// the same goal carried low).
+// A 3 x 3 lattice (40 components) carried lifted: its plan holds beams over the structure,
+// which the validator accepts only with the lift (the same plan is refused for the same goal
+// carried low).
 TEST(CarryHeight, ALiftedPlanPassesOverTheStructureAndIsValidatedSo)
 {
-  LatticeOptions o;
-  o.width = 3;
-  o.height = 3;
-  o.carry_height = 0.8;
   GoalSpec g;
-  ASSERT_TRUE(makeLatticeGoal(o, g).ok());
+  ASSERT_TRUE(makeLatticeGoal(liftedLattice(3, 3), g).ok());
   const AssemblyModel m(g);
   const AssemblyGraph graph(m);
   MotionEdgeEvaluator motion(m);

@@ -164,7 +164,8 @@ int main(int argc, char** argv)
     {
       std::fprintf(stderr,
                    "usage: benchmark_scale [--sizes 2,4,6,10] [--weight W] [--cost proxy|motion] "
-                   "[--time-limit S] [--seed N] [--carry-height M] [--threads N]\n(unknown or incomplete argument '%s')\n",
+                   "[--time-limit S] [--seed N] [--carry-height M] [--threads N]\n(unknown or "
+                   "incomplete argument '%s')\n",
                    a.c_str());
       return 2;
     }
@@ -173,9 +174,10 @@ int main(int argc, char** argv)
       (cost != "proxy" && cost != "motion") || !(carry_height >= 0.0 && carry_height <= 1.5) ||
       threads < 1 || threads > 64)
   {
-    std::fprintf(stderr,
-                 "benchmark_scale: --sizes takes N,N,... (1..64), --weight 1..100, "
-                 "--time-limit > 0, --cost proxy or motion, --carry-height 0..1.5, --threads 1..64\n");
+    std::fprintf(
+        stderr,
+        "benchmark_scale: --sizes takes N,N,... (1..64), --weight 1..100, "
+        "--time-limit > 0, --cost proxy or motion, --carry-height 0..1.5, --threads 1..64\n");
     return 2;
   }
   std::printf(

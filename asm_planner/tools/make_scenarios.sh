@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates asm_planner/scenarios/{single_square,two_squares,four_square_lattice}.yaml from the
-# lattice generator, adding hand-placed obstacles and a crane workspace over the assembly area.
+# lattice generator, adding hand-placed obstacles and a crane workspace over the assembly area,
+# and lattice_6x6.yaml as generated.
 # Usage (after setup.sh, with build/devel sourced): asm_planner/tools/make_scenarios.sh
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -99,3 +100,7 @@ open(sys.argv[2], "w").write("\n".join(out) + "\n")
 PY
 open_check=$(rosrun asm_planner plan "$here/scenarios/unreachable_storage.yaml" --cost proxy >/dev/null 2>&1; echo $?)
 [ "$open_check" = 0 ] || { echo "unreachable_storage.yaml should be a valid goal" >&2; exit 1; }
+# 6 x 6 (133 components), the seed's unreached 100+: as generated, with the beams carried lifted
+# over the structure (a beam held low cannot be carried between two rows of nodes).
+rosrun asm_planner lattice 6 6 --carry-height 0.8 --name lattice_6x6 > "$here/scenarios/lattice_6x6.yaml"
+rosrun asm_planner plan "$here/scenarios/lattice_6x6.yaml" --cost proxy --weight 1.5 > /dev/null

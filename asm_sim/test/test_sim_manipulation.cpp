@@ -128,7 +128,8 @@ TEST(SimManipulation, ALiftedComponentPassesOverTheStructure)
     const auto& n = sim.model().component(node);
     const Pose2D over{n.center[0] - g.manipulator.approach_standoff, n.center[1], 0.0};
     const std::vector<int> hits = sim.robotContacts(over);
-    const bool hits_node = std::find(hits.begin(), hits.end(), sim.component(node).body) != hits.end();
+    const bool hits_node =
+        std::find(hits.begin(), hits.end(), sim.component(node).body) != hits.end();
     EXPECT_EQ(hits_node, lift == 0.0);
   }
 }
