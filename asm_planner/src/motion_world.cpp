@@ -331,6 +331,7 @@ void MotionWorld::setScene(const WorldScene& scene)
   const std::vector<int> none;
   const std::vector<int>& touching =
       scene.carried.component >= 0 ? model_.neighbours(scene.carried.component) : none;
+  const double lift = model_.goal().manipulator.carry_height;
   for (std::size_t i = 0; i < objects_.size(); ++i)
   {
     const WorldObject& o = objects_[i];
@@ -350,7 +351,7 @@ void MotionWorld::setScene(const WorldScene& scene)
     }
     // The carried component may touch the components it is installed against, and passes
     // over what is no higher than its underside (every box stands on the floor).
-    carried_active_[i] = active_[i] && o.box.height > model_.goal().manipulator.carry_height &&
+    carried_active_[i] = active_[i] && o.box.height > lift &&
                          !(o.kind == WorldObjectKind::INSTALLED &&
                            std::binary_search(touching.begin(), touching.end(), o.component));
   }

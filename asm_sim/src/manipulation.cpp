@@ -218,26 +218,25 @@ const BehaviourState& SimWorld::startReposition(const RepositionRequest& request
     msg << "nothing braced";
   else if (d > crane.max_reposition + 1e-9)
     msg << "reposition by " << d << " m exceeds the crane's limit " << crane.max_reposition;
+  // The offset is from the structure's placement, not from where the last reposition left it:
+  // the crane holds the structure at its placement shifted by the closing joint's misalignment.
+  // (Added up, a 6 x 6 lattice's 36 cell closings walked the structure 25 cm off the place the
+  // planner's drives were planned round.)
   const Pose2D& home = model_->goal().placement;
-  const double mx = home.x + request.dx - placement_.x, my = home.y + request.dy - placement_.y;
+  RepositionRequest move = request;
+  move.dx = home.x + request.dx - placement_.x;
+  move.dy = home.y + request.dy - placement_.y;
   if (msg.str().empty() && braced_ >= 0)
   {
     const BodyPose& p = components_[braced_].pose;
-    if (!inside(crane.workspace, p.x + mx, p.y + my))
-      msg << "hook would leave the crane workspace at " << fmt(p.x + mx, p.y + my);
+    if (!inside(crane.workspace, p.x + move.dx, p.y + move.dy))
+      msg << "hook would leave the crane workspace at " << fmt(p.x + move.dx, p.y + move.dy);
   }
   if (!msg.str().empty())
   {
     finish(ResultCode::BRACE_FAILED, msg.str());
     return state_;
   }
-  // The offset is from the structure's placement, not from where the last reposition left it:
-  // the crane holds the structure at its placement shifted by the closing joint's misalignment.
-  // (Added up, a 6 x 6 lattice's 36 cell closings walked the structure 25 cm off the place the
-  // planner's drives were planned round.)
-  RepositionRequest move = request;
-  move.dx = mx;
-  move.dy = my;
   timed_.reset(new Timed);
   timed_->kind = BehaviourKind::REPOSITION;
   timed_->duration = std::hypot(move.dx, move.dy) / config_.crane_speed;
