@@ -21,6 +21,7 @@
   <arg name="replan_escalate_after" default="0.25" doc="planner: a weighted re-plan without a plan after this fraction of the time left restarts with twice the weight (boxes in the storage lanes: the re-plan at weight 2 needs about twice the time it has; 0: off)"/>
   <arg name="threads" default="2" doc="planner: edges evaluated at once (one thread each; the plan does not depend on it)"/>
   <arg name="clearance_weight" default="5" doc="planner: cost per metre of drive clearance below 0.5 m (roomier drives execute more reliably)"/>
+  <arg name="lattice_states" default="0" doc="planner: a drive RRTConnect does not find is looked for by the skid-steer lattice search, at most this many states (0: off; on, the four squares plan 4x faster but their runs complete less often, see asm_planner/README.md)"/>
   <arg name="lcm_url" default="udpm://239.255.76.67:7667?ttl=0"/>
   <arg name="fault_channel" default="ASM_FAULT" doc="LCM fault channel (unique per run when several runs share a host)"/>
   <arg name="progress_file" default="" doc="executive progress file ('': none)"/>
@@ -55,6 +56,7 @@
     <param name="threads" value="$(arg threads)"/>
     <param name="weights/clearance_weight" value="$(arg clearance_weight)"/>
     <param name="drive_margin" value="true"/>
+    <param name="lattice_states" value="$(arg lattice_states)"/>
     <param name="replan_base_fallback_after" value="$(arg replan_base_fallback_after)"/>
     <param name="replan_escalate_after" value="$(arg replan_escalate_after)"/>
   </node>

@@ -15,6 +15,11 @@ constexpr double LATTICE_RESOLUTION = 0.05;  // m
 // every few centimetres of sweep could clip a corner between two checks by a millimetre or two.
 constexpr double LATTICE_CLEARANCE = 0.02;
 constexpr double SAME = 1e-9;
+/// The lattice's paths change between driving forwards and backwards at most this often: the
+/// drives RRTConnect misses are mostly ones that only crabbing makes (a long component held
+/// across a lane, sidestepped by dozens of short moves back and forth), which the lattice
+/// finds and a base does not follow.
+constexpr int LATTICE_MAX_REVERSALS = 2;
 
 bool samePlace(const Pose2D& a, const Pose2D& b)
 {
@@ -41,6 +46,7 @@ std::vector<Pose2D> DrivePlanner::latticePath(const Pose2D& start, const Pose2D&
   world_.setFixedClearance(std::max(clearance, LATTICE_CLEARANCE));
   reachability_detail::LatticeSearch search(world_, o);
   search.budget_.limit = options_.lattice_states;
+  search.max_reversals_ = LATTICE_MAX_REVERSALS;
   uint64_t states = 0;
   std::vector<Pose2D> lattice;
   const bool found = search.connects(start, goal, states, lattice);

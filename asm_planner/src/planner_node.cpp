@@ -41,6 +41,8 @@ bool PlannerNode::init()
   pnh_.param("publish_markers", publish_markers_, true);
   pnh_.param("drive_margin", overrides_.drive_margin, false);
   pnh_.param("fixed_clearance", overrides_.fixed_clearance, 0.0);
+  int lattice_states = 0;
+  pnh_.param("lattice_states", lattice_states, 0);
   pnh_.param("weight", weight_, 1.0);
   pnh_.param("anytime", anytime_, false);
   pnh_.param("threads", threads_, 1);
@@ -52,6 +54,13 @@ bool PlannerNode::init()
               overrides_.fixed_clearance);
     return false;
   }
+  if (lattice_states < 0 || lattice_states > 100000000)
+  {
+    ROS_FATAL("~lattice_states must be a number of lattice states between 0 and 100000000 (got %d)",
+              lattice_states);
+    return false;
+  }
+  overrides_.lattice_states = static_cast<uint64_t>(lattice_states);
   if (!std::isfinite(weight_) || weight_ < 1.0 || weight_ > MAX_WEIGHT)
   {
     ROS_FATAL("~weight must be a number between 1 and %g (got %g)", MAX_WEIGHT, weight_);

@@ -68,6 +68,7 @@ std::shared_ptr<GoalSession> makeSession(const GoalSpec& goal, const std::string
     weight("misalignment", mo.misalignment);
     mo.drive.drive_margin = overrides.drive_margin;
     mo.drive.fixed_clearance = overrides.fixed_clearance;
+    mo.drive.lattice_states = overrides.lattice_states;
     s->motion = std::make_unique<MotionEdgeEvaluator>(*s->model, mo);
     s->motion_bound = std::make_unique<MotionBoundCost>(*s->motion);
   }

@@ -24,6 +24,7 @@ struct GoalOverrides
   std::map<std::string, double> weights;  ///< the ~weights/* that are set (by name)
   bool drive_margin = false;              ///< ~drive_margin: drives keep DRIVE_MARGIN clearance
   double fixed_clearance = 0.0;           ///< ~fixed_clearance (DriveOptions::fixed_clearance)
+  uint64_t lattice_states = 0;            ///< ~lattice_states (DriveOptions::lattice_states)
 };
 
 /// Everything built from one goal (with the overrides and one cost model), kept across calls so

@@ -52,6 +52,7 @@ class LatticeSearch
   static constexpr double SWEEP_STEP = 0.02;
 
   static double yawOf(int h) { return std::atan2(STEP[h][1], STEP[h][0]); }
+  static double sq(double v) { return v * v; }
   static int nearestHeading(double yaw)
   {
     int best = 0;
@@ -84,8 +85,9 @@ class LatticeSearch
     const Rect& room = world_.model().goal().environment.bounds;
     if (p.x < room.min[0] || p.x > room.max[0] || p.y < room.min[1] || p.y > room.max[1])
       return false;
-    const bool near_end = std::hypot(p.x - from_.x, p.y - from_.y) <= opt_.dock_distance ||
-                          std::hypot(p.x - to_.x, p.y - to_.y) <= opt_.dock_distance;
+    const double d2 = opt_.dock_distance * opt_.dock_distance;
+    const bool near_end =
+        sq(p.x - from_.x) + sq(p.y - from_.y) <= d2 || sq(p.x - to_.x) + sq(p.y - to_.y) <= d2;
     world_.setWide(!near_end);
     world_.setWideFixedOnly(!near_end && !opt_.margin_everywhere);
     return world_.robotFree(p);
@@ -127,12 +129,14 @@ class LatticeSearch
   ReachabilityOptions opt_;
   Pose2D from_, to_;
   int i0_ = 0, j0_ = 0, nx_ = 0, ny_ = 0;
-  std::vector<uint8_t> pose_, turn_, seen_;  // per lattice state: 0 unknown, 1 free, 2 not
-  std::vector<std::size_t> parent_;
+  std::vector<uint8_t> pose_, turn_;  // per lattice pose: 0 unknown, 1 free, 2 not
   uint64_t* states_ = nullptr;
 
  public:
   Budget budget_;
+  /// At most this many changes between driving forwards and backwards (-1: any number). A path
+  /// that sidesteps by many short moves back and forth (crabbing) is not one a base follows.
+  int max_reversals_ = -1;
 };
 
 }  // namespace reachability_detail

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <queue>
+#include <unordered_map>
 
 #include "reachability_internal.h"
 
@@ -27,8 +28,6 @@ bool LatticeSearch::connects(const Pose2D& from, const Pose2D& to, uint64_t& sta
   const std::size_t n = static_cast<std::size_t>(nx_) * ny_ * HEADINGS;
   pose_.assign(n, 0);
   turn_.assign(n, 0);
-  seen_.assign(n, 0);
-  parent_.assign(n, 0);
   states_ = &states;
   const int sh = nearestHeading(from.yaw);
   const int gh = nearestHeading(to.yaw);
@@ -36,62 +35,155 @@ bool LatticeSearch::connects(const Pose2D& from, const Pose2D& to, uint64_t& sta
   const int gj = static_cast<int>(std::lround((to.y - from.y) / r));
   if (!inside(0, 0) || !inside(gi, gj))
     return false;
-  const std::size_t start = index(0, 0, sh);
-  const std::size_t goal = index(gi, gj, gh);
   // The exact poses and the turns onto the lattice's headings.
   if (!free(from) || !free(to) || !sweepFree(from, from.yaw, yawOf(sh)) ||
-      !sweepFree(to, yawOf(gh), to.yaw))
+      !sweepFree(to, yawOf(gh), to.yaw) || !stateFree(0, 0, sh) || !stateFree(gi, gj, gh))
     return false;
-  using Entry = std::pair<double, std::size_t>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
-  seen_[start] = 1;
-  if (!stateFree(0, 0, sh))
-    return false;
-  open.push({0.0, start});
-  while (!open.empty())
+
+  // A search state: the lattice pose, and with a bound on reversals, the direction of the
+  // straight move next to it on its side's path (0 none yet, 1 forwards, 2 backwards: in the
+  // drive's own time) and the reversals on that side's path so far.
+  const bool bounded = max_reversals_ >= 0;
+  const int kmax = bounded ? max_reversals_ : 0;
+  const uint64_t dirs = bounded ? 3 : 1;
+  struct State
   {
-    if (budget_.spent(states))
-      return false;
-    const std::size_t at = open.top().second;
-    open.pop();
-    if (at == goal)
+    std::size_t pose;
+    int dir, k;
+  };
+  auto key = [&](int side, const State& s)
+  { return ((static_cast<uint64_t>(s.pose) * dirs + s.dir) * (kmax + 1) + s.k) * 2 + side; };
+  std::unordered_map<uint64_t, uint64_t> parent;  // key -> the key it was reached from
+  auto decode = [&](uint64_t k) -> std::size_t { return k / 2 / (kmax + 1) / dirs; };
+  auto poseAt = [&](std::size_t v)
+  {
+    return poseOf(static_cast<int>((v / HEADINGS) % nx_) + i0_,
+                  static_cast<int>(v / HEADINGS / nx_) + j0_, static_cast<int>(v % HEADINGS));
+  };
+  const State start{index(0, 0, sh), 0, 0};
+  const State goal{index(gi, gj, gh), 0, 0};
+  const uint64_t start_key = key(0, start), goal_key = key(1, goal);
+  auto finish = [&](uint64_t a, uint64_t b)
+  {
+    // a: a key of the side from `from`, b: of the side from `to`, at the same pose or neighbours.
+    std::vector<std::size_t> chain;
+    for (uint64_t v = a;; v = parent[v])
     {
-      for (std::size_t v = at;; v = parent_[v])
-      {
-        const int vh = static_cast<int>(v % HEADINGS);
-        path.push_back(poseOf(static_cast<int>((v / HEADINGS) % nx_) + i0_,
-                              static_cast<int>(v / HEADINGS / nx_) + j0_, vh));
-        if (v == start)
-          break;
-      }
-      path.push_back(from);
-      std::reverse(path.begin(), path.end());
-      path.push_back(to);
-      return true;
+      chain.push_back(decode(v));
+      if (v == start_key)
+        break;
     }
-    const int h = static_cast<int>(at % HEADINGS);
-    const int i = static_cast<int>((at / HEADINGS) % nx_) + i0_;
-    const int j = static_cast<int>(at / HEADINGS / nx_) + j0_;
-    auto push = [&](int ni, int nj, int nh)
+    std::reverse(chain.begin(), chain.end());
+    for (uint64_t v = b;; v = parent[v])
     {
-      const std::size_t m = index(ni, nj, nh);
-      seen_[m] = 1;
-      parent_[m] = at;
-      open.push({std::hypot(ni - gi, nj - gj) + 0.1 * headingGap(nh, gh), m});
+      if (decode(v) != chain.back())
+        chain.push_back(decode(v));
+      if (v == goal_key)
+        break;
+    }
+    path.push_back(from);
+    for (std::size_t v : chain)
+      path.push_back(poseAt(v));
+    path.push_back(to);
+    return true;
+  };
+  parent[start_key] = start_key;
+  if (start.pose == goal.pose)
+  {
+    parent[goal_key] = goal_key;
+    return finish(start_key, goal_key);
+  }
+  parent[goal_key] = goal_key;
+
+  // Best-first from both ends at once (the moves are reversible): where the two ends are not
+  // connected, the search stops as soon as the smaller of their regions is exhausted, which is
+  // usually the pocket of an approach pose a long component enters along one line only. A move
+  // is checked when the state it reaches is taken from the queue, not when it is queued: most
+  // queued states are never taken, and a turn's sweep is a score of collision checks.
+  struct Entry
+  {
+    double priority;
+    uint64_t key, from;
+    State state;
+    bool operator>(const Entry& o) const
+    {
+      return priority > o.priority || (priority == o.priority && key > o.key);
+    }
+  };
+  using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>>;
+  std::unordered_map<uint64_t, State> state_of;
+  state_of[start_key] = start;
+  state_of[goal_key] = goal;
+  Queue open[2];
+  auto expand = [&](int side, uint64_t at_key, const State& at)
+  {
+    const int h = static_cast<int>(at.pose % HEADINGS);
+    const int i = static_cast<int>((at.pose / HEADINGS) % nx_) + i0_;
+    const int j = static_cast<int>(at.pose / HEADINGS / nx_) + j0_;
+    // Towards the other end's lattice pose.
+    const int ti = side == 0 ? gi : 0, tj = side == 0 ? gj : 0, th = side == 0 ? gh : sh;
+    // move: 0 a turn, else the drive's own direction of the straight move (1 fwd, 2 back).
+    auto queue = [&](int ni, int nj, int nh, int move)
+    {
+      State m{index(ni, nj, nh), at.dir, at.k};
+      if (bounded && move != 0)
+      {
+        m.k += at.dir != 0 && at.dir != move;
+        m.dir = move;
+        if (m.k > kmax)
+          return;
+      }
+      const uint64_t mk = key(side, m);
+      if (!parent.count(mk))
+        open[side].push({std::hypot(ni - ti, nj - tj) + 0.1 * headingGap(nh, th), mk, at_key, m});
     };
     for (int sign : {1, -1})
     {
       const int ni = i + sign * STEP[h][0];
       const int nj = j + sign * STEP[h][1];
-      if (inside(ni, nj) && !seen_[index(ni, nj, h)] && stateFree(ni, nj, h) &&
-          midFree(i, j, ni, nj, h))
-        push(ni, nj, h);
+      // The drive's own direction: side 0 drives at -> m, side 1 drives m -> at.
+      if (inside(ni, nj))
+        queue(ni, nj, h, (side == 0) == (sign > 0) ? 1 : 2);
     }
     for (int nh : {(h + 1) % HEADINGS, (h + HEADINGS - 1) % HEADINGS})
-      if (!seen_[index(i, j, nh)] && stateFree(i, j, nh) && turnFree(i, j, h, nh))
-        push(i, j, nh);
+      queue(i, j, nh, 0);
+  };
+  // The move from the state `from` to `to` (neighbours on the lattice) is free.
+  auto moveFree = [&](const State& a, const State& b)
+  {
+    const int h = static_cast<int>(a.pose % HEADINGS), nh = static_cast<int>(b.pose % HEADINGS);
+    const int i = static_cast<int>((a.pose / HEADINGS) % nx_) + i0_;
+    const int j = static_cast<int>(a.pose / HEADINGS / nx_) + j0_;
+    const int ni = static_cast<int>((b.pose / HEADINGS) % nx_) + i0_;
+    const int nj = static_cast<int>(b.pose / HEADINGS / nx_) + j0_;
+    if (!stateFree(ni, nj, nh))
+      return false;
+    return h == nh ? midFree(i, j, ni, nj, h) : turnFree(i, j, h, nh);
+  };
+  expand(0, start_key, start);
+  expand(1, goal_key, goal);
+  for (int side = 0;; side = 1 - side)
+  {
+    if (budget_.spent(states) || open[side].empty())
+      return false;
+    const Entry e = open[side].top();
+    open[side].pop();
+    if (parent.count(e.key) || !moveFree(state_of[e.from], e.state))
+      continue;
+    parent[e.key] = e.from;
+    state_of[e.key] = e.state;
+    // The other side at the same pose, with few enough reversals between them.
+    const State& m = e.state;
+    for (int od = 0; od < static_cast<int>(dirs); ++od)
+      for (int ok = 0; ok + m.k <= kmax; ++ok)
+      {
+        const bool flip = m.dir != 0 && od != 0 && m.dir != od;
+        const uint64_t other = key(1 - side, State{m.pose, od, ok});
+        if (ok + m.k + flip <= kmax && parent.count(other))
+          return side == 0 ? finish(e.key, other) : finish(other, e.key);
+      }
+    expand(side, e.key, m);
   }
-  return false;
 }
 
 }  // namespace reachability_detail

@@ -1,6 +1,8 @@
 // Planning benchmark: motion-evaluated search, lazy against eager (the paper's way), side by
 // side on the scenarios; evaluations, times, ratios, the share of the graph's edges evaluated and
-// the median edge evaluation, and the weighted lazy search with its proven bound.
+// the median edge evaluation, the weighted lazy search with its proven bound, and on the four
+// squares the whole loop's setting (weight 2, 2 threads, drive margin, clearance weight 5, the
+// skid-steer lattice where RRTConnect finds nothing).
 // usage: benchmark_planning [--time-limit S] [--weight W] [--skip-four]
 #include <cstdio>
 #include <cstdlib>
@@ -21,12 +23,30 @@ struct Run
   double median_ms = 0.0;
 };
 
+/// The whole loop's planner settings (launch_scripts/assemble.launch, demo.sh).
+struct LoopSetting
+{
+  bool on = false;
+  double weight = 2.0;
+  int threads = 2;
+  double clearance_weight = 5.0;
+  uint64_t lattice_states = 600000;
+};
+
 Run plan(const GoalSpec& goal, SearchMode mode, GraphKind graph, double time_limit,
-         double weight = 1.0)
+         double weight = 1.0, const LoopSetting& loop = LoopSetting())
 {
   AssemblyModel model(goal);
   AssemblyGraph g(model);
-  MotionEdgeEvaluator motion(model);
+  MotionCostOptions mo = motionCostOptions(goal);
+  if (loop.on)
+  {
+    mo.drive.drive_margin = true;
+    mo.drive.lattice_states = loop.lattice_states;
+    mo.clearance_weight = loop.clearance_weight;
+    weight = loop.weight;
+  }
+  MotionEdgeEvaluator motion(model, mo);
   MotionBoundCost bound(motion);
   AssemblyPlanner planner(g, motion, &bound);
   SearchOptions o;
@@ -34,6 +54,7 @@ Run plan(const GoalSpec& goal, SearchMode mode, GraphKind graph, double time_lim
   o.graph = graph;
   o.time_limit = time_limit;
   o.weight = weight;
+  o.threads = loop.on ? loop.threads : 1;
   planner.setup(o);
   Run r;
   r.result = planner.solve();
@@ -113,6 +134,10 @@ int main(int argc, char** argv)
       row("lazy", lazy, "- | -");
       row(weighted_name,
           plan(parsed.goal, SearchMode::LAZY, GraphKind::EXTENDED, time_limit, weight), "- | -");
+      LoopSetting loop;
+      loop.on = true;
+      row("lazy, the loop's setting",
+          plan(parsed.goal, SearchMode::LAZY, GraphKind::EXTENDED, time_limit, 1.0, loop), "- | -");
       const Run base = plan(parsed.goal, SearchMode::LAZY, GraphKind::BASE, time_limit);
       row("base (iterations)", base,
           std::to_string(base.result.stats.iterations) + " iterations | -");
