@@ -16,7 +16,7 @@
   <arg name="real_time_factor" default="0" doc="simulator pacing while a behaviour runs (0: as fast as possible)"/>
   <arg name="pause_while_planning" default="true" doc="the simulated clock stands still while the planner answers a request (runs do not depend on how fast it plans)"/>
   <arg name="cost_model" default="motion" doc="planner edge cost: motion (OMPL drives the robot can follow) or proxy"/>
-  <arg name="weight" default="2" doc="planner weighted A* (1: optimal; with the drive margin the four-square search takes 40-70 s at 2 with 2 threads on a 2-core machine)"/>
+  <arg name="weight" default="2" doc="planner weighted A* (1: optimal; with the drive margin the four-square search takes 19-25 s at 2 with 2 threads on a 2-core machine)"/>
   <arg name="replan_base_fallback_after" default="0.5" doc="planner: a re-plan without a plan after this fraction of its time limit hands the rest to the base-graph method (a feasible plan fast; 0: off)"/>
   <arg name="replan_escalate_after" default="0.25" doc="planner: a weighted re-plan without a plan after this fraction of the time left restarts with twice the weight (boxes in the storage lanes: the re-plan at weight 2 needs about twice the time it has; 0: off)"/>
   <arg name="threads" default="2" doc="planner: edges evaluated at once (one thread each; the plan does not depend on it)"/>

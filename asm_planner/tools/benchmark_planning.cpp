@@ -136,7 +136,7 @@ int main(int argc, char** argv)
           plan(parsed.goal, SearchMode::LAZY, GraphKind::EXTENDED, time_limit, weight), "- | -");
       LoopSetting loop;
       loop.on = true;
-      row("lazy, the loop's setting",
+      row("lazy, weight 2, lattice",
           plan(parsed.goal, SearchMode::LAZY, GraphKind::EXTENDED, time_limit, 1.0, loop), "- | -");
       const Run base = plan(parsed.goal, SearchMode::LAZY, GraphKind::BASE, time_limit);
       row("base (iterations)", base,
