@@ -65,7 +65,7 @@ bool LatticeSearch::connects(const Pose2D& from, const Pose2D& to, uint64_t& sta
   const uint64_t start_key = key(0, start), goal_key = key(1, goal);
   auto finish = [&](uint64_t a, uint64_t b)
   {
-    // a: a key of the side from `from`, b: of the side from `to`, at the same pose or neighbours.
+    // a: a key of the side from `from`, b: one of the side from `to`, both at the same pose.
     std::vector<std::size_t> chain;
     for (uint64_t v = a;; v = parent[v])
     {
@@ -148,7 +148,7 @@ bool LatticeSearch::connects(const Pose2D& from, const Pose2D& to, uint64_t& sta
     for (int nh : {(h + 1) % HEADINGS, (h + HEADINGS - 1) % HEADINGS})
       queue(i, j, nh, 0);
   };
-  // The move from the state `from` to `to` (neighbours on the lattice) is free.
+  // The move between the states a and b (neighbours on the lattice) is free.
   auto moveFree = [&](const State& a, const State& b)
   {
     const int h = static_cast<int>(a.pose % HEADINGS), nh = static_cast<int>(b.pose % HEADINGS);

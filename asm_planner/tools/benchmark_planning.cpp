@@ -1,8 +1,8 @@
 // Planning benchmark: motion-evaluated search, lazy against eager (the paper's way), side by
 // side on the scenarios; evaluations, times, ratios, the share of the graph's edges evaluated and
 // the median edge evaluation, the weighted lazy search with its proven bound, and on the four
-// squares the whole loop's setting (weight 2, 2 threads, drive margin, clearance weight 5, the
-// skid-steer lattice where RRTConnect finds nothing).
+// squares the whole loop's setting (weight 2, 2 threads, drive margin, clearance weight 5) with
+// the skid-steer lattice fallback on where RRTConnect finds nothing (the loop keeps it off).
 // usage: benchmark_planning [--time-limit S] [--weight W] [--skip-four]
 #include <cstdio>
 #include <cstdlib>
@@ -23,7 +23,9 @@ struct Run
   double median_ms = 0.0;
 };
 
-/// The whole loop's planner settings (launch_scripts/assemble.launch, demo.sh).
+/// The whole loop's planner settings (launch_scripts/assemble.launch, demo.sh), with the
+/// skid-steer lattice fallback on (the loop keeps it off: asm_planner/README.md, drive planner
+/// step 6).
 struct LoopSetting
 {
   bool on = false;
