@@ -158,6 +158,13 @@ PlanResult AssemblyPlanner::solveBase(const Word* initial, int start_position, d
       candidate.stats.seconds = since(t0);
       if (candidate.outcome.code == StatusCode::INFEASIBLE && !last_failure.empty())
         candidate.outcome.message += "; last instantiation failure: " + last_failure;
+      // Said of the method, not of the candidate search that met the end of its time (that
+      // one had only what the earlier candidates left).
+      if (candidate.outcome.code == StatusCode::TIMEOUT)
+        candidate.outcome.message =
+            "time limit of " + std::to_string(time_limit) + " s reached after " +
+            std::to_string(total.iterations - 1) + " candidate sequences" +
+            (last_failure.empty() ? "" : " (last instantiation failure: " + last_failure + ")");
       return candidate;
     }
     // Instantiate step by step from where the robot actually is; the cheapest feasible
