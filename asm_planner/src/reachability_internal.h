@@ -73,6 +73,13 @@ class LatticeSearch
   {
     return (static_cast<std::size_t>(j - j0_) * nx_ + (i - i0_)) * HEADINGS + h;
   }
+  /// The inverse of index().
+  void cellOf(std::size_t v, int& i, int& j, int& h) const
+  {
+    h = static_cast<int>(v % HEADINGS);
+    i = static_cast<int>((v / HEADINGS) % nx_) + i0_;
+    j = static_cast<int>(v / HEADINGS / nx_) + j0_;
+  }
   Pose2D poseOf(int i, int j, int h) const
   {
     return {from_.x + i * opt_.resolution, from_.y + j * opt_.resolution, yawOf(h)};

@@ -53,13 +53,17 @@ bool LatticeSearch::connects(const Pose2D& from, const Pose2D& to, uint64_t& sta
   };
   auto key = [&](int side, const State& s)
   { return ((static_cast<uint64_t>(s.pose) * dirs + s.dir) * (kmax + 1) + s.k) * 2 + side; };
-  std::unordered_map<uint64_t, uint64_t> parent;  // key -> the key it was reached from
-  auto decode = [&](uint64_t k) -> std::size_t { return k / 2 / (kmax + 1) / dirs; };
-  auto poseAt = [&](std::size_t v)
+  auto stateOf = [&](uint64_t key)
   {
-    return poseOf(static_cast<int>((v / HEADINGS) % nx_) + i0_,
-                  static_cast<int>(v / HEADINGS / nx_) + j0_, static_cast<int>(v % HEADINGS));
+    State s;
+    key /= 2;
+    s.k = static_cast<int>(key % (kmax + 1));
+    key /= kmax + 1;
+    s.dir = static_cast<int>(key % dirs);
+    s.pose = static_cast<std::size_t>(key / dirs);
+    return s;
   };
+  std::unordered_map<uint64_t, uint64_t> parent;  // key -> the key it was reached from
   const State start{index(0, 0, sh), 0, 0};
   const State goal{index(gi, gj, gh), 0, 0};
   const uint64_t start_key = key(0, start), goal_key = key(1, goal);
@@ -69,31 +73,32 @@ bool LatticeSearch::connects(const Pose2D& from, const Pose2D& to, uint64_t& sta
     std::vector<std::size_t> chain;
     for (uint64_t v = a;; v = parent[v])
     {
-      chain.push_back(decode(v));
+      chain.push_back(stateOf(v).pose);
       if (v == start_key)
         break;
     }
     std::reverse(chain.begin(), chain.end());
     for (uint64_t v = b;; v = parent[v])
     {
-      if (decode(v) != chain.back())
-        chain.push_back(decode(v));
+      if (stateOf(v).pose != chain.back())
+        chain.push_back(stateOf(v).pose);
       if (v == goal_key)
         break;
     }
     path.push_back(from);
     for (std::size_t v : chain)
-      path.push_back(poseAt(v));
+    {
+      int i, j, h;
+      cellOf(v, i, j, h);
+      path.push_back(poseOf(i, j, h));
+    }
     path.push_back(to);
     return true;
   };
   parent[start_key] = start_key;
-  if (start.pose == goal.pose)
-  {
-    parent[goal_key] = goal_key;
-    return finish(start_key, goal_key);
-  }
   parent[goal_key] = goal_key;
+  if (start.pose == goal.pose)
+    return finish(start_key, goal_key);
 
   // Best-first from both ends at once (the moves are reversible): where the two ends are not
   // connected, the search stops as soon as the smaller of their regions is exhausted, which is
@@ -103,23 +108,18 @@ bool LatticeSearch::connects(const Pose2D& from, const Pose2D& to, uint64_t& sta
   struct Entry
   {
     double priority;
-    uint64_t key, from;
-    State state;
+    uint64_t key, from;  // the state queued, and the state it is reached from
     bool operator>(const Entry& o) const
     {
       return priority > o.priority || (priority == o.priority && key > o.key);
     }
   };
   using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>>;
-  std::unordered_map<uint64_t, State> state_of;
-  state_of[start_key] = start;
-  state_of[goal_key] = goal;
   Queue open[2];
   auto expand = [&](int side, uint64_t at_key, const State& at)
   {
-    const int h = static_cast<int>(at.pose % HEADINGS);
-    const int i = static_cast<int>((at.pose / HEADINGS) % nx_) + i0_;
-    const int j = static_cast<int>(at.pose / HEADINGS / nx_) + j0_;
+    int i, j, h;
+    cellOf(at.pose, i, j, h);
     // Towards the other end's lattice pose.
     const int ti = side == 0 ? gi : 0, tj = side == 0 ? gj : 0, th = side == 0 ? gh : sh;
     // move: 0 a turn, else the drive's own direction of the straight move (1 fwd, 2 back).
@@ -135,7 +135,7 @@ bool LatticeSearch::connects(const Pose2D& from, const Pose2D& to, uint64_t& sta
       }
       const uint64_t mk = key(side, m);
       if (!parent.count(mk))
-        open[side].push({std::hypot(ni - ti, nj - tj) + 0.1 * headingGap(nh, th), mk, at_key, m});
+        open[side].push({std::hypot(ni - ti, nj - tj) + 0.1 * headingGap(nh, th), mk, at_key});
     };
     for (int sign : {1, -1})
     {
@@ -151,11 +151,9 @@ bool LatticeSearch::connects(const Pose2D& from, const Pose2D& to, uint64_t& sta
   // The move between the states a and b (neighbours on the lattice) is free.
   auto moveFree = [&](const State& a, const State& b)
   {
-    const int h = static_cast<int>(a.pose % HEADINGS), nh = static_cast<int>(b.pose % HEADINGS);
-    const int i = static_cast<int>((a.pose / HEADINGS) % nx_) + i0_;
-    const int j = static_cast<int>(a.pose / HEADINGS / nx_) + j0_;
-    const int ni = static_cast<int>((b.pose / HEADINGS) % nx_) + i0_;
-    const int nj = static_cast<int>(b.pose / HEADINGS / nx_) + j0_;
+    int i, j, h, ni, nj, nh;
+    cellOf(a.pose, i, j, h);
+    cellOf(b.pose, ni, nj, nh);
     if (!stateFree(ni, nj, nh))
       return false;
     return h == nh ? midFree(i, j, ni, nj, h) : turnFree(i, j, h, nh);
@@ -168,12 +166,11 @@ bool LatticeSearch::connects(const Pose2D& from, const Pose2D& to, uint64_t& sta
       return false;
     const Entry e = open[side].top();
     open[side].pop();
-    if (parent.count(e.key) || !moveFree(state_of[e.from], e.state))
+    const State m = stateOf(e.key);
+    if (parent.count(e.key) || !moveFree(stateOf(e.from), m))
       continue;
     parent[e.key] = e.from;
-    state_of[e.key] = e.state;
     // The other side at the same pose, with few enough reversals between them.
-    const State& m = e.state;
     for (int od = 0; od < static_cast<int>(dirs); ++od)
       for (int ok = 0; ok + m.k <= kmax; ++ok)
       {
