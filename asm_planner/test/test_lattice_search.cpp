@@ -9,6 +9,7 @@
 #include "asm_planner/assembly_model.h"
 #include "asm_planner/motion_world.h"
 #include "lattice_goal.h"
+#include "motion_test_util.h"
 #include "reachability_internal.h"
 
 using namespace asm_planner;
@@ -16,13 +17,10 @@ using asm_planner::reachability_detail::LatticeSearch;
 
 namespace
 {
+/// An obstacle box from its corners (test::box takes the centre and the size).
 ObstacleSpec wall(const std::string& id, double x0, double y0, double x1, double y1)
 {
-  ObstacleSpec o;
-  o.id = id;
-  o.center = {{0.5 * (x0 + x1), 0.5 * (y0 + y1)}};
-  o.size = {{x1 - x0, y1 - y0}};
-  return o;
+  return test::box(id, 0.5 * (x0 + x1), 0.5 * (y0 + y1), x1 - x0, y1 - y0);
 }
 
 ReachabilityOptions skidSteer()

@@ -46,7 +46,6 @@ Run plan(const GoalSpec& goal, SearchMode mode, GraphKind graph, double time_lim
     mo.drive.drive_margin = true;
     mo.drive.lattice_states = loop.lattice_states;
     mo.clearance_weight = loop.clearance_weight;
-    weight = loop.weight;
   }
   MotionEdgeEvaluator motion(model, mo);
   MotionBoundCost bound(motion);
@@ -139,7 +138,8 @@ int main(int argc, char** argv)
       LoopSetting loop;
       loop.on = true;
       row("lazy, weight 2, lattice",
-          plan(parsed.goal, SearchMode::LAZY, GraphKind::EXTENDED, time_limit, 1.0, loop), "- | -");
+          plan(parsed.goal, SearchMode::LAZY, GraphKind::EXTENDED, time_limit, loop.weight, loop),
+          "- | -");
       const Run base = plan(parsed.goal, SearchMode::LAZY, GraphKind::BASE, time_limit);
       row("base (iterations)", base,
           std::to_string(base.result.stats.iterations) + " iterations | -");
