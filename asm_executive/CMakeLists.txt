@@ -62,7 +62,8 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   # ROS shell: fake behaviour servers + the real planner_node + executive_node.
   find_package(rostest REQUIRED)
-  foreach(t nominal transient repair replan cancel_resume operator no_planner planner_restart)
+  foreach(t nominal transient repair replan cancel_resume operator no_planner planner_restart
+            late_servers)
     add_rostest(test/${t}.test DEPENDENCIES executive_node)
   endforeach()
 endif()

@@ -17,6 +17,7 @@
   <exec_depend>rospy</exec_depend>
   <exec_depend>actionlib_msgs</exec_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>rosgraph_msgs</test_depend>
   <test_depend>asm_planner</test_depend>
   <test_depend>gtest</test_depend>
 </package>

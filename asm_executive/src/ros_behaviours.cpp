@@ -42,7 +42,7 @@ class ActionBehaviour : public Behaviour
     sent_ = false;
     done_ = false;
     live_ = std::make_shared<Live>();
-    started_ = ros::Time::now();
+    started_ = ros::WallTime::now();
     trySend();
   }
 
@@ -52,10 +52,12 @@ class ActionBehaviour : public Behaviour
       return final_;
     if (!sent_ && !trySend())
     {
-      if ((ros::Time::now() - started_).toSec() > server_timeout_)
+      // Wall time: connecting to a server is not simulated, and simulated time may run many
+      // times faster than the wall clock.
+      if ((ros::WallTime::now() - started_).toSec() > server_timeout_)
         return finish(BehaviourResult::failed(FailureType::UNAVAILABLE,
                                               "action server " + name_ + " not available after " +
-                                                  std::to_string(server_timeout_) + " s"));
+                                                  std::to_string(server_timeout_) + " s (wall)"));
       return withPose(BehaviourResult::running(0.0));
     }
     const actionlib::SimpleClientGoalState state = client_.getState();
@@ -164,7 +166,7 @@ class ActionBehaviour : public Behaviour
   bool sent_ = false;
   bool done_ = false;
   BehaviourResult final_;
-  ros::Time started_;
+  ros::WallTime started_;
   /// What the feedback callback updates (shared: the callback may outlive the behaviour).
   struct Live
   {

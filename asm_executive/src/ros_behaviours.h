@@ -37,7 +37,7 @@ struct RosBehaviourOptions
   std::string manipulate_action = "sim/manipulate";
   std::string brace_action = "sim/brace";
   std::string reposition_action = "sim/reposition";
-  /// Seconds a behaviour waits for its server before it fails UNAVAILABLE.
+  /// Wall-clock seconds a behaviour waits for its server before it fails UNAVAILABLE.
   double server_timeout = 5.0;
 };
 

@@ -7,8 +7,11 @@ names it: a list of "kind:n:TYPE[:progress]" entries, e.g. "goto:2:BLOCKED" = th
 ends ABORTED with BehaviourOutcome BLOCKED (progress default 0.3). Kinds: goto, align,
 manipulate, brace, reposition. It keeps a toy world (installed ids, carried, braced) and writes
 it, with a log of every goal, to the parameters ~installed, ~carried, ~braced and ~log.
+~clock_rate > 0 publishes /clock at that many simulated seconds per wall second (for
+/use_sim_time tests); ~start_after (wall s) delays the servers, as a slow or restarted simulator.
 """
 import threading
+import time
 
 import actionlib
 import rospy
@@ -17,6 +20,7 @@ from asm_msgs.msg import (AlignAction, AlignFeedback, AlignResult, BehaviourOutc
                           ManipulateAction, ManipulateFeedback, ManipulateGoal, ManipulateResult,
                           RepositionAction, RepositionFeedback, RepositionResult)
 from geometry_msgs.msg import Pose2D
+from rosgraph_msgs.msg import Clock
 
 KINDS = {
     'goto': (GotoAction, GotoFeedback, GotoResult),
@@ -57,6 +61,10 @@ class FakeBehaviours(object):
         self.log = []
         self.publish_state()
         self.servers = {}
+        start_after = rospy.get_param('~start_after', 0.0)
+        if start_after > 0:
+            rospy.loginfo('fake_behaviours: servers start in %.1f wall s', start_after)
+            time.sleep(start_after)
         for kind, (action, _, _) in KINDS.items():
             name = rospy.get_param('~actions/' + kind, 'sim/' + kind)
             server = actionlib.SimpleActionServer(
@@ -136,7 +144,19 @@ class FakeBehaviours(object):
             server.set_succeeded(result)
 
 
+def publish_clock(rate):
+    """Simulated time running `rate` times faster than the wall clock, from 1 s."""
+    pub = rospy.Publisher('/clock', Clock, queue_size=10)
+    start = time.monotonic()
+    while not rospy.is_shutdown():
+        pub.publish(Clock(clock=rospy.Time.from_sec(1.0 + rate * (time.monotonic() - start))))
+        time.sleep(0.005)
+
+
 if __name__ == '__main__':
     rospy.init_node('fake_behaviours')
+    clock_rate = rospy.get_param('~clock_rate', 0.0)
+    if clock_rate > 0:
+        threading.Thread(target=publish_clock, args=(clock_rate,), daemon=True).start()
     FakeBehaviours()
     rospy.spin()

@@ -9,11 +9,15 @@ then a second goal resumes from ~progress_file by re-planning. operator: an ESTO
 operator, who answers RETRY. no_planner: without planner_node the goal ends PLANNER_UNAVAILABLE.
 planner_restart: this test runs planner_node itself, kills it in the middle of the assembly and
 starts it again; the executive waits for it, finds its plan forgotten, re-plans, and finishes.
+late_servers: simulated time runs 20 times faster than the wall clock and the behaviour servers
+start 1.5 wall s late; the executive waits for them in wall time and finishes as nominal.
+The waits for the executive are in wall time, as simulated time may run fast.
 """
 import os
 import signal
 import subprocess
 import sys
+import time
 import unittest
 
 import actionlib
@@ -22,6 +26,10 @@ import rostest
 from asm_msgs.msg import AssembleStructureAction, AssembleStructureGoal, AssembleStructureResult
 from asm_msgs.msg import OperatorDecision, OperatorRequest, TaskNode, TaskTree
 from asm_msgs.srv import GetGraphStats
+from actionlib_msgs.msg import GoalStatus
+
+DONE_STATES = (GoalStatus.SUCCEEDED, GoalStatus.ABORTED, GoalStatus.PREEMPTED,
+               GoalStatus.REJECTED, GoalStatus.RECALLED, GoalStatus.LOST)
 
 
 class TestExecutive(unittest.TestCase):
@@ -30,16 +38,26 @@ class TestExecutive(unittest.TestCase):
         self.feedback = []
         rospy.Subscriber('executive/task_tree', TaskTree, self.trees.append)
 
+    @staticmethod
+    def wait_wall(done, seconds):
+        """Polls `done()` until it holds or `seconds` of wall time pass; its last value."""
+        deadline = time.monotonic() + seconds
+        while not done() and time.monotonic() < deadline and not rospy.is_shutdown():
+            time.sleep(0.01)
+        return done()
+
     def client(self):
         client = actionlib.SimpleActionClient('executive/assemble', AssembleStructureAction)
-        self.assertTrue(client.wait_for_server(rospy.Duration(20)), 'no executive/assemble')
+        self.assertTrue(self.wait_wall(lambda: client.wait_for_server(rospy.Duration(0.05)), 20),
+                        'no executive/assemble')
         return client
 
     def run_assembly(self, ignore_progress=True):
         client = self.client()
         goal = AssembleStructureGoal(time_limit=20.0, ignore_progress=ignore_progress)
         client.send_goal(goal, feedback_cb=self.feedback.append)
-        self.assertTrue(client.wait_for_result(rospy.Duration(45)), 'the assembly timed out')
+        self.assertTrue(self.wait_wall(lambda: client.get_state() in DONE_STATES, 45),
+                        'the assembly timed out')
         return client.get_result()
 
     def cancel_after_installs(self, count):
@@ -153,7 +171,7 @@ class TestExecutive(unittest.TestCase):
         self.assertEqual(result.safe_state, 'robot free; crane free; nothing running')
         rec = result.recoveries
         log = rospy.get_param('sim/log')
-        if case == 'nominal':
+        if case in ('nominal', 'late_servers'):
             self.assertEqual((rec.contingency, rec.repair, rec.replan, rec.operator_requests),
                              (0, 0, 0, 0), msg)
             self.assertFalse([e for e in log if 'OK' not in e], log)
