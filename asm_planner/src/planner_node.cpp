@@ -43,6 +43,9 @@ bool PlannerNode::init()
   pnh_.param("fixed_clearance", overrides_.fixed_clearance, 0.0);
   int lattice_states = 0;
   pnh_.param("lattice_states", lattice_states, 0);
+  int replan_lattice_states = 0;
+  pnh_.param("replan_lattice_states", replan_lattice_states, 0);
+  pnh_.param("replan_lattice_time_limit", replan_lattice_time_limit_, 0.0);
   pnh_.param("weight", weight_, 1.0);
   pnh_.param("anytime", anytime_, false);
   pnh_.param("threads", threads_, 1);
@@ -61,6 +64,23 @@ bool PlannerNode::init()
     return false;
   }
   overrides_.lattice_states = static_cast<uint64_t>(lattice_states);
+  if (replan_lattice_states < 0 || replan_lattice_states > 100000000)
+  {
+    ROS_FATAL(
+        "~replan_lattice_states must be a number of lattice states between 0 and 100000000 "
+        "(got %d)",
+        replan_lattice_states);
+    return false;
+  }
+  overrides_.replan_lattice_states = static_cast<uint64_t>(replan_lattice_states);
+  if (!(replan_lattice_time_limit_ >= 0.0 && replan_lattice_time_limit_ <= max_time_limit_))
+  {
+    ROS_FATAL(
+        "~replan_lattice_time_limit must be a number of seconds between 0 and "
+        "~max_time_limit %g (got %g)",
+        max_time_limit_, replan_lattice_time_limit_);
+    return false;
+  }
   if (!std::isfinite(weight_) || weight_ < 1.0 || weight_ > MAX_WEIGHT)
   {
     ROS_FATAL("~weight must be a number between 1 and %g (got %g)", MAX_WEIGHT, weight_);

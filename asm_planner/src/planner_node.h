@@ -136,6 +136,8 @@ class PlannerNode
   double replan_escalate_after_ = 0.0;  ///< ~replan_escalate_after (SearchOptions::escalate_after)
   /// ~replan_base_fallback_after (SearchOptions::base_fallback_after)
   double replan_base_fallback_after_ = 0.0;
+  /// ~replan_lattice_time_limit: s the lattice fallback of a re-plan gets (0: the request's)
+  double replan_lattice_time_limit_ = 0.0;
   int threads_ = 1;  ///< ~threads: lazy motion edges evaluated together
   bool publish_markers_ = true;
 

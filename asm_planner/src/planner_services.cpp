@@ -217,7 +217,17 @@ bool PlannerNode::onReplan(asm_msgs::Replan::Request& req, asm_msgs::Replan::Res
         if (options.graph == GraphKind::EXTENDED)
           options.base_fallback_after = replan_base_fallback_after_;
         RecoveryPlanner recovery(*s->graph, s->costs(), s->optimistic(), options);
+        MotionEdgeEvaluator* lattice = s->replanFallback();
+        if (lattice)
+          recovery.setReplanFallback(
+              lattice, s->lattice_bound.get(),
+              replan_lattice_time_limit_ > 0 ? std::min(replan_lattice_time_limit_, req.time_limit)
+                                             : req.time_limit,
+              "with the skid-steer lattice (" + std::to_string(overrides_.replan_lattice_states) +
+                  " states)");
         const uint64_t computed = s->computed(), reused = s->reused();
+        const uint64_t lattice_computed = lattice ? lattice->computedEvaluations() : 0;
+        const uint64_t lattice_reused = lattice ? lattice->reusedEvaluations() : 0;
         const ReplanResult result = recovery.replan(r);
         for (const SetupTask& t : result.safe_setup)
           res.safe_setup.push_back(toSetupTaskMsg(t));
@@ -229,6 +239,11 @@ bool PlannerNode::onReplan(asm_msgs::Replan::Request& req, asm_msgs::Replan::Res
         res.plan.statistics.edges_evaluated =
             s->motion ? s->computed() - computed : result.search.edges_evaluated;
         res.plan.statistics.edges_reused = s->reused() - reused;
+        if (lattice)
+        {
+          res.plan.statistics.edges_evaluated += lattice->computedEvaluations() - lattice_computed;
+          res.plan.statistics.edges_reused += lattice->reusedEvaluations() - lattice_reused;
+        }
         res.plan.statistics.planning_time = result.stats.seconds;
         const std::string parent_name = parent ? (req.plan_id.empty() ? latest_ : req.plan_id) : "";
         const Outcome out = issue(result.plan, s, options, parent_name, res.plan);

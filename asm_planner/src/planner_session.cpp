@@ -69,10 +69,30 @@ std::shared_ptr<GoalSession> makeSession(const GoalSpec& goal, const std::string
     mo.drive.drive_margin = overrides.drive_margin;
     mo.drive.fixed_clearance = overrides.fixed_clearance;
     mo.drive.lattice_states = overrides.lattice_states;
+    s->replan_lattice_states = overrides.replan_lattice_states;
     s->motion = std::make_unique<MotionEdgeEvaluator>(*s->model, mo);
     s->motion_bound = std::make_unique<MotionBoundCost>(*s->motion);
   }
   return s;
+}
+
+MotionEdgeEvaluator* GoalSession::replanFallback()
+{
+  if (!motion || replan_lattice_states == 0 || motion->options().drive.lattice_states != 0)
+    return nullptr;
+  if (!lattice)
+  {
+    MotionCostOptions mo = motion->options();
+    mo.drive.lattice_states = replan_lattice_states;
+    lattice = std::make_unique<MotionEdgeEvaluator>(*model, mo);
+    lattice_bound = std::make_unique<MotionBoundCost>(*lattice);
+  }
+  // Observed obstacles are only ever added, in the same order: the ones `lattice` lacks are
+  // the last ones `motion` has.
+  const std::vector<ObstacleSpec> known = motion->observedObstacles();
+  for (std::size_t k = lattice->observedObstacles().size(); k < known.size(); ++k)
+    lattice->addObstacle(known[k]);
+  return lattice.get();
 }
 
 }  // namespace node

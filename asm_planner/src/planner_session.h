@@ -25,6 +25,9 @@ struct GoalOverrides
   bool drive_margin = false;              ///< ~drive_margin: drives keep DRIVE_MARGIN clearance
   double fixed_clearance = 0.0;           ///< ~fixed_clearance (DriveOptions::fixed_clearance)
   uint64_t lattice_states = 0;            ///< ~lattice_states (DriveOptions::lattice_states)
+  /// ~replan_lattice_states: with the motion model and lattice_states 0, re-plans that find no
+  /// plan try again with an evaluator whose DriveOptions::lattice_states is this (0: off)
+  uint64_t replan_lattice_states = 0;
 };
 
 /// Everything built from one goal (with the overrides and one cost model), kept across calls so
@@ -39,6 +42,11 @@ struct GoalSession
   std::unique_ptr<GeometricProxyCost> proxy;
   std::unique_ptr<MotionEdgeEvaluator> motion;
   std::unique_ptr<MotionBoundCost> motion_bound;  ///< the optimistic model over `motion`
+  /// The re-plans' fallback: `motion`'s options with the skid-steer lattice on (made at first
+  /// use; see GoalOverrides::replan_lattice_states), and its optimistic model.
+  std::unique_ptr<MotionEdgeEvaluator> lattice;
+  std::unique_ptr<MotionBoundCost> lattice_bound;
+  uint64_t replan_lattice_states = 0;  ///< GoalOverrides::replan_lattice_states
   std::vector<ObstacleSpec> observed;  ///< proxy: obstacles reported (the proxy ignores them)
   bool counted = false;                ///< counts / count_outcome hold the (cached) count
   Outcome count_outcome;
@@ -51,6 +59,8 @@ struct GoalSession
   /// Evaluations computed / answered from the cache so far (the proxy counts none: no cache).
   uint64_t computed() { return costs().computedEvaluations(); }
   uint64_t reused() { return costs().reusedEvaluations(); }
+  /// The re-plans' lattice fallback, told every obstacle `motion` knows; nullptr when off.
+  MotionEdgeEvaluator* replanFallback();
   /// Obstacles reported by repair / re-plan requests so far.
   std::vector<ObstacleSpec> observedObstacles() const
   {

@@ -246,9 +246,10 @@ RepairResult RecoveryPlanner::repair(const Plan& plan, const FailureReport& fail
                                std::to_string(best.steps[failure.step].approach)));
 }
 
-ReplanResult RecoveryPlanner::replan(const ReplanRequest& request)
+ReplanResult RecoveryPlanner::replanOn(EdgeCostModel& costs, EdgeCostModel* optimistic,
+                                       double time_limit, const ReplanRequest& request)
 {
-  const WorkMeter meter(costs_);
+  const WorkMeter meter(costs);
   ReplanResult result;
   const AssemblyModel& model = graph_.model();
   const int n = model.size();
@@ -295,23 +296,23 @@ ReplanResult RecoveryPlanner::replan(const ReplanRequest& request)
   if (!obstacles_ok.ok())
     return done(obstacles_ok);
   for (const ObstacleSpec& o : request.obstacles)
-    costs_.addObstacle(o);
+    costs.addObstacle(o);
 
   Plan setup_plan;
   Pose2D robot = request.has_robot_pose ? request.robot_pose : model.goal().manipulator.start;
   if (request.carried >= 0)
   {
     const Component& c = model.component(request.carried);
-    EdgeCost drive = costs_.evaluateDrive(s.data(), robot, c.pick, request.carried);
+    EdgeCost drive = costs.evaluateDrive(s.data(), robot, c.pick, request.carried);
     if (!drive.feasible && !request.retrace.empty())
     {
-      EdgeCost back = costs_.evaluateRetrace(s.data(), robot, request.retrace, request.carried,
-                                             request.retrace_approach);
+      EdgeCost back = costs.evaluateRetrace(s.data(), robot, request.retrace, request.carried,
+                                            request.retrace_approach);
       const Pose2D end = back.feasible ? back.retrieve_path.back() : c.pick;
       if (back.feasible && distance(end, c.pick) > 1e-3)
       {
         // The drive began elsewhere than at the slot (a repaired step's): on from its start.
-        const EdgeCost rest = costs_.evaluateDrive(s.data(), end, c.pick, request.carried);
+        const EdgeCost rest = costs.evaluateDrive(s.data(), end, c.pick, request.carried);
         back.feasible = rest.feasible;
         back.reason = "then from " + drive_detail::formatPose(end) + ": " + rest.reason;
         if (rest.feasible && !rest.retrieve_path.empty())
@@ -344,11 +345,11 @@ ReplanResult RecoveryPlanner::replan(const ReplanRequest& request)
   {
     if (testBit(s.data(), c))
       continue;
-    const std::string blocked = costs_.installBlocked(c);
+    const std::string blocked = costs.installBlocked(c);
     if (!blocked.empty())
       return done(Outcome::failure(
           StatusCode::INFEASIBLE, "no plan can install " + model.component(c).id + ": " + blocked));
-    if (!costs_.pickReachable(s.data(), robot, c))
+    if (!costs.pickReachable(s.data(), robot, c))
     {
       const Component& comp = model.component(c);
       return done(Outcome::failure(
@@ -362,16 +363,17 @@ ReplanResult RecoveryPlanner::replan(const ReplanRequest& request)
   }
   // An observed obstacle may cut a lane off: a component the robot cannot carry from its slot
   // to the structure, proved on a grid in tens of milliseconds to a few seconds.
-  const std::string unreachable = costs_.installUnreachable(s.data());
+  const std::string unreachable = costs.installUnreachable(s.data());
   if (!unreachable.empty())
     return done(Outcome::failure(StatusCode::INFEASIBLE, unreachable));
 
   SearchOptions options = options_;
+  options.time_limit = time_limit;
   options.impassable.insert(options.impassable.end(), request.impassable.begin(),
                             request.impassable.end());
   options.use_start_pose = true;
   options.start_pose = robot;
-  AssemblyPlanner planner(graph_, costs_, optimistic_);
+  AssemblyPlanner planner(graph_, costs, optimistic);
   planner.setup(options);
   PlanResult searched = planner.solve(s.data(), START_POSITION);
   result.search = searched.stats;
@@ -390,6 +392,39 @@ ReplanResult RecoveryPlanner::replan(const ReplanRequest& request)
                                " steps from " + std::to_string(installed.size()) +
                                " installed components with " +
                                std::to_string(result.plan.setup.size()) + " setup tasks"));
+}
+
+ReplanResult RecoveryPlanner::replan(const ReplanRequest& request)
+{
+  ReplanResult first = replanOn(costs_, optimistic_, options_.time_limit, request);
+  const StatusCode code = first.outcome.code;
+  if (!fallback_.costs || (code != StatusCode::TIMEOUT && code != StatusCode::INFEASIBLE))
+    return first;
+  ReplanResult second =
+      replanOn(*fallback_.costs, fallback_.optimistic,
+               fallback_.time_limit > 0.0 ? fallback_.time_limit : options_.time_limit, request);
+  second.stats.edges_evaluated += first.stats.edges_evaluated;
+  second.stats.edges_reused += first.stats.edges_reused;
+  second.stats.seconds += first.stats.seconds;
+  const std::string first_why = statusName(code) + std::string(": ") + first.outcome.message;
+  if (second.outcome.ok())
+  {
+    second.outcome.message += " (" + fallback_.name + "; without it " + first_why + ")";
+    return second;
+  }
+  first.outcome.message += "; then " + fallback_.name + ": " + statusName(second.outcome.code) +
+                           ": " + second.outcome.message;
+  first.stats = second.stats;
+  // The fallback may find the drive back to the slot the first evaluator did not.
+  if (first.safe_setup.empty() && !second.safe_setup.empty())
+    first.safe_setup = second.safe_setup;
+  return first;
+}
+
+void RecoveryPlanner::setReplanFallback(EdgeCostModel* costs, EdgeCostModel* optimistic,
+                                        double time_limit, std::string name)
+{
+  fallback_ = Fallback{costs, optimistic, time_limit, std::move(name)};
 }
 
 }  // namespace asm_planner

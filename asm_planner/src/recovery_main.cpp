@@ -47,7 +47,10 @@ std::string usage()
   else
     u += "  --braced               the crane braces the structure (the step's brace)\n"
          "  --installed ID,ID,...  the structure as it stands (default: the state before step K;\n"
-         "                         step K's component, not installed, is the impassable edge's)\n";
+         "                         step K's component, not installed, is the impassable edge's)\n"
+         "  --lattice-fallback N   motion, without --lattice: a re-plan that finds no plan\n"
+         "                         tries again with the skid-steer lattice on, at most N states\n"
+         "                         (as planner_node's ~replan_lattice_states; default 0: off)\n";
   u += "  --json                 end stdout with one JSON line\n"
        "  --out FILE             write the repaired / re-planned plan as YAML\n";
   u += cli::SESSION_FLAGS_HELP;
@@ -72,6 +75,7 @@ int main(int argc, char** argv)
   std::vector<ObstacleSpec> obstacles;
   std::string installed_ids;
   bool have_installed = false;
+  long lattice_fallback = 0;
   cli::SessionFlags flags;
   for (int i = 1; i < argc; ++i)
   {
@@ -101,6 +105,13 @@ int main(int argc, char** argv)
       if (!value(installed_ids))
         return cli::invalidRequest(json, "--installed takes a comma-separated list of ids");
       have_installed = true;
+    }
+    else if (arg == "--lattice-fallback" && !REPAIR)
+    {
+      if (!value(v) || !cli::parseInt(v, lattice_fallback) || lattice_fallback < 0 ||
+          lattice_fallback > 100000000)
+        return cli::invalidRequest(
+            json, "--lattice-fallback takes a number of lattice states between 0 and 100000000");
     }
     else if (arg == "--step")
     {
@@ -157,6 +168,8 @@ int main(int argc, char** argv)
     return cli::invalidRequest(json,
                                "a goal file, a plan file and --step K are required\n" + usage());
 
+  if (lattice_fallback > 0 && (flags.cost != "motion" || flags.lattice_states > 0))
+    return cli::invalidRequest(json, "--lattice-fallback needs --cost motion and no --lattice");
   cli::Session session;
   if (!cli::openSession(goal_path, flags, json, session))
     return cli::EXIT_INVALID;
@@ -208,6 +221,18 @@ int main(int argc, char** argv)
   const uint64_t warm_edges = costs.computedEvaluations();
 
   RecoveryPlanner recovery(*session.graph, costs, session.optimistic(), session.options);
+  std::unique_ptr<MotionEdgeEvaluator> fallback;
+  std::unique_ptr<MotionBoundCost> fallback_bound;
+  if (lattice_fallback > 0)
+  {
+    MotionCostOptions mo = session.motion->options();
+    mo.drive.lattice_states = static_cast<uint64_t>(lattice_fallback);
+    fallback = std::make_unique<MotionEdgeEvaluator>(model, mo);
+    fallback_bound = std::make_unique<MotionBoundCost>(*fallback);
+    recovery.setReplanFallback(
+        fallback.get(), fallback_bound.get(), 0.0,
+        "with the skid-steer lattice (" + std::to_string(lattice_fallback) + " states)");
+  }
   Outcome outcome;
   Plan result_plan;
   RecoveryStats stats;

@@ -86,16 +86,35 @@ class RecoveryPlanner
   /// Another parameterisation of the failed step (another approach pose or path, the same end
   /// state), consistent with the rest of the plan under everything now known.
   RepairResult repair(const Plan& plan, const FailureReport& failure);
-  /// A new sequence from the request's state to the goal, prefixed by the setup tasks.
+  /// A new sequence from the request's state to the goal, prefixed by the setup tasks. With a
+  /// fallback set, a re-plan that ends TIMEOUT or INFEASIBLE is made again on the fallback
+  /// evaluator: its SUCCESS says so, and a failure of both keeps the first outcome, with the
+  /// fallback's reason appended.
   ReplanResult replan(const ReplanRequest& request);
+  /// Re-plans that find no plan try once more on `costs` (its optimistic model `optimistic`,
+  /// nullptr for none) within `time_limit` s (<= 0: the options' limit); `name` says what it is
+  /// in messages. `costs` must know the obstacles the main evaluator knows (the request's own
+  /// are given to both) and outlive this planner; nullptr: no fallback (the default).
+  void setReplanFallback(EdgeCostModel* costs, EdgeCostModel* optimistic, double time_limit,
+                         std::string name);
 
  private:
   Outcome checkObstacles(const std::vector<ObstacleSpec>& obstacles) const;
+  ReplanResult replanOn(EdgeCostModel& costs, EdgeCostModel* optimistic, double time_limit,
+                        const ReplanRequest& request);
+  struct Fallback
+  {
+    EdgeCostModel* costs = nullptr;
+    EdgeCostModel* optimistic = nullptr;
+    double time_limit = 0.0;
+    std::string name;
+  };
 
   const AssemblyGraph& graph_;
   EdgeCostModel& costs_;
   EdgeCostModel* optimistic_;
   SearchOptions options_;
+  Fallback fallback_;
 };
 
 }  // namespace asm_planner

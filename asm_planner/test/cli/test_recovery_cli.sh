@@ -86,4 +86,9 @@ out=$(rosrun asm_planner replan "$goal" "$tmp/bad_plan.yaml" --step 1 --json 2>"
   || fail "malformed plan file" "rc=$rc $(cat "$tmp/err")"
 out=$(rosrun asm_planner repair "$goal" "$tmp/plan.yaml" --step 1 --obstacle "1 2 -3 4" 2>/dev/null); rc=$?
 [ $rc -eq 2 ] && pass "negative obstacle size exits 2" || fail "negative obstacle size" "rc=$rc"
+out=$(rosrun asm_planner replan "$goal" "$tmp/plan.yaml" --step 1 --lattice-fallback 1000 --json 2>/dev/null); rc=$?
+[ $rc -eq 2 ] && echo "$out" | tail -1 | grep -q 'needs --cost motion' \
+  && pass "replan --lattice-fallback with the proxy exits 2" || fail "--lattice-fallback proxy" "rc=$rc $out"
+out=$(rosrun asm_planner replan "$goal" "$tmp/plan.yaml" --step 1 --lattice-fallback -5 --json 2>/dev/null); rc=$?
+[ $rc -eq 2 ] && pass "replan --lattice-fallback -5 exits 2" || fail "--lattice-fallback -5" "rc=$rc"
 echo cli-done

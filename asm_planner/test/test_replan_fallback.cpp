@@ -1,0 +1,140 @@
+// Re-plan fallback (RecoveryPlanner::setReplanFallback): a re-plan that finds no plan is made
+// again on a second evaluator, and only then.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "asm_planner/goal_parser.h"
+#include "asm_planner/motion_cost.h"
+#include "asm_planner/plan_validator.h"
+#include "asm_planner/recovery.h"
+#include "scenario_goal.h"
+
+using namespace asm_planner;
+
+namespace
+{
+/// The proxy, counting its work; with `feasible` false every edge is impassable (an evaluator
+/// whose drive planner finds nothing).
+class CountingCost : public GeometricProxyCost
+{
+ public:
+  CountingCost(const AssemblyModel& model, bool feasible)
+      : GeometricProxyCost(model), feasible_(feasible)
+  {
+  }
+  EdgeCost evaluate(const EdgeQuery& query) override
+  {
+    ++evaluations;
+    EdgeCost c = GeometricProxyCost::evaluate(query);
+    if (!feasible_)
+    {
+      c.feasible = false;
+      c.failed_subtask = "RetrieveComponent";
+      c.reason = "RetrieveComponent: no drive found";
+    }
+    return c;
+  }
+  std::size_t addObstacle(const ObstacleSpec& obstacle) override
+  {
+    obstacles.push_back(obstacle);
+    return 0;
+  }
+  std::string name() const override { return "proxy"; }
+  int evaluations = 0;
+  std::vector<ObstacleSpec> obstacles;
+
+ private:
+  bool feasible_;
+};
+
+struct Fixture
+{
+  Fixture() : goal(test::scenarioGoal("single_square.yaml")), model(goal), graph(model) {}
+  /// From the state after two installs, a box observed in a corner of the room.
+  ReplanRequest request() const
+  {
+    AssemblyPlanner planner(graph, proxy_for_plan, nullptr);
+    SearchOptions o;
+    planner.setup(o);
+    const PlanResult r = planner.solve();
+    EXPECT_TRUE(r.outcome.ok()) << r.outcome.message;
+    ReplanRequest req;
+    req.installed = r.plan.steps.at(2).source;
+    const auto& lo = goal.environment.bounds.min;
+    req.obstacles = {ObstacleSpec{"box", {{lo[0] + 0.5, lo[1] + 0.5}}, {{0.2, 0.2}}, 0.0, 1.0}};
+    return req;
+  }
+  GoalSpec goal;
+  AssemblyModel model;
+  AssemblyGraph graph;
+  mutable GeometricProxyCost proxy_for_plan{model};
+  SearchOptions options;
+};
+}  // namespace
+
+TEST(ReplanFallback, NoPlanOnTheFirstEvaluatorIsPlannedOnTheFallback)
+{
+  Fixture f;
+  CountingCost blocked(f.model, false), fallback(f.model, true);
+  RecoveryPlanner recovery(f.graph, blocked, nullptr, f.options);
+  const ReplanRequest req = f.request();
+
+  // Without a fallback: INFEASIBLE, as the evaluator finds no drive.
+  const ReplanResult alone = recovery.replan(req);
+  ASSERT_EQ(alone.outcome.code, StatusCode::INFEASIBLE) << alone.outcome.message;
+  EXPECT_EQ(fallback.evaluations, 0);
+
+  recovery.setReplanFallback(&fallback, nullptr, 0.0, "with the test fallback");
+  const int blocked_before = blocked.evaluations;
+  const ReplanResult r = recovery.replan(req);
+  ASSERT_EQ(r.outcome.code, StatusCode::SUCCESS) << r.outcome.message;
+  EXPECT_GT(blocked.evaluations, blocked_before) << "the first evaluator was not tried first";
+  EXPECT_GT(fallback.evaluations, 0);
+  EXPECT_NE(r.outcome.message.find("with the test fallback"), std::string::npos)
+      << r.outcome.message;
+  EXPECT_NE(r.outcome.message.find("without it INFEASIBLE"), std::string::npos)
+      << r.outcome.message;
+  EXPECT_TRUE(validatePlan(f.graph, r.plan).ok());
+  EXPECT_EQ(r.plan.steps.front().source, req.installed);
+  // The request's obstacle reached both evaluators.
+  ASSERT_EQ(fallback.obstacles.size(), 1u);
+  EXPECT_EQ(fallback.obstacles[0].id, "box");
+  EXPECT_EQ(blocked.obstacles.size(), 2u);  // once per re-plan
+}
+
+TEST(ReplanFallback, APlanFoundFirstOrARefusedRequestNeverReachesTheFallback)
+{
+  Fixture f;
+  CountingCost first(f.model, true), fallback(f.model, true);
+  RecoveryPlanner recovery(f.graph, first, nullptr, f.options);
+  recovery.setReplanFallback(&fallback, nullptr, 0.0, "with the test fallback");
+  ReplanRequest req = f.request();
+  const ReplanResult r = recovery.replan(req);
+  ASSERT_TRUE(r.outcome.ok()) << r.outcome.message;
+  EXPECT_EQ(r.outcome.message.find("fallback"), std::string::npos) << r.outcome.message;
+  EXPECT_EQ(fallback.evaluations, 0);
+
+  req.installed.push_back(req.installed.front());  // repeated: INVALID_REQUEST
+  const ReplanResult bad = recovery.replan(req);
+  EXPECT_EQ(bad.outcome.code, StatusCode::INVALID_REQUEST) << bad.outcome.message;
+  EXPECT_EQ(bad.outcome.message.find("fallback"), std::string::npos) << bad.outcome.message;
+  EXPECT_EQ(fallback.evaluations, 0);
+  EXPECT_TRUE(fallback.obstacles.empty());
+}
+
+TEST(ReplanFallback, BothWithoutAPlanKeepTheFirstOutcomeAndSayWhatTheFallbackFound)
+{
+  Fixture f;
+  CountingCost first(f.model, false), fallback(f.model, false);
+  RecoveryPlanner recovery(f.graph, first, nullptr, f.options);
+  recovery.setReplanFallback(&fallback, nullptr, 0.0, "with the test fallback");
+  const ReplanResult r = recovery.replan(f.request());
+  ASSERT_EQ(r.outcome.code, StatusCode::INFEASIBLE) << r.outcome.message;
+  EXPECT_NE(r.outcome.message.find("; then with the test fallback: INFEASIBLE: "),
+            std::string::npos)
+      << r.outcome.message;
+  EXPECT_GT(fallback.evaluations, 0);
+  EXPECT_TRUE(r.plan.steps.empty());
+}
