@@ -28,6 +28,11 @@ threads: 1
 # twice the weight (0: off; ignored with anytime). Off: a 10-run four-square campaign with 0.5
 # did no better than without (7 against 8 of 10 complete).
 replan_escalate_after: 0.0
+# Motion: a re-plan that finds no plan is made again with the skid-steer lattice on (at most
+# this many collision checks per drive it searches; 0: off), within replan_lattice_time_limit s
+# (0: the request's time limit). Off in the loop: the runs it rescued did not complete.
+replan_lattice_states: 0
+replan_lattice_time_limit: 0.0
 # Motion: drives keep 8 cm of clearance round the robot and the carried component between their
 # docking segments (for a base that does not track paths exactly; fewer feasible drives).
 drive_margin: false
