@@ -146,7 +146,8 @@ endif()
 # rostest of planner_node (plan / repair / replan round trips, bad requests, markers, frames).
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
-  add_rostest_gtest(test_planner_node test/planner_node.test test/test_planner_node.cpp)
+  add_rostest_gtest(test_planner_node test/planner_node.test test/test_planner_node.cpp
+                    test/test_planner_node_requests.cpp)
   target_include_directories(test_planner_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(test_planner_node asm_planner_core ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
   target_compile_definitions(test_planner_node PRIVATE
