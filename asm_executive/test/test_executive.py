@@ -23,10 +23,10 @@ import unittest
 import actionlib
 import rospy
 import rostest
+from actionlib_msgs.msg import GoalStatus
 from asm_msgs.msg import AssembleStructureAction, AssembleStructureGoal, AssembleStructureResult
 from asm_msgs.msg import OperatorDecision, OperatorRequest, TaskNode, TaskTree
 from asm_msgs.srv import GetGraphStats
-from actionlib_msgs.msg import GoalStatus
 
 DONE_STATES = (GoalStatus.SUCCEEDED, GoalStatus.ABORTED, GoalStatus.PREEMPTED,
                GoalStatus.REJECTED, GoalStatus.RECALLED, GoalStatus.LOST)
