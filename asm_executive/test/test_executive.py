@@ -23,13 +23,9 @@ import unittest
 import actionlib
 import rospy
 import rostest
-from actionlib_msgs.msg import GoalStatus
 from asm_msgs.msg import AssembleStructureAction, AssembleStructureGoal, AssembleStructureResult
 from asm_msgs.msg import OperatorDecision, OperatorRequest, TaskNode, TaskTree
 from asm_msgs.srv import GetGraphStats
-
-DONE_STATES = (GoalStatus.SUCCEEDED, GoalStatus.ABORTED, GoalStatus.PREEMPTED,
-               GoalStatus.REJECTED, GoalStatus.RECALLED, GoalStatus.LOST)
 
 
 class TestExecutive(unittest.TestCase):
@@ -56,7 +52,9 @@ class TestExecutive(unittest.TestCase):
         client = self.client()
         goal = AssembleStructureGoal(time_limit=20.0, ignore_progress=ignore_progress)
         client.send_goal(goal, feedback_cb=self.feedback.append)
-        self.assertTrue(self.wait_wall(lambda: client.get_state() in DONE_STATES, 45),
+        # wait_for_result, not get_state: the status topic may say SUCCEEDED before the result
+        # has arrived.
+        self.assertTrue(self.wait_wall(lambda: client.wait_for_result(rospy.Duration(0.05)), 45),
                         'the assembly timed out')
         return client.get_result()
 
