@@ -9,6 +9,8 @@
 #include <iostream>
 #include <sstream>
 
+#include "asm_planner/drive_planner.h"
+
 namespace asm_planner
 {
 namespace cli
@@ -120,6 +122,15 @@ bool parseInt(const std::string& text, long& value)
   if (errno != 0 || *end != '\0')
     return false;
   value = v;
+  return true;
+}
+
+bool parseLatticeStates(const std::string& text, uint64_t& value)
+{
+  long n = 0;
+  if (!parseInt(text, n) || n < 0 || static_cast<uint64_t>(n) > MAX_LATTICE_STATES)
+    return false;
+  value = static_cast<uint64_t>(n);
   return true;
 }
 

@@ -51,6 +51,8 @@ int invalidRequest(bool json, const std::string& message);
 /// Strict number parsing for flags: false when `text` is not entirely a number.
 bool parseInt(const std::string& text, long& value);
 bool parseDouble(const std::string& text, double& value);
+/// A number of lattice states, 0 .. MAX_LATTICE_STATES (DriveOptions::lattice_states).
+bool parseLatticeStates(const std::string& text, uint64_t& value);
 /// The whitespace-separated numbers of `text` ("x y sx sy"); false when one is not a number.
 bool parseNumbers(const std::string& text, std::vector<double>& values);
 /// Help text and error message of the CLIs' --obstacle flag.

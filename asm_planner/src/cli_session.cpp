@@ -142,13 +142,12 @@ int parseSessionFlag(int argc, char** argv, int& i, SessionFlags& flags, std::st
   }
   if (arg == "--lattice")
   {
-    long n = 0;
-    if (!value(v) || !parseInt(v, n) || n < 0 || n > 100000000)
+    if (!value(v) || !parseLatticeStates(v, flags.lattice_states))
     {
-      error = "--lattice takes a number of lattice states between 0 and 100000000";
+      error = "--lattice takes a number of lattice states between 0 and " +
+              std::to_string(MAX_LATTICE_STATES);
       return -1;
     }
-    flags.lattice_states = static_cast<uint64_t>(n);
     return 1;
   }
   if (arg == "--clearance-weight")

@@ -41,10 +41,6 @@ bool PlannerNode::init()
   pnh_.param("publish_markers", publish_markers_, true);
   pnh_.param("drive_margin", overrides_.drive_margin, false);
   pnh_.param("fixed_clearance", overrides_.fixed_clearance, 0.0);
-  int lattice_states = 0;
-  pnh_.param("lattice_states", lattice_states, 0);
-  int replan_lattice_states = 0;
-  pnh_.param("replan_lattice_states", replan_lattice_states, 0);
   pnh_.param("replan_lattice_time_limit", replan_lattice_time_limit_, 0.0);
   pnh_.param("weight", weight_, 1.0);
   pnh_.param("anytime", anytime_, false);
@@ -57,22 +53,22 @@ bool PlannerNode::init()
               overrides_.fixed_clearance);
     return false;
   }
-  if (lattice_states < 0 || lattice_states > 100000000)
+  auto lattice_param = [&](const char* name, uint64_t& out)
   {
-    ROS_FATAL("~lattice_states must be a number of lattice states between 0 and 100000000 (got %d)",
-              lattice_states);
+    int states = 0;
+    pnh_.param(name, states, 0);
+    if (states < 0 || static_cast<uint64_t>(states) > MAX_LATTICE_STATES)
+    {
+      ROS_FATAL("~%s must be a number of lattice states between 0 and %llu (got %d)", name,
+                static_cast<unsigned long long>(MAX_LATTICE_STATES), states);
+      return false;
+    }
+    out = static_cast<uint64_t>(states);
+    return true;
+  };
+  if (!lattice_param("lattice_states", overrides_.lattice_states) ||
+      !lattice_param("replan_lattice_states", overrides_.replan_lattice_states))
     return false;
-  }
-  overrides_.lattice_states = static_cast<uint64_t>(lattice_states);
-  if (replan_lattice_states < 0 || replan_lattice_states > 100000000)
-  {
-    ROS_FATAL(
-        "~replan_lattice_states must be a number of lattice states between 0 and 100000000 "
-        "(got %d)",
-        replan_lattice_states);
-    return false;
-  }
-  overrides_.replan_lattice_states = static_cast<uint64_t>(replan_lattice_states);
   if (!(replan_lattice_time_limit_ >= 0.0 && replan_lattice_time_limit_ <= max_time_limit_))
   {
     ROS_FATAL(

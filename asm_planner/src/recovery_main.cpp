@@ -75,7 +75,7 @@ int main(int argc, char** argv)
   std::vector<ObstacleSpec> obstacles;
   std::string installed_ids;
   bool have_installed = false;
-  long lattice_fallback = 0;
+  uint64_t lattice_fallback = 0;
   cli::SessionFlags flags;
   for (int i = 1; i < argc; ++i)
   {
@@ -108,10 +108,11 @@ int main(int argc, char** argv)
     }
     else if (arg == "--lattice-fallback" && !REPAIR)
     {
-      if (!value(v) || !cli::parseInt(v, lattice_fallback) || lattice_fallback < 0 ||
-          lattice_fallback > 100000000)
-        return cli::invalidRequest(
-            json, "--lattice-fallback takes a number of lattice states between 0 and 100000000");
+      if (!value(v) || !cli::parseLatticeStates(v, lattice_fallback))
+        return cli::invalidRequest(json,
+                                   "--lattice-fallback takes a number of lattice states between "
+                                   "0 and " +
+                                       std::to_string(MAX_LATTICE_STATES));
     }
     else if (arg == "--step")
     {
@@ -226,7 +227,7 @@ int main(int argc, char** argv)
   if (lattice_fallback > 0)
   {
     MotionCostOptions mo = session.motion->options();
-    mo.drive.lattice_states = static_cast<uint64_t>(lattice_fallback);
+    mo.drive.lattice_states = lattice_fallback;
     fallback = std::make_unique<MotionEdgeEvaluator>(model, mo);
     fallback_bound = std::make_unique<MotionBoundCost>(*fallback);
     recovery.setReplanFallback(

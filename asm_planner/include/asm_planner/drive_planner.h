@@ -82,6 +82,9 @@ struct DriveOptions
   uint64_t lattice_states = 0;
 };
 
+/// Most lattice states a caller may ask for (DriveOptions::lattice_states; ~10 minutes).
+constexpr uint64_t MAX_LATTICE_STATES = 100000000;
+
 /// How the base moves along one waypoint segment a -> b under the skid-steer model (the
 /// contract of a Goto's waypoints, shared with asm_sim): it turns in place from a.yaw to
 /// `heading`, drives straight to b (backwards when `reverse`), then turns in place to b.yaw.
