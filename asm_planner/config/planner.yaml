@@ -33,6 +33,10 @@ replan_escalate_after: 0.0
 # (0: the request's time limit). Off in the loop: the runs it rescued did not complete.
 replan_lattice_states: 0
 replan_lattice_time_limit: 0.0
+# Motion: a ReturnComponent drive (a re-plan's setup) that RRTConnect does not find with any of
+# its seeds is looked for by the skid-steer lattice, at most this many collision checks (0:
+# off): without it the carried component stays in the gripper when the operator is asked.
+return_lattice_states: 2000000
 # Motion: drives keep 8 cm of clearance round the robot and the carried component between their
 # docking segments (for a base that does not track paths exactly; fewer feasible drives).
 drive_margin: false

@@ -164,6 +164,24 @@ DriveResult DrivePlanner::planOneOff(const Pose2D& start, const Pose2D& goal, ui
   return r;
 }
 
+DriveResult DrivePlanner::planReturn(const Pose2D& start, const Pose2D& goal, uint32_t seed)
+{
+  DriveResult r = planOneOff(start, goal, seed);
+  const uint64_t states = options_.return_lattice_states;
+  if (r.found || !r.sampling_failed || !options_.skid_steer || states == 0 ||
+      options_.lattice_states > 0)
+    return r;
+  options_.lattice_states = states;
+  DriveResult l = planEscaping(start, goal, seed, 0, 1);
+  options_.lattice_states = 0;
+  l.seconds += r.seconds;
+  if (l.found)
+    return l;
+  r.reason += "; skid-steer lattice: none within " + std::to_string(states) + " states";
+  r.seconds = l.seconds;
+  return r;
+}
+
 DriveResult DrivePlanner::planEscaping(const Pose2D& start, const Pose2D& goal, uint32_t seed,
                                        std::size_t first, std::size_t tries)
 {

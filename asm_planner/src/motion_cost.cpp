@@ -69,13 +69,15 @@ DriveResult MotionEdgeEvaluator::Impl::drive(Worker& w, const Key& key, const Po
 }
 
 DriveResult MotionEdgeEvaluator::Impl::poseDrive(Worker& w, const Pose2D& from, const Pose2D& to,
-                                                 const WorldScene& scene, int64_t salt)
+                                                 const WorldScene& scene, int64_t salt,
+                                                 bool returning)
 {
   uint64_t h = options.seed;
   for (double v : {from.x, from.y, from.yaw, to.x, to.y, to.yaw})
     h = mix(h, std::llround(v * 1e6));
   w.world->setScene(scene);
-  return w.planner->planOneOff(from, to, static_cast<uint32_t>(mix(h, salt) >> 16));
+  const auto seed = static_cast<uint32_t>(mix(h, salt) >> 16);
+  return returning ? w.planner->planReturn(from, to, seed) : w.planner->planOneOff(from, to, seed);
 }
 
 EdgeCost MotionEdgeEvaluator::Impl::compute(const EdgeQuery& q, Worker& w, bool& sampled,

@@ -137,9 +137,10 @@ struct MotionEdgeEvaluator::Impl
   DriveResult drive(motion_detail::Worker& w, const motion_detail::Key& key, const Pose2D& from,
                     const Pose2D& to, const WorldScene& scene);
   /// A drive from an arbitrary pose (repair, re-plan, setup tasks): not cached, seeded from its
-  /// poses, planned with DrivePlanner::planOneOff (more seeds when sampling finds nothing).
+  /// poses, planned with DrivePlanner::planOneOff (more seeds when sampling finds nothing), or
+  /// with DrivePlanner::planReturn when it brings a carried component back to its slot.
   DriveResult poseDrive(motion_detail::Worker& w, const Pose2D& from, const Pose2D& to,
-                        const WorldScene& scene, int64_t salt);
+                        const WorldScene& scene, int64_t salt, bool returning = false);
   std::unique_ptr<motion_detail::Worker> acquire();
   void release(std::unique_ptr<motion_detail::Worker> w);
   motion_detail::Key edgeKey(const EdgeQuery& q) const;

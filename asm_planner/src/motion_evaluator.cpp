@@ -115,7 +115,7 @@ EdgeCost MotionEdgeEvaluator::evaluateDrive(const Word* state, const Pose2D& fro
   WorldScene scene{words.data(), carried, {}};
   if (carried >= 0)
     scene.carried = CarriedComponent{carried, MotionWorld::carriedYaw(impl_->model, carried, 0)};
-  const DriveResult d = impl_->poseDrive(*w, from, to, scene, -100);
+  const DriveResult d = impl_->poseDrive(*w, from, to, scene, -100, carried >= 0);
   impl_->release(std::move(w));
   EdgeCost e;
   e.feasible = d.found;

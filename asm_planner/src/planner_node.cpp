@@ -56,7 +56,7 @@ bool PlannerNode::init()
   auto lattice_param = [&](const char* name, uint64_t& out)
   {
     int states = 0;
-    pnh_.param(name, states, 0);
+    pnh_.param(name, states, static_cast<int>(out));
     if (states < 0 || static_cast<uint64_t>(states) > MAX_LATTICE_STATES)
     {
       ROS_FATAL("~%s must be a number of lattice states between 0 and %llu (got %d)", name,
@@ -67,7 +67,8 @@ bool PlannerNode::init()
     return true;
   };
   if (!lattice_param("lattice_states", overrides_.lattice_states) ||
-      !lattice_param("replan_lattice_states", overrides_.replan_lattice_states))
+      !lattice_param("replan_lattice_states", overrides_.replan_lattice_states) ||
+      !lattice_param("return_lattice_states", overrides_.return_lattice_states))
     return false;
   if (!(replan_lattice_time_limit_ >= 0.0 && replan_lattice_time_limit_ <= max_time_limit_))
   {

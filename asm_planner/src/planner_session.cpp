@@ -69,6 +69,7 @@ std::shared_ptr<GoalSession> makeSession(const GoalSpec& goal, const std::string
     mo.drive.drive_margin = overrides.drive_margin;
     mo.drive.fixed_clearance = overrides.fixed_clearance;
     mo.drive.lattice_states = overrides.lattice_states;
+    mo.drive.return_lattice_states = overrides.return_lattice_states;
     s->replan_lattice_states = overrides.replan_lattice_states;
     s->motion = std::make_unique<MotionEdgeEvaluator>(*s->model, mo);
     s->motion_bound = std::make_unique<MotionBoundCost>(*s->motion);

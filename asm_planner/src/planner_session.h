@@ -28,6 +28,8 @@ struct GoalOverrides
   /// ~replan_lattice_states: with the motion model and lattice_states 0, re-plans that find no
   /// plan try again with an evaluator whose DriveOptions::lattice_states is this (0: off)
   uint64_t replan_lattice_states = 0;
+  /// ~return_lattice_states (DriveOptions::return_lattice_states)
+  uint64_t return_lattice_states = DriveOptions().return_lattice_states;
 };
 
 /// Everything built from one goal (with the overrides and one cost model), kept across calls so

@@ -8,9 +8,11 @@
 #include "asm_planner/drive_planner.h"
 #include "asm_planner/goal_parser.h"
 #include "asm_planner/motion_cost.h"
+#include "asm_planner/motion_world.h"
 #include "asm_planner/plan_validator.h"
 #include "asm_planner/recovery.h"
 #include "asm_planner/state_table.h"
+#include "motion_test_util.h"
 #include "scenario_goal.h"
 
 using namespace asm_planner;
@@ -472,4 +474,50 @@ TEST(Replan, ReturnComponentBacksOutAlongTheCarryingDriveWhenItFindsNoPath)
   req.retrace_approach = 0;
   req.carried = -1;
   EXPECT_EQ(recovery.replan(req).outcome.code, StatusCode::INVALID_REQUEST);
+}
+
+TEST(Replan, AReturnNoSeedFindsIsLookedForOnTheLattice)
+{
+  // Campaign run 11 (seed 1, with session 18's experimental simulator change): the robot holding
+  // by1_1 stopped between the structure's east side and the east wall, 17 components installed, a
+  // box in the east storage lane; its ReturnComponent found no path and by1_1 was left in the
+  // gripper. Here RRTConnect is given too few iterations to find any drive there, so only the
+  // lattice can.
+  const GoalSpec goal = test::scenarioGoal("four_square_lattice.yaml");
+  const AssemblyModel model(goal);
+  const AssemblyGraph graph(model);
+  std::vector<int> installed;
+  for (const char* id : {"n0_0", "bx0_0", "n1_0", "by1_0", "n1_1", "bx0_1", "n0_1", "bx1_1", "n2_1",
+                         "by0_1", "n0_2", "bx0_2", "n1_2", "bx1_2", "bx1_0", "by2_0", "by0_0"})
+    installed.push_back(model.indexOf(id));
+  const std::vector<Word> state = stateWords(graph, installed);
+  const int carried = model.indexOf("by1_1");
+  const Pose2D from{7.5254, 15.9956, 3.1374};
+  const Pose2D to = model.component(carried).pick;
+  EdgeCost drive[2];
+  for (const int lattice : {0, 1})
+  {
+    MotionCostOptions o = motionCostOptions(goal);
+    o.drive.drive_margin = true;
+    o.drive.max_iterations = 20;
+    o.drive.return_lattice_states = lattice ? 2000000 : 0;
+    MotionEdgeEvaluator motion(model, o);
+    motion.addObstacle(test::box("fault_obstacle_0", 6.105, 5.209, 0.3, 0.3));
+    drive[lattice] = motion.evaluateDrive(state.data(), from, to, carried);
+  }
+  ASSERT_FALSE(drive[0].feasible);
+  EXPECT_NE(drive[0].reason.find("RRTConnect"), std::string::npos) << drive[0].reason;
+  ASSERT_TRUE(drive[1].feasible) << drive[1].reason;
+  const std::vector<Pose2D>& path = drive[1].retrieve_path;
+  ASSERT_GE(path.size(), 3u);
+  EXPECT_NEAR(path.front().x, from.x, 1e-9);
+  EXPECT_NEAR(path.back().x, to.x, 1e-9);
+  EXPECT_NEAR(path.back().y, to.y, 1e-9);
+  // Every motion of it is free for the robot holding by1_1, checked by a planner of its own.
+  MotionWorld world(model);
+  world.addObstacle(test::box("fault_obstacle_0", 6.105, 5.209, 0.3, 0.3));
+  world.setScene({state.data(), carried, {carried, MotionWorld::carriedYaw(model, carried, 0)}});
+  DrivePlanner check(world);
+  for (std::size_t i = 1; i < path.size(); ++i)
+    EXPECT_TRUE(check.motionFree(path[i - 1], path[i])) << "motion " << i;
 }

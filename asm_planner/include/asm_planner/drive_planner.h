@@ -80,6 +80,14 @@ struct DriveOptions
   /// then fails (its drives are the tightest the margin allows, past the cabinet and the
   /// pillar, and a drifting base is BLOCKED there): see asm_planner/README.md.
   uint64_t lattice_states = 0;
+  /// Skid-steer, lattice_states 0: a drive that brings a carried component back to its slot
+  /// (planReturn(): the ReturnComponent of a re-plan's setup) that none of planOneOff()'s
+  /// seeds finds is looked for by the skid-steer lattice search, at most this many states
+  /// (about 1 s when it finds nothing). It is planned once, from where the robot stopped, and
+  /// without it the component stays in the gripper when the operator is asked, counted lost:
+  /// a tight drive is worth trying there, which is not so for the search's thousands of
+  /// drives. 0: off.
+  uint64_t return_lattice_states = 2000000;
 };
 
 /// Most lattice states a caller may ask for (DriveOptions::lattice_states; ~10 minutes).
@@ -177,6 +185,9 @@ class DrivePlanner
   /// attempt, the k-th attempt by the k-th escape (DriveOptions::escape_distance).
   DriveResult planOneOff(const Pose2D& start, const Pose2D& goal, uint32_t seed,
                          int attempts = ONE_OFF_ATTEMPTS);
+  /// planOneOff() for a drive that brings a carried component back to its slot; when it finds
+  /// nothing, once more with the skid-steer lattice (DriveOptions::return_lattice_states).
+  DriveResult planReturn(const Pose2D& start, const Pose2D& goal, uint32_t seed);
 
   /// True when `pose` keeps the robot's centre in the room and collides with nothing.
   bool poseFree(const Pose2D& pose) const;

@@ -77,6 +77,8 @@ class MotionEdgeEvaluator : public EdgeCostModel
   std::string name() const override { return "motion"; }
   bool parallelSafe() const override { return true; }
   /// A drive between two poses (setup tasks), not cached; see EdgeCostModel::evaluateDrive.
+  /// Carrying a component it is planned with DrivePlanner::planReturn (the lattice when no
+  /// seed finds it: DriveOptions::return_lattice_states).
   EdgeCost evaluateDrive(const Word* state, const Pose2D& from, const Pose2D& to,
                          int carried) override;
   /// Checks the retraced path with the drive planner's motion model at true size (no margin:
