@@ -29,6 +29,7 @@ add_library(asm_planner_core
   src/goal_parser.cpp
   src/goal_reader.cpp
   src/goal_reader_values.cpp
+  src/goal_structure.cpp
   src/goal_validate.cpp
   src/goal_writer.cpp
   src/lattice.cpp
