@@ -494,6 +494,7 @@ TEST(Replan, AReturnNoSeedFindsIsLookedForOnTheLattice)
   const int carried = model.indexOf("by1_1");
   const Pose2D from{7.5254, 15.9956, 3.1374};
   const Pose2D to = model.component(carried).pick;
+  const ObstacleSpec box = test::box("fault_obstacle_0", 6.105, 5.209, 0.3, 0.3);
   EdgeCost drive[2];
   for (const int lattice : {0, 1})
   {
@@ -502,7 +503,7 @@ TEST(Replan, AReturnNoSeedFindsIsLookedForOnTheLattice)
     o.drive.max_iterations = 20;
     o.drive.return_lattice_states = lattice ? 2000000 : 0;
     MotionEdgeEvaluator motion(model, o);
-    motion.addObstacle(test::box("fault_obstacle_0", 6.105, 5.209, 0.3, 0.3));
+    motion.addObstacle(box);
     drive[lattice] = motion.evaluateDrive(state.data(), from, to, carried);
   }
   ASSERT_FALSE(drive[0].feasible);
@@ -515,7 +516,7 @@ TEST(Replan, AReturnNoSeedFindsIsLookedForOnTheLattice)
   EXPECT_NEAR(path.back().y, to.y, 1e-9);
   // Every motion of it is free for the robot holding by1_1, checked by a planner of its own.
   MotionWorld world(model);
-  world.addObstacle(test::box("fault_obstacle_0", 6.105, 5.209, 0.3, 0.3));
+  world.addObstacle(box);
   world.setScene({state.data(), carried, {carried, MotionWorld::carriedYaw(model, carried, 0)}});
   DrivePlanner check(world);
   for (std::size_t i = 1; i < path.size(); ++i)
