@@ -105,6 +105,12 @@ const BehaviourState& SimWorld::startGoto(const GotoRequest& request)
       first = k + 1;
     }
   }
+  // A first waypoint within the position tolerance counts as reached: the base stands where the
+  // path starts (docked, a few centimetres off), and turning to face that point first would be
+  // up to half a turn in place, next to what it docked at, that no planner checked.
+  if (first + 1 < w.size() &&
+      std::hypot(w[first].x - odom_.x, w[first].y - odom_.y) <= request.position_tolerance)
+    ++first;
   for (std::size_t i = first; i < w.size(); ++i)
     if (std::hypot(w[i].x - g.path.back().x, w[i].y - g.path.back().y) > 1e-6 || g.path.size() == 1)
       g.path.push_back(w[i]);

@@ -134,6 +134,27 @@ TEST(SimMotion, ReversesOnBackOutSegments)
   }
 }
 
+TEST(SimMotion, AFirstWaypointWithinToleranceCountsAsReached)
+{
+  // The path starts 3 cm to the robot's left (within the 5 cm position tolerance) and goes on
+  // straight ahead: the base drives ahead at once instead of first turning a quarter turn in
+  // place towards a point next to it. Without rejoining (the loop's setting), so that the path
+  // does start at that waypoint.
+  SimConfig cfg = test::idealConfig();
+  cfg.rejoin_distance = 0.0;
+  SimWorld sim(loadScenario("single_square"), cfg, 1);
+  GotoRequest req;
+  req.waypoints = {fromStart(sim, 0.0, 0.03, 0.0), fromStart(sim, 1.2, 0.03, 0.0)};
+  ASSERT_LT(0.03, req.position_tolerance);
+  const auto trace = drive(sim, req);
+  ASSERT_EQ(sim.behaviour().status, BehaviourStatus::SUCCEEDED) << sim.behaviour().message;
+  EXPECT_NEAR(sim.truePose().x, req.waypoints.back().x, 0.05);
+  double turned = 0.0;
+  for (const auto& p : trace)
+    turned = std::max(turned, std::fabs(std::remainder(p.yaw, 2 * M_PI)));
+  EXPECT_LT(turned, 0.2);
+}
+
 TEST(SimMotion, StopsBeforeAnObstacleAndReportsBlocked)
 {
   SimWorld sim(loadScenario("single_square"), test::idealConfig(), 1);
