@@ -19,6 +19,7 @@
   <arg name="weight" default="2" doc="planner weighted A* (1: optimal; with the drive margin the four-square search takes 19-25 s at 2 with 2 threads on a 2-core machine)"/>
   <arg name="replan_base_fallback_after" default="0.5" doc="planner: a re-plan without a plan after this fraction of its time limit hands the rest to the base-graph method (a feasible plan fast; 0: off)"/>
   <arg name="replan_escalate_after" default="0.25" doc="planner: a weighted re-plan without a plan after this fraction of the time left restarts with twice the weight (boxes in the storage lanes: the re-plan at weight 2 needs about twice the time it has; 0: off)"/>
+  <arg name="replan_max_evaluations" default="60000" doc="planner: a re-plan makes at most this many edge evaluations (cached ones included), then TIMEOUT: the deterministic limit, so that a re-plan's answer does not depend on the machine's load (about 270 s of a four-square re-plan on an idle 2-core machine; 30000, about 120 s, left run 10 of the seed-1 campaign without a plan; executive_sim.yaml's plan_time_limit 480 s is the guard; 0: the time limit alone)"/>
   <arg name="threads" default="2" doc="planner: edges evaluated at once (one thread each; the plan does not depend on it)"/>
   <arg name="clearance_weight" default="5" doc="planner: cost per metre of drive clearance below 0.5 m (roomier drives execute more reliably)"/>
   <arg name="lattice_states" default="0" doc="planner: a drive RRTConnect does not find is looked for by the skid-steer lattice search, at most this many states (0: off; on, the four squares plan 4x faster but their runs complete less often, see asm_planner/README.md)"/>
@@ -61,6 +62,7 @@
     <param name="lattice_states" value="$(arg lattice_states)"/>
     <param name="replan_base_fallback_after" value="$(arg replan_base_fallback_after)"/>
     <param name="replan_escalate_after" value="$(arg replan_escalate_after)"/>
+    <param name="replan_max_evaluations" value="$(arg replan_max_evaluations)"/>
     <param name="replan_lattice_states" value="$(arg replan_lattice_states)"/>
     <param name="replan_lattice_time_limit" value="$(arg replan_lattice_time_limit)"/>
   </node>

@@ -203,7 +203,11 @@ ReplanAnswer RosPlanner::replan(const ReplanQuery& query)
   const asm_msgs::Outcome& o = srv.response.outcome;
   answer.code = outcomeFromCode(o.code);
   answer.message = o.name + ": " + o.message;
-  ROS_INFO("executive: re-plan from %s: %s", plan_id_.c_str(), answer.message.c_str());
+  const asm_msgs::PlanStatistics& work = srv.response.plan.statistics;
+  ROS_INFO("executive: re-plan from %s: %s (%llu edge evaluations, %llu of them cached, %.1f s)",
+           plan_id_.c_str(), answer.message.c_str(),
+           static_cast<unsigned long long>(work.edges_evaluated + work.edges_reused),
+           static_cast<unsigned long long>(work.edges_reused), work.planning_time);
   for (const asm_msgs::SetupTask& t : srv.response.safe_setup)
     answer.safe_setup.push_back(fromSetupTask(t, components_));
   if (answer.code != OutcomeCode::SUCCESS)

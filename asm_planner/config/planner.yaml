@@ -46,6 +46,12 @@ seed: -1
 # Time limits. Every PlanAssembly / Replan request carries its own time_limit (s), which must be
 # > 0; requests above max_time_limit are refused (INVALID_REQUEST).
 max_time_limit: 600.0
+# Re-plans: the deterministic limit, at most this many edge evaluations (cached ones included;
+# the lattice re-plan has its own as many), then TIMEOUT; escalation and the base-graph fallback
+# take their fractions of it as of the time limit. With the request's time limit well beyond
+# what this takes, a re-plan's answer does not depend on the machine's speed or load. 0: none
+# (the request's time limit alone).
+replan_max_evaluations: 0
 # GetGraphStats with count: most states the counter may visit before it answers TIMEOUT.
 count_max_states: 5000000
 

@@ -17,6 +17,9 @@ const char* SESSION_FLAGS_HELP =
     "  --internal-rule unreachable|closed_cell|none  (default: planner.internal_rule)\n"
     "  --seed N                 seed of every random choice (default: planner.seed)\n"
     "  --time-limit S           search time limit in seconds (default: planner.time_limit)\n"
+    "  --max-evaluations N      the deterministic limit: at most N edge evaluations (cached\n"
+    "                           ones included), then TIMEOUT; the same answer on any machine\n"
+    "                           while the time limit is not reached first (default 0: none)\n"
     "  --weight W               weighted A*: a plan at most W times the optimum (default 1:\n"
     "                           optimal); the JSON reports the proven lower bound cost_bound\n"
     "  --anytime                repeat with smaller weights down to 1 while time is left\n"
@@ -160,6 +163,17 @@ int parseSessionFlag(int argc, char** argv, int& i, SessionFlags& flags, std::st
     }
     return 1;
   }
+  if (arg == "--max-evaluations")
+  {
+    long n = 0;
+    if (!value(v) || !parseInt(v, n) || n < 0)
+    {
+      error = "--max-evaluations takes a whole number of edge evaluations (0: none)";
+      return -1;
+    }
+    flags.max_evaluations = static_cast<uint64_t>(n);
+    return 1;
+  }
   if (arg == "--time-limit")
   {
     if (!value(v) || !parseDouble(v, flags.time_limit) || flags.time_limit <= 0)
@@ -226,6 +240,7 @@ bool openSession(const std::string& goal_path, const SessionFlags& flags, bool j
   o.mode = goal.planner.search == "eager" ? SearchMode::EAGER : SearchMode::LAZY;
   o.seed = goal.planner.seed;
   o.time_limit = goal.planner.time_limit;
+  o.max_evaluations = flags.max_evaluations;
   o.weight = flags.weight;
   o.anytime = flags.anytime;
   o.escalate_after = flags.escalate_after;

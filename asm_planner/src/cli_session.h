@@ -27,6 +27,7 @@ struct SessionFlags
   std::string internal_rule;       ///< "" (goal's), unreachable, closed_cell, none
   long seed = -1;                  ///< -1: the goal's
   double time_limit = -1.0;        ///< <= 0: the goal's
+  uint64_t max_evaluations = 0;    ///< SearchOptions::max_evaluations (0: none)
   double weight = 1.0;             ///< weighted A* (1: optimal)
   bool anytime = false;            ///< restarting weighted A* down to weight 1 while time is left
   double escalate_after = 0;       ///< SearchOptions::escalate_after (0: off)

@@ -94,6 +94,17 @@ bool PlannerNode::init()
               replan_base_fallback_after_);
     return false;
   }
+  int max_evaluations = 0;
+  pnh_.param("replan_max_evaluations", max_evaluations, 0);
+  if (max_evaluations < 0)
+  {
+    ROS_FATAL(
+        "~replan_max_evaluations must be a whole number of edge evaluations, 0 for none "
+        "(got %d)",
+        max_evaluations);
+    return false;
+  }
+  replan_max_evaluations_ = static_cast<uint64_t>(max_evaluations);
   if (threads_ < 1 || threads_ > 64)
   {
     ROS_FATAL("~threads must be between 1 and 64 (got %d)", threads_);

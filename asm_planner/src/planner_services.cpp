@@ -212,6 +212,7 @@ bool PlannerNode::onReplan(asm_msgs::Replan::Request& req, asm_msgs::Replan::Res
         r.retrace_approach = req.retrace_approach;
         SearchOptions options = parent ? parent->options : searchOptions(s->goal, "", "");
         options.time_limit = req.time_limit;
+        options.max_evaluations = replan_max_evaluations_;
         if (!options.anytime)
           options.escalate_after = replan_escalate_after_;
         if (options.graph == GraphKind::EXTENDED)
@@ -233,8 +234,8 @@ bool PlannerNode::onReplan(asm_msgs::Replan::Request& req, asm_msgs::Replan::Res
           res.safe_setup.push_back(toSetupTaskMsg(t));
         if (result.outcome.code != StatusCode::INVALID_REQUEST && !s->motion)
           s->observed.insert(s->observed.end(), r.obstacles.begin(), r.obstacles.end());
-        if (!result.outcome.ok())
-          return result.outcome;
+        // The work is reported also when no plan was found: the executive logs it with the
+        // outcome (how far a TIMEOUT's search got).
         res.plan.statistics = toStatisticsMsg(result.search);
         res.plan.statistics.edges_evaluated =
             s->motion ? s->computed() - computed : result.search.edges_evaluated;
@@ -245,6 +246,8 @@ bool PlannerNode::onReplan(asm_msgs::Replan::Request& req, asm_msgs::Replan::Res
           res.plan.statistics.edges_reused += lattice->reusedEvaluations() - lattice_reused;
         }
         res.plan.statistics.planning_time = result.stats.seconds;
+        if (!result.outcome.ok())
+          return result.outcome;
         const std::string parent_name = parent ? (req.plan_id.empty() ? latest_ : req.plan_id) : "";
         const Outcome out = issue(result.plan, s, options, parent_name, res.plan);
         if (!out.ok())

@@ -147,7 +147,7 @@ bool AssemblyPlanner::isImpassable(const Word* source, int component, int approa
 }
 
 PlanResult AssemblyPlanner::searchWeighted(const Word* initial, int start_position,
-                                           double time_limit,
+                                           const Budget& budget,
                                            const std::vector<ImpassableEdge>& impassable,
                                            double weight)
 {
@@ -220,15 +220,16 @@ PlanResult AssemblyPlanner::searchWeighted(const Word* initial, int start_positi
     Node node = nodes_[item.node];
     // The clock at every pop: one lazy pop may run a motion evaluation of a second (a drive
     // that RRTConnect cannot find): checking every 64th overran a re-plan's 30 s by 30 s more.
-    if (since(t0) > time_limit)
+    if (since(t0) > budget.seconds ||
+        static_cast<double>(stats.edges_evaluated) >= budget.evaluations)
     {
       open_seq[item.seq] = 1;  // not processed: its g + h still bounds the optimum
       stats.cost_bound = lower_bound();
       if (!std::isfinite(stats.cost_bound))
         stats.cost_bound = 0.0;
-      result.outcome = Outcome::failure(
-          StatusCode::TIMEOUT, "no plan within the time limit of " + std::to_string(time_limit) +
-                                   " s after " + std::to_string(stats.expansions) + " expansions");
+      result.outcome = Outcome::failure(StatusCode::TIMEOUT,
+                                        "no plan within " + budget.describe() + " after " +
+                                            std::to_string(stats.expansions) + " expansions");
       stats.seconds = since(t0);
       return result;
     }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <sstream>
 
 namespace asm_planner
 {
@@ -34,6 +36,17 @@ void addWork(SearchStats& total, const SearchStats& run)
   total.edges_impassable += run.edges_impassable;
 }
 }  // namespace
+
+std::string AssemblyPlanner::Budget::describe() const
+{
+  std::ostringstream out;
+  if (std::isfinite(evaluations))
+    out << "the budget of " << static_cast<uint64_t>(std::max(0.0, evaluations))
+        << " edge evaluations (time limit " << seconds << " s)";
+  else
+    out << "the time limit of " << seconds << " s";
+  return out.str();
+}
 
 PlanResult AssemblyPlanner::solve(const Word* initial, int start_position)
 {
@@ -93,18 +106,22 @@ PlanResult AssemblyPlanner::solve(const Word* initial, int start_position)
                                           std::to_string(options_.base_fallback_after));
     return result;
   }
+  const Budget budget{options_.time_limit, options_.max_evaluations > 0
+                                               ? static_cast<double>(options_.max_evaluations)
+                                               : std::numeric_limits<double>::infinity()};
   if (options_.graph == GraphKind::BASE)
-    return solveBase(s.data(), start_position, options_.time_limit);
+    return solveBase(s.data(), start_position, budget);
   if (options_.base_fallback_after > 0.0)
-    return searchWithFallback(s.data(), start_position);
-  return search(s.data(), start_position, options_.time_limit, options_.impassable);
+    return searchWithFallback(s.data(), start_position, budget);
+  return search(s.data(), start_position, budget, options_.impassable);
 }
 
-PlanResult AssemblyPlanner::searchWithFallback(const Word* initial, int start_position)
+PlanResult AssemblyPlanner::searchWithFallback(const Word* initial, int start_position,
+                                               const Budget& budget)
 {
   const auto t0 = Clock::now();
-  const double first_s = options_.time_limit * options_.base_fallback_after;
-  PlanResult first = search(initial, start_position, first_s, options_.impassable);
+  const Budget first_budget = budget.part(options_.base_fallback_after);
+  PlanResult first = search(initial, start_position, first_budget, options_.impassable);
   if (first.outcome.code != StatusCode::TIMEOUT)
     return first;
   // The base-graph plan is not bounded by the weight anyway: its symbolic search gets at least
@@ -112,15 +129,16 @@ PlanResult AssemblyPlanner::searchWithFallback(const Word* initial, int start_po
   const SearchOptions kept = options_;
   options_.graph = GraphKind::BASE;
   options_.weight = std::max(options_.weight, 2.0);
-  PlanResult base = solveBase(initial, start_position, options_.time_limit - since(t0));
+  PlanResult base =
+      solveBase(initial, start_position, budget.after(since(t0), first.stats.edges_evaluated));
   options_ = kept;
   SearchStats total = first.stats;
   addWork(total, base.stats);
   total.iterations = base.stats.iterations;
   total.cost_bound = first.stats.cost_bound;
   total.seconds = since(t0);
-  const std::string after = "the extended search found no plan in " + std::to_string(first_s) +
-                            " s (" + first.outcome.message + ")";
+  const std::string after = "the extended search found no plan within " + first_budget.describe() +
+                            " (" + first.outcome.message + ")";
   if (!base.outcome.ok())
   {
     first.stats = total;
@@ -134,7 +152,7 @@ PlanResult AssemblyPlanner::searchWithFallback(const Word* initial, int start_po
   return base;
 }
 
-PlanResult AssemblyPlanner::solveBase(const Word* initial, int start_position, double time_limit)
+PlanResult AssemblyPlanner::solveBase(const Word* initial, int start_position, const Budget& budget)
 {
   const auto t0 = Clock::now();
   const int words = graph_.words();
@@ -146,11 +164,11 @@ PlanResult AssemblyPlanner::solveBase(const Word* initial, int start_position, d
   while (total.iterations < options_.max_iterations)
   {
     ++total.iterations;
-    const double left = time_limit - since(t0);
+    const Budget left = budget.after(since(t0), total.edges_evaluated);
     PlanResult candidate =
-        left > 0 ? search(initial, ANY_POSITION, left, impassable) : PlanResult();
-    if (left <= 0)
-      candidate.outcome = Outcome::failure(StatusCode::TIMEOUT, "time limit reached");
+        !left.spent() ? search(initial, ANY_POSITION, left, impassable) : PlanResult();
+    if (left.spent())
+      candidate.outcome = Outcome::failure(StatusCode::TIMEOUT, "budget spent");
     addWork(total, candidate.stats);
     if (!candidate.outcome.ok())
     {
@@ -162,8 +180,8 @@ PlanResult AssemblyPlanner::solveBase(const Word* initial, int start_position, d
       // one had only what the earlier candidates left).
       if (candidate.outcome.code == StatusCode::TIMEOUT)
         candidate.outcome.message =
-            "time limit of " + std::to_string(time_limit) + " s reached after " +
-            std::to_string(total.iterations - 1) + " candidate sequences" +
+            budget.describe() + " reached after " + std::to_string(total.iterations - 1) +
+            " candidate sequences" +
             (last_failure.empty() ? "" : " (last instantiation failure: " + last_failure + ")");
       return candidate;
     }
@@ -237,13 +255,13 @@ PlanResult AssemblyPlanner::solveBase(const Word* initial, int start_position, d
   return result;
 }
 
-PlanResult AssemblyPlanner::search(const Word* initial, int start_position, double time_limit,
+PlanResult AssemblyPlanner::search(const Word* initial, int start_position, const Budget& budget,
                                    const std::vector<ImpassableEdge>& impassable)
 {
   if (options_.escalate_after > 0.0)
-    return searchEscalating(initial, start_position, time_limit, impassable);
+    return searchEscalating(initial, start_position, budget, impassable);
   if (!options_.anytime)
-    return searchWeighted(initial, start_position, time_limit, impassable, options_.weight);
+    return searchWeighted(initial, start_position, budget, impassable, options_.weight);
   // Restarting weighted A*: every run is a complete weighted search; the evaluator's cache makes
   // the later runs cheap. The best plan and the best proven bound are kept.
   const auto t0 = Clock::now();
@@ -253,8 +271,8 @@ PlanResult AssemblyPlanner::search(const Word* initial, int start_position, doub
   double bound = 0.0;
   for (double w = options_.weight;; w = w - 1.0 < 0.02 ? 1.0 : 1.0 + 0.5 * (w - 1.0))
   {
-    const double left = time_limit - since(t0);
-    if (left <= 0.0)
+    const Budget left = budget.after(since(t0), total.edges_evaluated);
+    if (left.spent())
       break;
     PlanResult run = searchWeighted(initial, start_position, left, impassable, w);
     ++total.runs;
@@ -281,7 +299,7 @@ PlanResult AssemblyPlanner::search(const Word* initial, int start_position, doub
 }
 
 PlanResult AssemblyPlanner::searchEscalating(const Word* initial, int start_position,
-                                             double time_limit,
+                                             const Budget& budget,
                                              const std::vector<ImpassableEdge>& impassable)
 {
   // A weighted search that meets many dead ends late (states from which a component can no
@@ -293,11 +311,11 @@ PlanResult AssemblyPlanner::searchEscalating(const Word* initial, int start_posi
   double bound = 0.0;
   for (double w = options_.weight;; w = std::min(MAX_WEIGHT, 2.0 * w))
   {
-    const double left = time_limit - since(t0);
-    if (left <= 0.0 && total.runs > 0)
+    const Budget left = budget.after(since(t0), total.edges_evaluated);
+    if (left.spent() && total.runs > 0)
       break;
     const bool last = w >= MAX_WEIGHT;
-    run = searchWeighted(initial, start_position, last ? left : left * options_.escalate_after,
+    run = searchWeighted(initial, start_position, last ? left : left.part(options_.escalate_after),
                          impassable, w);
     ++total.runs;
     addWork(total, run.stats);
@@ -310,8 +328,8 @@ PlanResult AssemblyPlanner::searchEscalating(const Word* initial, int start_posi
   total.seconds = since(t0);
   run.stats = total;
   if (run.outcome.code == StatusCode::TIMEOUT)
-    run.outcome.message = "no plan within the time limit of " + std::to_string(time_limit) +
-                          " s (" + std::to_string(total.runs) + " runs, the last with weight " +
+    run.outcome.message = "no plan within " + budget.describe() + " (" +
+                          std::to_string(total.runs) + " runs, the last with weight " +
                           std::to_string(total.weight) + ")";
   else if (total.runs > 1)
     run.outcome.message += " (escalated: " + std::to_string(total.runs) + " runs, weight " +

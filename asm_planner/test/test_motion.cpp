@@ -127,7 +127,9 @@ TEST(MotionWorld, BroadPhaseAnswersAsEveryPairAskedOfFcl)
       EXPECT_EQ(by_carried, base < 0 && load >= 0);
       EXPECT_EQ(world.robotFree(p), expected < 0);
       if (!wide)
+      {
         EXPECT_NEAR(world.clearance(p, 1.0), nearest, 1e-9);
+      }
       (expected < 0 ? frees : hits)++;
       carried_only += base < 0 && load >= 0;
     }

@@ -233,3 +233,67 @@ TEST_F(OptimalSearchOutOfTime, BaseFallbackAnswers)
     EXPECT_EQ(p.solve().outcome.code, StatusCode::INVALID_REQUEST) << bad;
   }
 }
+
+/// More than ten times the edge evaluations the weight-2 search of the 4 x 4 lattice needs
+/// (1,166), a fifth of what the optimal one makes in 2 s without an answer.
+constexpr uint64_t BUDGET = 20000;
+
+TEST_F(OptimalSearchOutOfTime, AnEvaluationBudgetGivesTheSameAnswerEverywhere)
+{
+  // The time limit is out of reach: the budget alone stops the search, after the same work each
+  // time (a wall-clock limit stops it wherever the machine has got to).
+  o.time_limit = 600.0;
+  o.max_evaluations = BUDGET;
+  PlanResult first;
+  for (int rep = 0; rep < 2; ++rep)
+  {
+    AssemblyPlanner planner(graph, costs);
+    planner.setup(o);
+    const PlanResult r = planner.solve();
+    ASSERT_EQ(r.outcome.code, StatusCode::TIMEOUT) << r.outcome.message;
+    EXPECT_NE(r.outcome.message.find("budget of " + std::to_string(BUDGET) + " edge evaluations"),
+              std::string::npos)
+        << r.outcome.message;
+    // Checked before every pop: at most one expansion's edges past the budget.
+    EXPECT_GE(r.stats.edges_evaluated, BUDGET);
+    EXPECT_LT(r.stats.edges_evaluated, BUDGET + model.size() * model.approachCount());
+    EXPECT_LT(r.stats.seconds, 60.0);
+    if (rep == 0)
+      first = r;
+    else
+    {
+      EXPECT_EQ(r.stats.expansions, first.stats.expansions);
+      EXPECT_EQ(r.stats.edges_evaluated, first.stats.edges_evaluated);
+      EXPECT_EQ(r.stats.cost_bound, first.stats.cost_bound);
+    }
+  }
+
+  // Escalation takes its fraction of the budget: the first run stops after half of it, and the
+  // weight-2 run answers within the rest, the same plan each time.
+  o.escalate_after = 0.5;
+  Plan plan;
+  for (int rep = 0; rep < 2; ++rep)
+  {
+    AssemblyPlanner planner(graph, costs);
+    planner.setup(o);
+    const PlanResult r = planner.solve();
+    ASSERT_TRUE(r.outcome.ok()) << r.outcome.message;
+    EXPECT_EQ(r.stats.runs, 2);
+    EXPECT_EQ(r.stats.weight, 2.0);
+    EXPECT_LE(r.stats.edges_evaluated, BUDGET);
+    EXPECT_TRUE(validatePlan(graph, r.plan).ok());
+    if (rep == 0)
+      plan = r.plan;
+    else
+    {
+      ASSERT_EQ(r.plan.steps.size(), plan.steps.size());
+      for (std::size_t i = 0; i < plan.steps.size(); ++i)
+        EXPECT_EQ(r.plan.steps[i].component, plan.steps[i].component) << i;
+    }
+  }
+  // A budget too small for the weight-2 run's half: TIMEOUT, even with all the time there is.
+  o.max_evaluations = BUDGET / 100;
+  AssemblyPlanner planner(graph, costs);
+  planner.setup(o);
+  EXPECT_EQ(planner.solve().outcome.code, StatusCode::TIMEOUT);
+}

@@ -12,5 +12,7 @@ planner_timeout: 10.0
 # from an early state is a search as large as the first plan (40-70 s on a 2-core machine);
 # with planner_node's ~replan_base_fallback_after 0.5 the base-graph method gets the second
 # half. A box dropped in the corridor north of the storage needed about 85 s (60 s: timed out
-# or not, depending on the machine's load).
-plan_time_limit: 120.0
+# or not, depending on the machine's load), and in session 19 120 s did or did not suffice for
+# another. assemble.launch therefore gives re-plans a deterministic limit (planner_node
+# ~replan_max_evaluations 60000: about 270 s on an idle 2-core machine); this is only the guard.
+plan_time_limit: 480.0

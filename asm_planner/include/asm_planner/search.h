@@ -50,7 +50,14 @@ struct SearchOptions
 {
   GraphKind graph = GraphKind::EXTENDED;
   SearchMode mode = SearchMode::LAZY;
-  double time_limit = 60.0;   ///< seconds; <= 0 is rejected
+  double time_limit = 60.0;  ///< seconds; <= 0 is rejected
+  /// The deterministic limit (as DriveOptions::max_iterations is the drive planner's): the
+  /// most edge evaluations (calls of the evaluator, cached ones included) the whole solve()
+  /// makes before it answers TIMEOUT. The fractions escalate_after and base_fallback_after
+  /// apply to it as to the time limit. With it set and the time limit well beyond what it
+  /// takes, the answer does not depend on the machine's speed or load. 0: none (the time
+  /// limit alone).
+  uint64_t max_evaluations = 0;
   unsigned seed = 0;          ///< breaks ties between equal-cost candidates
   bool use_heuristic = true;  ///< false: Dijkstra (h = 0)
   int max_iterations = 1000;  ///< BASE: most candidate sequences instantiated (then TIMEOUT)
@@ -172,20 +179,37 @@ class AssemblyPlanner
   /// node's optimal dual (O(m^2)), or beyond the exact limit that dual itself (O(m)).
   double childHeuristic(const Expansion& parent, const Word* child_state, int component,
                         int child_position) const;
+  /// What a search (or a part of one) may spend: wall-clock seconds and edge evaluations
+  /// (infinite: SearchOptions::max_evaluations is 0).
+  struct Budget
+  {
+    double seconds = 0.0;
+    double evaluations = 0.0;
+    /// This fraction of both.
+    Budget part(double fraction) const { return {seconds * fraction, evaluations * fraction}; }
+    /// What is left after `spent_s` seconds and `spent_evaluations` evaluations.
+    Budget after(double spent_s, uint64_t spent_evaluations) const
+    {
+      return {seconds - spent_s, evaluations - static_cast<double>(spent_evaluations)};
+    }
+    bool spent() const { return seconds <= 0.0 || evaluations <= 0.0; }
+    /// "the time limit of 60 s" or "the budget of 4000 edge evaluations (time limit 60 s)".
+    std::string describe() const;
+  };
   /// SearchOptions::escalate_after: weighted runs with doubling weights until one answers.
-  PlanResult searchEscalating(const Word* initial, int start_position, double time_limit,
+  PlanResult searchEscalating(const Word* initial, int start_position, const Budget& budget,
                               const std::vector<ImpassableEdge>& impassable);
   /// One weighted A* run (SearchOptions::anytime repeats it).
-  PlanResult searchWeighted(const Word* initial, int start_position, double time_limit,
+  PlanResult searchWeighted(const Word* initial, int start_position, const Budget& budget,
                             const std::vector<ImpassableEdge>& impassable, double weight);
 
   /// One A* run over the graph of options_.graph; BASE runs use only the optimistic model.
-  PlanResult search(const Word* initial, int start_position, double deadline_s,
+  PlanResult search(const Word* initial, int start_position, const Budget& budget,
                     const std::vector<ImpassableEdge>& impassable);
-  /// BASE: repeat search + instantiate until a candidate instantiates, within `time_limit`.
-  PlanResult solveBase(const Word* initial, int start_position, double time_limit);
+  /// BASE: repeat search + instantiate until a candidate instantiates, within `budget`.
+  PlanResult solveBase(const Word* initial, int start_position, const Budget& budget);
   /// SearchOptions::base_fallback_after: the extended search, then the base-graph method.
-  PlanResult searchWithFallback(const Word* initial, int start_position);
+  PlanResult searchWithFallback(const Word* initial, int start_position, const Budget& budget);
   PlanResult extract(uint32_t goal_node, const SearchStats& stats) const;
   bool isImpassable(const Word* source, int component, int approach,
                     const std::vector<ImpassableEdge>& impassable) const;

@@ -105,4 +105,17 @@ out=$(rosrun asm_planner lattice 0 2 2>/dev/null); rc=$?
 [ $rc -eq 2 ] && [ -z "$out" ] && pass "lattice 0 2 exits 2, prints nothing" || fail "lattice 0 2" "rc=$rc"
 out=$(rosrun asm_planner lattice two 2 2>/dev/null); rc=$?
 [ $rc -eq 2 ] && [ -z "$out" ] && pass "lattice two 2 exits 2" || fail "lattice two 2" "rc=$rc"
+
+# 7. --max-evaluations: the deterministic limit answers TIMEOUT naming the budget (the time limit
+#    is far off); a bad value exits 2 naming the flag.
+out=$(rosrun asm_planner plan "$scen/four_square_lattice.yaml" --max-evaluations 50 --time-limit 600 --json 2>"$tmp/err"); rc=$?
+if [ $rc -eq 1 ] && [ "$(echo "$out" | json_field status)" = TIMEOUT ] &&
+   grep -q "budget of 50 edge evaluations" <<<"$out $(cat "$tmp/err")"; then
+  pass "--max-evaluations 50 times out on its budget"
+else
+  fail "--max-evaluations 50" "rc=$rc $(tail -n 1 <<<"$out") $(cat "$tmp/err")"
+fi
+out=$(rosrun asm_planner plan "$scen/single_square.yaml" --max-evaluations -1 --json 2>"$tmp/err"); rc=$?
+[ $rc -eq 2 ] && grep -q -- "--max-evaluations" "$tmp/err" && pass "--max-evaluations -1 exits 2" \
+  || fail "--max-evaluations -1" "rc=$rc $(cat "$tmp/err")"
 echo cli-done
