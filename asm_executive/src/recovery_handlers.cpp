@@ -114,6 +114,24 @@ Reaction ReplanHandler::handle(Task& /*owner*/, const Failure& failure)
   {
     if (max_replans_ > 0)
       f.history.push_back("replan: limit of " + std::to_string(max_replans_) + " re-plans reached");
+    // No re-plan left, but the robot still does not wait for the operator holding a component
+    // (or with the crane bracing): the planner plans the setup tasks alone.
+    if (max_replans_ > 0 && (world_.carried >= 0 || world_.braced >= 0))
+    {
+      ReplanQuery query = makeReplanQuery(world_, target_.failedStep(), &failure);
+      query.setup_only = true;
+      const ReplanAnswer answer = planner_.replan(query);
+      if (answer.code == OutcomeCode::SUCCESS && !answer.safe_setup.empty())
+      {
+        Failure held = f;
+        held.history.back() += "; the robot was brought to a safe state first (" +
+                               describeSetup(answer.safe_setup) + ")";
+        if (target_.secureBeforeOperator(answer.safe_setup, held))
+          return Reaction::resume();
+      }
+      else if (answer.code != OutcomeCode::SUCCESS)
+        f.history.back() += "; " + answerNote("setup tasks", answer.code, answer.message);
+    }
     return Reaction::pass(std::move(f));
   }
   ++attempts_;

@@ -184,6 +184,7 @@ ReplanAnswer RosPlanner::replan(const ReplanQuery& query)
     r.retrace.push_back(toPose(p));
   r.retrace_approach = query.retrace_approach;
   r.time_limit = options_.time_limit;
+  r.setup_only = query.setup_only;
   // A second attempt only when a restarted planner no longer knows the plan and the goal could
   // be registered with it again.
   for (int attempt = 0;; ++attempt)
@@ -204,13 +205,13 @@ ReplanAnswer RosPlanner::replan(const ReplanQuery& query)
   answer.code = outcomeFromCode(o.code);
   answer.message = o.name + ": " + o.message;
   const asm_msgs::PlanStatistics& work = srv.response.plan.statistics;
-  ROS_INFO("executive: re-plan from %s: %s (%llu edge evaluations, %llu of them cached, %.1f s)",
-           plan_id_.c_str(), answer.message.c_str(),
+  ROS_INFO("executive: %s from %s: %s (%llu edge evaluations, %llu of them cached, %.1f s)",
+           query.setup_only ? "setup tasks" : "re-plan", plan_id_.c_str(), answer.message.c_str(),
            static_cast<unsigned long long>(work.edges_evaluated + work.edges_reused),
            static_cast<unsigned long long>(work.edges_reused), work.planning_time);
   for (const asm_msgs::SetupTask& t : srv.response.safe_setup)
     answer.safe_setup.push_back(fromSetupTask(t, components_));
-  if (answer.code != OutcomeCode::SUCCESS)
+  if (answer.code != OutcomeCode::SUCCESS || query.setup_only)
     return answer;
   adopt(srv.response.plan);
   const PlanData plan = fromPlan(srv.response.plan, components_);

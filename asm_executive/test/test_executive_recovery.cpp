@@ -454,6 +454,81 @@ TEST_F(RecoveryTest, RepairLimitThenReplanThenFailureWithoutOperator)
   expectNothingRunning(*ex);
 }
 
+TEST_F(RecoveryTest, ReplanLimitStillMakesTheRobotSafeBeforeAskingTheOperator)
+{
+  ExecutiveConfig config;
+  config.max_replans = 1;
+  auto ex = make(config);
+  factory_.add(INSTALL_GOTO_C1, Script::fail(FailureType::BLOCKED), 100);
+  // The one re-plan succeeds and fails the same way; then only the setup tasks are asked for.
+  planner_.on_replan = [this](const ReplanQuery& q)
+  {
+    ReplanAnswer a = completeFrom(plan_, q);
+    a.safe_setup = a.setup;
+    if (q.setup_only)
+    {
+      a.setup.clear();
+      a.steps.clear();
+    }
+    return a;
+  };
+  operator_.answers.push_back(Decision::abort("test"));
+  EXPECT_EQ(run(*ex), NodeStatus::FAILED);
+  ASSERT_EQ(planner_.replan_calls, 2);
+  EXPECT_FALSE(planner_.replan_queries[0].setup_only);
+  EXPECT_TRUE(planner_.replan_queries[1].setup_only);
+  EXPECT_EQ(planner_.replan_queries[1].carried, 1);
+  EXPECT_EQ(ex->world().recoveries.replan, 1);
+  // Twice ReturnComponent c1: the re-plan's setup, then the safe state before the operator.
+  EXPECT_EQ(factory_.count("ReturnComponent"), 2);
+  const auto returned =
+      std::find(events_.rbegin(), events_.rend(), "start ReturnComponent/ReturnComponent/c1");
+  const auto asked = std::find(events_.rbegin(), events_.rend(), "operator");
+  ASSERT_NE(returned, events_.rend());
+  ASSERT_NE(asked, events_.rend());
+  EXPECT_LT(asked - events_.rbegin(), returned - events_.rbegin()) << "returned, then asked";
+  ASSERT_EQ(operator_.requests.size(), 1u);
+  const DecisionContext& d = operator_.requests[0];
+  EXPECT_EQ(d.carried, -1);
+  EXPECT_EQ(d.braced, -1);
+  EXPECT_NE(d.reason.find("limit of 1 re-plans reached; the robot was brought to a safe state "
+                          "first (ReturnComponent c1, ReleaseBrace c0)"),
+            std::string::npos)
+      << d.reason;
+  EXPECT_EQ(ex->world().carried, -1);
+  EXPECT_EQ(ex->world().braced, -1);
+  expectNothingRunning(*ex);
+}
+
+TEST_F(RecoveryTest, ReplanLimitAsksTheOperatorWhenTheComponentCannotBeReturned)
+{
+  ExecutiveConfig config;
+  config.max_replans = 1;
+  auto ex = make(config);
+  factory_.add(INSTALL_GOTO_C1, Script::fail(FailureType::BLOCKED), 100);
+  planner_.on_replan = [this](const ReplanQuery& q)
+  {
+    if (!q.setup_only)
+      return completeFrom(plan_, q);
+    ReplanAnswer a;
+    a.code = OutcomeCode::INFEASIBLE;
+    a.message = "setup: ReturnComponent of c1 to its slot: no path";
+    return a;
+  };
+  operator_.answers.push_back(Decision::abort("test"));
+  EXPECT_EQ(run(*ex), NodeStatus::FAILED);
+  ASSERT_EQ(planner_.replan_calls, 2);
+  EXPECT_EQ(factory_.count("ReturnComponent"), 1);  // the re-plan's only
+  ASSERT_EQ(operator_.requests.size(), 1u);
+  const DecisionContext& d = operator_.requests[0];
+  EXPECT_EQ(d.carried, 1);  // the operator is told it is still held
+  EXPECT_NE(d.reason.find("limit of 1 re-plans reached; setup tasks: INFEASIBLE (setup: "
+                          "ReturnComponent of c1 to its slot: no path)"),
+            std::string::npos)
+      << d.reason;
+  expectNothingRunning(*ex);
+}
+
 TEST_F(RecoveryTest, HaltWhileWaitingForTheOperatorWithdrawsTheRequest)
 {
   auto ex = make();

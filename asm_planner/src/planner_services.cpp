@@ -210,6 +210,7 @@ bool PlannerNode::onReplan(asm_msgs::Replan::Request& req, asm_msgs::Replan::Res
           r.retrace.push_back(p);
         }
         r.retrace_approach = req.retrace_approach;
+        r.setup_only = req.setup_only;
         SearchOptions options = parent ? parent->options : searchOptions(s->goal, "", "");
         options.time_limit = req.time_limit;
         options.max_evaluations = replan_max_evaluations_;
@@ -246,8 +247,8 @@ bool PlannerNode::onReplan(asm_msgs::Replan::Request& req, asm_msgs::Replan::Res
           res.plan.statistics.edges_reused += lattice->reusedEvaluations() - lattice_reused;
         }
         res.plan.statistics.planning_time = result.stats.seconds;
-        if (!result.outcome.ok())
-          return result.outcome;
+        if (!result.outcome.ok() || r.setup_only)
+          return result.outcome;  // setup_only: safe_setup is the answer, no plan is issued
         const std::string parent_name = parent ? (req.plan_id.empty() ? latest_ : req.plan_id) : "";
         const Outcome out = issue(result.plan, s, options, parent_name, res.plan);
         if (!out.ok())

@@ -337,6 +337,14 @@ ReplanResult RecoveryPlanner::replanOn(EdgeCostModel& costs, EdgeCostModel* opti
     setup_plan.setup.push_back(
         SetupTask{"ReleaseBrace", request.braced, model.component(request.braced).id, {}, {}, 0.0});
   result.safe_setup = setup_plan.setup;
+  if (request.setup_only)
+  {
+    result.plan.setup = setup_plan.setup;
+    for (const SetupTask& t : result.plan.setup)
+      result.plan.cost += t.cost;
+    return done(Outcome::success(std::to_string(setup_plan.setup.size()) +
+                                 " setup tasks to a safe state (setup only: no search)"));
+  }
 
   // A component with an obstacle where it is to be installed, or whose slot the base cannot
   // reach even with the storage empty, is out of every plan: say so now rather than search

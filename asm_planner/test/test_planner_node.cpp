@@ -248,6 +248,18 @@ void PlannerNodeTest::roundTrip(const std::string& file, const std::string& cost
         << "the re-plan reuses the planning's evaluations";
   }
 
+  // The same request, setup only: the same setup tasks, and no plan issued.
+  asm_msgs::Replan setup = replan;
+  setup.request.plan_id = rp.plan.plan_id;
+  setup.request.setup_only = true;
+  ASSERT_TRUE(replan_.call(setup));
+  ASSERT_EQ(setup.response.outcome.code, OutcomeMsg::SUCCESS) << setup.response.outcome.message;
+  EXPECT_TRUE(setup.response.plan.plan_id.empty()) << "setup only issues no plan";
+  EXPECT_TRUE(setup.response.plan.steps.empty());
+  ASSERT_EQ(setup.response.safe_setup.size(), rp.safe_setup.size());
+  EXPECT_EQ(setup.response.safe_setup[0].type, asm_msgs::SetupTask::RETURN_COMPONENT);
+  EXPECT_EQ(setup.response.safe_setup[0].component_id, stop.component_id);
+
   // The node kept every plan of this goal.
   const asm_msgs::GetGraphStats::Response after = stats(rp.plan.plan_id);
   const std::set<std::string> ids(after.plan_ids.begin(), after.plan_ids.end());

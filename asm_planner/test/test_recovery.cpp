@@ -280,6 +280,21 @@ TEST(Replan, NoPlanStillGivesTheSetupToASafeState)
   EXPECT_EQ(r.safe_setup[1].type, "ReleaseBrace");
   EXPECT_EQ(r.safe_setup[1].component, req.braced);
 
+  // Setup only (no re-plan left): the same two tasks, SUCCESS, no search, no steps, although
+  // no plan exists.
+  ReplanRequest setup_only = req;
+  setup_only.setup_only = true;
+  const ReplanResult s = recovery.replan(setup_only);
+  ASSERT_EQ(s.outcome.code, StatusCode::SUCCESS) << s.outcome.message;
+  EXPECT_TRUE(s.plan.steps.empty());
+  EXPECT_EQ(s.search.expansions, 0u);
+  ASSERT_EQ(s.safe_setup.size(), 2u);
+  EXPECT_EQ(s.safe_setup[0].type, "ReturnComponent");
+  EXPECT_EQ(s.safe_setup[0].path.size(), r.safe_setup[0].path.size());
+  EXPECT_EQ(s.safe_setup[1].type, "ReleaseBrace");
+  ASSERT_EQ(s.plan.setup.size(), 2u);
+  EXPECT_NEAR(s.plan.cost, s.safe_setup[0].cost + s.safe_setup[1].cost, 1e-9);
+
   // Nothing held, nothing braced: nothing to make safe.
   req.carried = req.braced = -1;
   req.has_robot_pose = false;

@@ -60,6 +60,10 @@ struct ReplanRequest
   /// turn in can always back out the way it came.
   std::vector<Pose2D> retrace;
   int retrace_approach = 0;
+  /// Only the setup tasks, no search: SUCCESS with ReplanResult::safe_setup (and the plan's
+  /// setup) and no steps, INFEASIBLE when the carried component cannot be returned. What an
+  /// executive that may not re-plan any more runs before it asks the operator.
+  bool setup_only = false;
 };
 
 /// Re-plan: SUCCESS with setup tasks and steps from the current state to the goal.
