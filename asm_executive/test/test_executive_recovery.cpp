@@ -454,13 +454,24 @@ TEST_F(RecoveryTest, RepairLimitThenReplanThenFailureWithoutOperator)
   expectNothingRunning(*ex);
 }
 
-TEST_F(RecoveryTest, ReplanLimitStillMakesTheRobotSafeBeforeAskingTheOperator)
+/// One re-plan allowed; step 1's install drive (c1) is BLOCKED for good, so the re-plan's
+/// plan fails the same way and the limit is reached holding c1, the crane bracing c0.
+class ReplanLimitTest : public RecoveryTest
 {
-  ExecutiveConfig config;
-  config.max_replans = 1;
-  auto ex = make(config);
-  factory_.add(INSTALL_GOTO_C1, Script::fail(FailureType::BLOCKED), 100);
-  // The one re-plan succeeds and fails the same way; then only the setup tasks are asked for.
+ protected:
+  std::unique_ptr<Executive> makeBlocked()
+  {
+    ExecutiveConfig config;
+    config.max_replans = 1;
+    factory_.add(INSTALL_GOTO_C1, Script::fail(FailureType::BLOCKED), 100);
+    return make(config);
+  }
+};
+
+TEST_F(ReplanLimitTest, StillMakesTheRobotSafeBeforeAskingTheOperator)
+{
+  auto ex = makeBlocked();
+  // The re-plan succeeds; at the limit only the setup tasks are asked for.
   planner_.on_replan = [this](const ReplanQuery& q)
   {
     ReplanAnswer a = completeFrom(plan_, q);
@@ -500,12 +511,9 @@ TEST_F(RecoveryTest, ReplanLimitStillMakesTheRobotSafeBeforeAskingTheOperator)
   expectNothingRunning(*ex);
 }
 
-TEST_F(RecoveryTest, ReplanLimitAsksTheOperatorWhenTheComponentCannotBeReturned)
+TEST_F(ReplanLimitTest, AsksTheOperatorWhenTheComponentCannotBeReturned)
 {
-  ExecutiveConfig config;
-  config.max_replans = 1;
-  auto ex = make(config);
-  factory_.add(INSTALL_GOTO_C1, Script::fail(FailureType::BLOCKED), 100);
+  auto ex = makeBlocked();
   planner_.on_replan = [this](const ReplanQuery& q)
   {
     if (!q.setup_only)
