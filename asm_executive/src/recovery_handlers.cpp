@@ -112,27 +112,21 @@ Reaction ReplanHandler::handle(Task& /*owner*/, const Failure& failure)
     return Reaction::pass(std::move(f));
   if (attempts_ >= max_replans_)
   {
-    if (max_replans_ > 0)
-      f.history.push_back("replan: limit of " + std::to_string(max_replans_) + " re-plans reached");
-    // No re-plan left, but the robot still does not wait for the operator holding a component
-    // (or with the crane bracing): the planner plans the setup tasks alone.
-    if (max_replans_ > 0 && (world_.carried >= 0 || world_.braced >= 0))
+    if (max_replans_ == 0)
+      return Reaction::pass(std::move(f));
+    f.history.push_back("replan: limit of " + std::to_string(max_replans_) + " re-plans reached");
+    if (world_.carried < 0 && world_.braced < 0)
+      return Reaction::pass(std::move(f));
+    // No re-plan left, but the robot is still made safe first: the setup tasks alone.
+    ReplanQuery query = makeReplanQuery(world_, target_.failedStep(), &failure);
+    query.setup_only = true;
+    const ReplanAnswer answer = planner_.replan(query);
+    if (answer.code != OutcomeCode::SUCCESS)
     {
-      ReplanQuery query = makeReplanQuery(world_, target_.failedStep(), &failure);
-      query.setup_only = true;
-      const ReplanAnswer answer = planner_.replan(query);
-      if (answer.code == OutcomeCode::SUCCESS && !answer.safe_setup.empty())
-      {
-        Failure held = f;
-        held.history.back() += "; the robot was brought to a safe state first (" +
-                               describeSetup(answer.safe_setup) + ")";
-        if (target_.secureBeforeOperator(answer.safe_setup, held))
-          return Reaction::resume();
-      }
-      else if (answer.code != OutcomeCode::SUCCESS)
-        f.history.back() += "; " + answerNote("setup tasks", answer.code, answer.message);
+      f.history.back() += "; " + answerNote("setup tasks", answer.code, answer.message);
+      return Reaction::pass(std::move(f));
     }
-    return Reaction::pass(std::move(f));
+    return passSafely(std::move(f), answer.safe_setup);
   }
   ++attempts_;
   ++world_.recoveries.replan;
@@ -160,15 +154,20 @@ Reaction ReplanHandler::handle(Task& /*owner*/, const Failure& failure)
     return Reaction::resume();
   }
   f.history.push_back(note);
+  return passSafely(std::move(f), answer.safe_setup);
+}
+
+Reaction ReplanHandler::passSafely(Failure f, const std::vector<SetupTaskParams>& safe_setup)
+{
   // No way on without the operator. The robot is not left holding the component (or the crane
   // the structure) while it waits: the setup tasks the planner still found bring it to a safe
   // state first, then an OperatorHold asks.
-  if (!answer.safe_setup.empty() && (world_.carried >= 0 || world_.braced >= 0))
+  if (!safe_setup.empty() && (world_.carried >= 0 || world_.braced >= 0))
   {
     Failure held = f;
     held.history.back() +=
-        "; the robot was brought to a safe state first (" + describeSetup(answer.safe_setup) + ")";
-    if (target_.secureBeforeOperator(answer.safe_setup, held))
+        "; the robot was brought to a safe state first (" + describeSetup(safe_setup) + ")";
+    if (target_.secureBeforeOperator(safe_setup, held))
       return Reaction::resume();
   }
   return Reaction::pass(std::move(f));

@@ -152,6 +152,13 @@ class OptimalSearchOutOfTime : public ::testing::Test
     o.weight = 1.0;
     o.time_limit = 2.0;
   }
+  /// A new planner's answer with `options`.
+  PlanResult solveWith(const SearchOptions& options)
+  {
+    AssemblyPlanner planner(graph, costs);
+    planner.setup(options);
+    return planner.solve();
+  }
 
   AssemblyModel model;
   AssemblyGraph graph;
@@ -163,15 +170,9 @@ TEST_F(OptimalSearchOutOfTime, EscalationAnswers)
 {
   // Escalation stops it after half the time limit and answers with weight 2, within 2x its
   // proven bound.
-  {
-    AssemblyPlanner planner(graph, costs);
-    planner.setup(o);
-    EXPECT_EQ(planner.solve().outcome.code, StatusCode::TIMEOUT);
-  }
+  EXPECT_EQ(solveWith(o).outcome.code, StatusCode::TIMEOUT);
   o.escalate_after = 0.5;
-  AssemblyPlanner planner(graph, costs);
-  planner.setup(o);
-  const PlanResult r = planner.solve();
+  const PlanResult r = solveWith(o);
   ASSERT_TRUE(r.outcome.ok()) << r.outcome.message;
   EXPECT_EQ(r.stats.runs, 2);
   EXPECT_EQ(r.stats.weight, 2.0);
@@ -185,15 +186,11 @@ TEST_F(OptimalSearchOutOfTime, EscalationAnswers)
   {
     SearchOptions b = o;
     b.escalate_after = bad;
-    AssemblyPlanner p(graph, costs);
-    p.setup(b);
-    EXPECT_EQ(p.solve().outcome.code, StatusCode::INVALID_REQUEST) << bad;
+    EXPECT_EQ(solveWith(b).outcome.code, StatusCode::INVALID_REQUEST) << bad;
   }
   SearchOptions both = o;
   both.anytime = true;
-  AssemblyPlanner p(graph, costs);
-  p.setup(both);
-  EXPECT_EQ(p.solve().outcome.code, StatusCode::INVALID_REQUEST);
+  EXPECT_EQ(solveWith(both).outcome.code, StatusCode::INVALID_REQUEST);
 }
 
 TEST_F(OptimalSearchOutOfTime, BaseFallbackAnswers)
@@ -202,9 +199,7 @@ TEST_F(OptimalSearchOutOfTime, BaseFallbackAnswers)
   // method answers with a valid plan whose ratio to the extended search's proven bound is
   // reported as its weight.
   o.base_fallback_after = 0.5;
-  AssemblyPlanner planner(graph, costs);
-  planner.setup(o);
-  const PlanResult r = planner.solve();
+  const PlanResult r = solveWith(o);
   ASSERT_TRUE(r.outcome.ok()) << r.outcome.message;
   EXPECT_NE(r.outcome.message.find("base-graph fallback"), std::string::npos) << r.outcome.message;
   EXPECT_EQ(r.plan.graph, "base");
@@ -219,18 +214,14 @@ TEST_F(OptimalSearchOutOfTime, BaseFallbackAnswers)
   // A search that answers in time never falls back; bad fractions are refused.
   SearchOptions quick = o;
   quick.weight = 1.5;
-  AssemblyPlanner fast(graph, costs);
-  fast.setup(quick);
-  const PlanResult q = fast.solve();
+  const PlanResult q = solveWith(quick);
   ASSERT_TRUE(q.outcome.ok()) << q.outcome.message;
   EXPECT_EQ(q.plan.graph, "extended");
   for (double bad : {-0.1, 1.0})
   {
     SearchOptions b = o;
     b.base_fallback_after = bad;
-    AssemblyPlanner p(graph, costs);
-    p.setup(b);
-    EXPECT_EQ(p.solve().outcome.code, StatusCode::INVALID_REQUEST) << bad;
+    EXPECT_EQ(solveWith(b).outcome.code, StatusCode::INVALID_REQUEST) << bad;
   }
 }
 
@@ -247,9 +238,7 @@ TEST_F(OptimalSearchOutOfTime, AnEvaluationBudgetGivesTheSameAnswerEverywhere)
   PlanResult first;
   for (int rep = 0; rep < 2; ++rep)
   {
-    AssemblyPlanner planner(graph, costs);
-    planner.setup(o);
-    const PlanResult r = planner.solve();
+    const PlanResult r = solveWith(o);
     ASSERT_EQ(r.outcome.code, StatusCode::TIMEOUT) << r.outcome.message;
     EXPECT_NE(r.outcome.message.find("budget of " + std::to_string(BUDGET) + " edge evaluations"),
               std::string::npos)
@@ -274,9 +263,7 @@ TEST_F(OptimalSearchOutOfTime, AnEvaluationBudgetGivesTheSameAnswerEverywhere)
   Plan plan;
   for (int rep = 0; rep < 2; ++rep)
   {
-    AssemblyPlanner planner(graph, costs);
-    planner.setup(o);
-    const PlanResult r = planner.solve();
+    const PlanResult r = solveWith(o);
     ASSERT_TRUE(r.outcome.ok()) << r.outcome.message;
     EXPECT_EQ(r.stats.runs, 2);
     EXPECT_EQ(r.stats.weight, 2.0);
@@ -293,7 +280,5 @@ TEST_F(OptimalSearchOutOfTime, AnEvaluationBudgetGivesTheSameAnswerEverywhere)
   }
   // A budget too small for the weight-2 run's half: TIMEOUT, even with all the time there is.
   o.max_evaluations = BUDGET / 100;
-  AssemblyPlanner planner(graph, costs);
-  planner.setup(o);
-  EXPECT_EQ(planner.solve().outcome.code, StatusCode::TIMEOUT);
+  EXPECT_EQ(solveWith(o).outcome.code, StatusCode::TIMEOUT);
 }

@@ -94,6 +94,10 @@ class ReplanHandler : public FailureHandler
   int attempts() const { return attempts_; }
 
  private:
+  /// Passes `f` on to the operator, after `safe_setup` (when the robot holds a component or
+  /// the crane braces) has put the component back and released the brace.
+  Reaction passSafely(Failure f, const std::vector<SetupTaskParams>& safe_setup);
+
   SequenceTarget& target_;
   PlannerInterface& planner_;
   WorldState& world_;
