@@ -57,7 +57,20 @@ bool stopCorner(const SimWorld::Goto& g, size_t i, double corner_angle)
   const auto& p = g.path;
   const double a = std::atan2(p[i].y - p[i - 1].y, p[i].x - p[i - 1].x);
   const double b = std::atan2(p[i + 1].y - p[i].y, p[i + 1].x - p[i].x);
-  return std::fabs(wrapAngle(b - a)) > corner_angle || g.reverse[i - 1] != g.reverse[i];
+  return std::fabs(wrapAngle(b - a)) > corner_angle || g.reverse[i - 1] != g.reverse[i] ||
+         !g.via[i].empty();
+}
+
+/// The planner's turns in place at a path vertex go the long way round: the signed sum of the
+/// shorter-way turns between consecutive `yaws` (arrival heading, waypoint yaws, departure
+/// heading) is not the shorter way from the first to the last. A turn straight from the first
+/// to the last would sweep the other side, which no planner checked.
+bool turnsTheLongWay(const std::vector<double>& yaws)
+{
+  double sum = 0.0;
+  for (std::size_t k = 1; k < yaws.size(); ++k)
+    sum += wrapAngle(yaws[k] - yaws[k - 1]);
+  return yaws.size() > 2 && std::fabs(sum - wrapAngle(yaws.back() - yaws.front())) > M_PI;
 }
 
 size_t segmentAt(const std::vector<double>& cum, double s)
@@ -105,27 +118,75 @@ const BehaviourState& SimWorld::startGoto(const GotoRequest& request)
       first = k + 1;
     }
   }
-  // A first waypoint within the position tolerance counts as reached: the base stands where the
-  // path starts (docked, a few centimetres off), and turning to face that point first would be
-  // up to half a turn in place, next to what it docked at, that no planner checked.
-  if (first + 1 < w.size() &&
-      std::hypot(w[first].x - odom_.x, w[first].y - odom_.y) <= request.position_tolerance)
-    ++first;
+  // From the first waypoint at that place: the turns in place there are still to be made.
+  while (first > 0 && std::hypot(w[first].x - w[first - 1].x, w[first].y - w[first - 1].y) <= 1e-6)
+    --first;
+  // Waypoints at one place are one path vertex, their yaws kept in order (the planner turns
+  // through them there). Those within the position tolerance of the start before the path
+  // leaves it (but the goal) count as reached, their yaws kept as the start's: the base stands
+  // where the path starts (docked, a few centimetres off), and turning to face such a point
+  // first would be up to half a turn in place, next to what it docked at, that no planner
+  // checked.
+  std::vector<std::vector<double>> yaws{{odom_.yaw}};
+  bool at_start = true;
   for (std::size_t i = first; i < w.size(); ++i)
-    if (std::hypot(w[i].x - g.path.back().x, w[i].y - g.path.back().y) > 1e-6 || g.path.size() == 1)
-      g.path.push_back(w[i]);
+  {
+    const Pose2D& last = g.path.back();
+    const bool same = g.path.size() > 1 && std::hypot(w[i].x - last.x, w[i].y - last.y) <= 1e-6;
+    at_start = at_start && i + 1 < w.size() &&
+               std::hypot(w[i].x - odom_.x, w[i].y - odom_.y) <= request.position_tolerance;
+    if (same || at_start)
+    {
+      yaws.back().push_back(w[i].yaw);
+      continue;
+    }
+    g.path.push_back(w[i]);
+    yaws.push_back({w[i].yaw});
+  }
   g.path.back().yaw = request.waypoints.back().yaw;
+  const std::size_t n = g.path.size();
   g.cumulative.push_back(0.0);
-  for (size_t i = 1; i < g.path.size(); ++i)
+  std::vector<double> heading(n, 0.0);  // per segment (index of its first vertex)
+  std::vector<char> driven(n, 0);
+  for (size_t i = 1; i < n; ++i)
   {
     const double dx = g.path[i].x - g.path[i - 1].x, dy = g.path[i].y - g.path[i - 1].y;
     g.cumulative.push_back(g.cumulative.back() + std::hypot(dx, dy));
     // A segment is driven backwards when both its waypoints face away from it: the planner's
-    // rule (asm_planner::segmentMotion), so that the base drives its paths as they were checked.
-    g.reverse.push_back(
-        std::hypot(dx, dy) > 1e-6 &&
-        asm_planner::segmentMotion(g.path[i - 1], g.path[i], config_.max_reverse).reverse);
+    // rule (asm_planner::segmentMotion), with the yaw the planner leaves the one place with and
+    // the yaw it reaches the other with, so that the base drives its paths as they were checked.
+    const asm_planner::SegmentMotion m = asm_planner::segmentMotion(
+        {g.path[i - 1].x, g.path[i - 1].y, yaws[i - 1].back()},
+        {g.path[i].x, g.path[i].y, yaws[i].front()}, config_.max_reverse);
+    driven[i - 1] = std::hypot(dx, dy) > 1e-6;
+    heading[i - 1] = m.heading;
+    g.reverse.push_back(driven[i - 1] && m.reverse);
   }
+  // The turns at each place (vertices i..j joined by segments of no length): arrival heading,
+  // the waypoint yaws, departure heading. The via yaws go to its last vertex.
+  g.via.assign(n, {});
+  for (size_t i = 0, j = 0; i < n; i = ++j)
+  {
+    while (j + 1 < n && !driven[j])
+      ++j;
+    std::vector<double> here;
+    for (size_t k = i; k <= j; ++k)
+      here.insert(here.end(), yaws[k].begin(), yaws[k].end());
+    std::vector<double> turns;
+    if (i > 0)
+      turns.push_back(heading[i - 1]);
+    turns.insert(turns.end(), here.begin(), here.end());
+    if (j + 1 < n)
+      turns.push_back(heading[j]);
+    if (!turnsTheLongWay(turns))
+      continue;
+    // turns[0] is the arrival heading, or at the start the start's yaw (here[0]).
+    for (std::size_t k = 1; k <= here.size() - (i == 0 ? 1 : 0); ++k)
+      g.via[j].push_back({turns[k], wrapAngle(turns[k] - turns[k - 1]) >= 0.0 ? 1 : -1});
+  }
+  g.via_vertex = 0;
+  while (g.via_vertex < n && g.via[g.via_vertex].empty())
+    ++g.via_vertex;
   g.length = g.cumulative.back();
   g.turning = true;  // a skid-steer base first turns onto the path (it may stand in a tight spot)
   g.best_remaining = g.length + std::fabs(wrapAngle(g.path.back().yaw - odom_.yaw));
@@ -162,10 +223,41 @@ void SimWorld::stepGoto(double h)
       break;
     g.s = g.cumulative[i];
   }
+  // Not past a vertex whose via yaws are still to be turned through.
+  const std::size_t n = g.path.size();
+  if (g.via_vertex < n && g.s > g.cumulative[g.via_vertex])
+    g.s = g.cumulative[g.via_vertex];
+  const bool via_here = g.via_vertex < n && (g.s >= g.cumulative[g.via_vertex] - 1e-9 ||
+                                             (g.turning_final && g.via_vertex + 1 == n));
+  // The via yaws the base faces (within rotate_exit) are turned to.
+  while (via_here && g.via_vertex < n &&
+         std::fabs(wrapAngle(g.via[g.via_vertex][g.via_done].yaw - odom_.yaw)) <
+             config_.rotate_exit)
+  {
+    if (++g.via_done < g.via[g.via_vertex].size())
+      continue;
+    g.via_done = 0;
+    while (++g.via_vertex < n && g.via[g.via_vertex].empty())
+    {
+    }
+  }
+  const bool via_turn = via_here && g.via_vertex < n;
+  // The yaw error to the via yaw, the planner's way round (even past half a turn: the base may
+  // stand up to rotate_exit short of the last via yaw when it turns on to the next).
+  auto viaError = [&]()
+  {
+    const Goto::ViaTurn& t = g.via[g.via_vertex][g.via_done];
+    double err = wrapAngle(t.yaw - odom_.yaw);
+    if (t.direction > 0 && err < -config_.rotate_exit)
+      err += 2.0 * M_PI;
+    else if (t.direction < 0 && err > config_.rotate_exit)
+      err -= 2.0 * M_PI;
+    return err;
+  };
   const double remaining = g.length - g.s;
   const double dist_goal = std::hypot(end.x - odom_.x, end.y - odom_.y);
   const double tol = g.request.position_tolerance;
-  if (!g.turning_final && dist_goal < tol && remaining < config_.lookahead)
+  if (!g.turning_final && dist_goal < tol && remaining < config_.lookahead && g.via_vertex + 1 >= n)
   {
     g.turning_final = true;
     g.best_remaining = std::fabs(wrapAngle(end.yaw - odom_.yaw));
@@ -173,12 +265,23 @@ void SimWorld::stepGoto(double h)
   }
   double v = 0.0, w = 0.0, metric = 0.0;
   double turn_left = M_PI;  // of a turn in place (rad): its look-ahead stops there
-  if (g.turning_final)
+  if (via_turn && !g.turning_final)
   {
-    const double err = wrapAngle(end.yaw - odom_.yaw);
+    // Turn in place through the planner's yaws at this vertex, the way it turned.
+    const double err = viaError();
+    g.turning = true;
+    metric = remaining + 0.3 * std::fabs(err);
+    turn_left = std::fabs(err);
+    w = clamp(config_.heading_gain * err, -config_.max_omega, config_.max_omega);
+    if (std::fabs(w) < 0.1)
+      w = err > 0 ? 0.1 : -0.1;
+  }
+  else if (g.turning_final)
+  {
+    const double err = via_turn ? viaError() : wrapAngle(end.yaw - odom_.yaw);
     metric = std::fabs(err);
     turn_left = std::fabs(err);
-    if (metric < g.request.yaw_tolerance && std::fabs(w_cmd_) < 0.2)
+    if (!via_turn && metric < g.request.yaw_tolerance && std::fabs(w_cmd_) < 0.2)
     {
       v_cmd_ = w_cmd_ = 0.0;
       v_actual_ = w_actual_ = 0.0;

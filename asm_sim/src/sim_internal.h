@@ -22,6 +22,18 @@ struct SimWorld::Goto
   std::vector<Pose2D> path;        ///< odometry pose at start, then the waypoints
   std::vector<double> cumulative;  ///< arc length at each path vertex
   std::vector<char> reverse;       ///< per segment: drive it backwards
+  /// Per path vertex: the waypoint yaws the base turns through in place there, in order, before
+  /// it drives on (or, at the goal, before the final yaw); empty unless the planner's turns there
+  /// (each the shorter way between consecutive waypoint yaws) go the long way round, which a
+  /// turn straight onto the next segment would not sweep.
+  struct ViaTurn
+  {
+    double yaw = 0.0;
+    int direction = 0;  ///< +1 counter-clockwise, -1 clockwise: the planner's way to `yaw`
+  };
+  std::vector<std::vector<ViaTurn>> via;
+  std::size_t via_vertex = 0;  ///< the next vertex with via yaws (path.size(): none left)
+  std::size_t via_done = 0;    ///< of its via yaws, those turned to
   double length = 0.0;
   double s = 0.0;  ///< arc length of the projection of the odometry pose
   bool turning_final = false;

@@ -155,6 +155,57 @@ TEST(SimMotion, AFirstWaypointWithinToleranceCountsAsReached)
   EXPECT_LT(turned, 0.2);
 }
 
+namespace
+{
+/// The signed sum of the yaw changes along the trace (rad): the way the base turned.
+double unwrappedTurn(const std::vector<Pose2D>& trace)
+{
+  double sum = 0.0;
+  for (std::size_t k = 1; k < trace.size(); ++k)
+    sum += std::remainder(trace[k].yaw - trace[k - 1].yaw, 2 * M_PI);
+  return sum;
+}
+}  // namespace
+
+TEST(SimMotion, TurnsInPlaceThroughTheWaypointYawsTheWayThePlannerTurned)
+{
+  // Facing east, turned to 2.0 rad and then on to 4.0 rad (= -2.28) at one place: the planner
+  // turns counter-clockwise twice (each the shorter way), two thirds of a turn; the shorter way
+  // straight to the last yaw is clockwise, through the side the planner never swept.
+  SimWorld sim(loadScenario("single_square"), test::idealConfig(), 1);
+  GotoRequest req;
+  req.waypoints = {fromStart(sim, 0.0, 0.0, 2.0), fromStart(sim, 0.0, 0.0, 4.0)};
+  const auto trace = drive(sim, req);
+  ASSERT_EQ(sim.behaviour().status, BehaviourStatus::SUCCEEDED) << sim.behaviour().message;
+  EXPECT_NEAR(std::remainder(sim.truePose().yaw - 4.0, 2 * M_PI), 0.0, 0.06);
+  EXPECT_NEAR(unwrappedTurn(trace), 4.0, 0.1);
+  // Turned the shorter way between the same yaws, it stays the shorter way.
+  SimWorld short_sim(loadScenario("single_square"), test::idealConfig(), 1);
+  req.waypoints = {fromStart(short_sim, 0.0, 0.0, -1.0), fromStart(short_sim, 0.0, 0.0, -2.28)};
+  EXPECT_NEAR(unwrappedTurn(drive(short_sim, req)), -2.28, 0.1);
+}
+
+TEST(SimMotion, BacksOffAPlaceWithTheYawThePlannerLeavesItWith)
+{
+  // Driven east to P, turned round at P (to -135 degrees, then to 180), then 30 cm north-east
+  // facing west: the planner backs that segment out (both of its ends face away from it), with
+  // the base facing south-west. The base must not take the first yaw at P (east) for the one
+  // it leaves P with, and drive the segment forwards facing north-east, the beam it carries
+  // swinging where the planner never checked it.
+  SimWorld sim(loadScenario("single_square"), test::idealConfig(), 1);
+  GotoRequest req;
+  req.waypoints = {fromStart(sim, 1.0, 0.0, 0.0), fromStart(sim, 1.0, 0.0, -0.75 * M_PI),
+                   fromStart(sim, 1.0, 0.0, M_PI), fromStart(sim, 1.3, 0.3, M_PI)};
+  const auto trace = drive(sim, req);
+  ASSERT_EQ(sim.behaviour().status, BehaviourStatus::SUCCEEDED) << sim.behaviour().message;
+  EXPECT_NEAR(sim.truePose().x, req.waypoints.back().x, 0.05);
+  EXPECT_NEAR(sim.truePose().y, req.waypoints.back().y, 0.05);
+  double most_left = 0.0;  // the largest counter-clockwise yaw on the way
+  for (const auto& p : trace)
+    most_left = std::max(most_left, std::remainder(p.yaw, 2 * M_PI));
+  EXPECT_LT(most_left, 0.2);
+}
+
 TEST(SimMotion, StopsBeforeAnObstacleAndReportsBlocked)
 {
   SimWorld sim(loadScenario("single_square"), test::idealConfig(), 1);
