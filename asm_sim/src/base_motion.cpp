@@ -128,7 +128,11 @@ const BehaviourState& SimWorld::startGoto(const GotoRequest& request)
   // first would be up to half a turn in place, next to what it docked at, that no planner
   // checked.
   std::vector<std::vector<double>> yaws{{odom_.yaw}};
-  bool at_start = true;
+  // Where the planner had the start, with the yaw it left it with: the last waypoint merged
+  // into it, or, rejoining, the waypoint before the segment the base stands on; else the
+  // base's own pose, its first segment then an approach to the path that no planner made.
+  Pose2D start_place = first > 0 ? w[first - 1] : odom_;
+  bool at_start = true, merged = first > 0;
   for (std::size_t i = first; i < w.size(); ++i)
   {
     const Pose2D& last = g.path.back();
@@ -138,6 +142,11 @@ const BehaviourState& SimWorld::startGoto(const GotoRequest& request)
     if (same || at_start)
     {
       yaws.back().push_back(w[i].yaw);
+      if (at_start)
+      {
+        start_place = w[i];
+        merged = true;
+      }
       continue;
     }
     g.path.push_back(w[i]);
@@ -153,11 +162,14 @@ const BehaviourState& SimWorld::startGoto(const GotoRequest& request)
     const double dx = g.path[i].x - g.path[i - 1].x, dy = g.path[i].y - g.path[i - 1].y;
     g.cumulative.push_back(g.cumulative.back() + std::hypot(dx, dy));
     // A segment is driven backwards when both its waypoints face away from it: the planner's
-    // rule (asm_planner::segmentMotion), with the yaw the planner leaves the one place with and
-    // the yaw it reaches the other with, so that the base drives its paths as they were checked.
+    // rule (asm_planner::segmentMotion), on the planner's segment, with the yaw the planner
+    // leaves the one place with and the yaw it reaches the other with, so that the base drives
+    // its paths as they were checked. (From the base's place a few centimetres off, a waypoint
+    // yaw square to the segment could face the other way.)
+    const Pose2D from =
+        i == 1 ? start_place : Pose2D{g.path[i - 1].x, g.path[i - 1].y, yaws[i - 1].back()};
     const asm_planner::SegmentMotion m = asm_planner::segmentMotion(
-        {g.path[i - 1].x, g.path[i - 1].y, yaws[i - 1].back()},
-        {g.path[i].x, g.path[i].y, yaws[i].front()}, config_.max_reverse);
+        from, {g.path[i].x, g.path[i].y, yaws[i].front()}, config_.max_reverse);
     driven[i - 1] = std::hypot(dx, dy) > 1e-6;
     heading[i - 1] = m.heading;
     g.reverse.push_back(driven[i - 1] && m.reverse);
@@ -173,7 +185,7 @@ const BehaviourState& SimWorld::startGoto(const GotoRequest& request)
     for (size_t k = i; k <= j; ++k)
       here.insert(here.end(), yaws[k].begin(), yaws[k].end());
     std::vector<double> turns;
-    if (i > 0)
+    if (i > 1 || (i == 1 && merged))  // not after the base's own approach to the path
       turns.push_back(heading[i - 1]);
     turns.insert(turns.end(), here.begin(), here.end());
     if (j + 1 < n)

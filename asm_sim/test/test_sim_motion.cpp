@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "asm_planner/drive_planner.h"
 #include "sim_fixture.h"
 
 using namespace asm_sim;
@@ -183,6 +184,11 @@ TEST(SimMotion, TurnsInPlaceThroughTheWaypointYawsTheWayThePlannerTurned)
   SimWorld short_sim(loadScenario("single_square"), test::idealConfig(), 1);
   req.waypoints = {fromStart(short_sim, 0.0, 0.0, -1.0), fromStart(short_sim, 0.0, 0.0, -2.28)};
   EXPECT_NEAR(unwrappedTurn(drive(short_sim, req)), -2.28, 0.1);
+  // Two turns of 3.1 rad: the base goes on to the second one from within rotate_exit of the
+  // first, up to 3.2 rad short of it, which is past half a turn: still counter-clockwise.
+  SimWorld round_sim(loadScenario("single_square"), test::idealConfig(), 1);
+  req.waypoints = {fromStart(round_sim, 0.0, 0.0, 3.1), fromStart(round_sim, 0.0, 0.0, 6.2)};
+  EXPECT_NEAR(unwrappedTurn(drive(round_sim, req)), 6.2, 0.1);
 }
 
 TEST(SimMotion, BacksOffAPlaceWithTheYawThePlannerLeavesItWith)
@@ -204,6 +210,28 @@ TEST(SimMotion, BacksOffAPlaceWithTheYawThePlannerLeavesItWith)
   for (const auto& p : trace)
     most_left = std::max(most_left, std::remainder(p.yaw, 2 * M_PI));
   EXPECT_LT(most_left, 0.2);
+}
+
+TEST(SimMotion, DecidesBackingOutOnThePlannersSegmentNotFromWhereTheBaseStands)
+{
+  // The path starts 3 cm to the robot's right, facing east like the robot, and backs 60 cm
+  // west to a yaw a degree short of facing north: the planner backs that segment out (both
+  // yaws face away from it). From where the base stands, 3 cm off, the end yaw faces the
+  // segment by a few degrees: deciding there, the base would turn round and drive forwards.
+  SimWorld sim(loadScenario("single_square"), test::idealConfig(), 1);
+  const Pose2D start = sim.truePose();
+  GotoRequest req;
+  req.waypoints = {fromStart(sim, 0.0, -0.03, 0.0), fromStart(sim, -0.6, -0.03, -M_PI / 2 + 0.02)};
+  ASSERT_TRUE(asm_planner::segmentMotion(req.waypoints[0], req.waypoints[1], 1.5).reverse);
+  ASSERT_FALSE(asm_planner::segmentMotion(start, req.waypoints[1], 1.5).reverse);
+  const auto trace = drive(sim, req);
+  ASSERT_EQ(sim.behaviour().status, BehaviourStatus::SUCCEEDED) << sim.behaviour().message;
+  EXPECT_NEAR(sim.truePose().x, req.waypoints.back().x, 0.05);
+  double turned = 0.0;  // on the way, before the turn at its end
+  for (const auto& p : trace)
+    if (p.x > start.x - 0.45)
+      turned = std::max(turned, std::fabs(std::remainder(p.yaw, 2 * M_PI)));
+  EXPECT_LT(turned, 0.3);
 }
 
 TEST(SimMotion, StopsBeforeAnObstacleAndReportsBlocked)
