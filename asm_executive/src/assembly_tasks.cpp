@@ -229,8 +229,15 @@ bool AssembleStructure::secureBeforeOperator(const std::vector<SetupTaskParams>&
   if (i < 0)
     return false;
   auto at = static_cast<std::size_t>(i);
-  if (!dynamic_cast<AssembleComponent*>(&child(at)))
+  if (dynamic_cast<OperatorHold*>(&child(at)))
     return false;
+  if (!dynamic_cast<AssembleComponent*>(&child(at)))
+  {
+    // A setup task failed (a ReturnComponent BLOCKED on its way to the slot): it, and the setup
+    // tasks and the hold after it, make way for `setup`, planned from where the robot stopped.
+    while (at < childCount() && !dynamic_cast<AssembleComponent*>(&child(at)))
+      eraseChild(at);
+  }
   // The step stays FAILED (not halted, so not reset: a reposition it made is not made twice)
   // until the operator's RETRY releases the hold (retryFailed()).
   for (const SetupTaskParams& s : setup)

@@ -16,6 +16,9 @@ std::string answerNote(const char* level, OutcomeCode code, const std::string& m
   return s;
 }
 
+/// Safe states planned again when a setup task of the last one failed.
+constexpr int MAX_SAFE_RETRIES = 2;
+
 /// "ReturnComponent bx0_2, ReleaseBrace n1_0".
 std::string describeSetup(const std::vector<SetupTaskParams>& setup)
 {
@@ -118,6 +121,8 @@ Reaction ReplanHandler::handle(Task& /*owner*/, const Failure& failure)
     if (world_.carried < 0 && world_.braced < 0)
       return Reaction::pass(std::move(f));
     // No re-plan left, but the robot is still made safe first: the setup tasks alone.
+    if (!target_.failedStep() && safe_retries_ >= MAX_SAFE_RETRIES)
+      return passUnsafe(std::move(f));
     ReplanQuery query = makeReplanQuery(world_, target_.failedStep(), &failure);
     query.setup_only = true;
     const ReplanAnswer answer = planner_.replan(query);
@@ -164,12 +169,24 @@ Reaction ReplanHandler::passSafely(Failure f, const std::vector<SetupTaskParams>
   // state first, then an OperatorHold asks.
   if (!safe_setup.empty() && (world_.carried >= 0 || world_.braced >= 0))
   {
+    // A setup task of the last safe state failed (no step failed): planned again from where
+    // the robot stopped, a few times.
+    safe_retries_ = target_.failedStep() ? 0 : safe_retries_ + 1;
+    if (safe_retries_ > MAX_SAFE_RETRIES)
+      return passUnsafe(std::move(f));
     Failure held = f;
     held.history.back() +=
         "; the robot was brought to a safe state first (" + describeSetup(safe_setup) + ")";
     if (target_.secureBeforeOperator(safe_setup, held))
       return Reaction::resume();
   }
+  return Reaction::pass(std::move(f));
+}
+
+Reaction ReplanHandler::passUnsafe(Failure f)
+{
+  f.history.back() += "; the robot could not be brought to a safe state: its setup tasks failed " +
+                      std::to_string(MAX_SAFE_RETRIES + 1) + " times in a row";
   return Reaction::pass(std::move(f));
 }
 

@@ -194,6 +194,12 @@ void Task::eraseChildrenFrom(std::size_t first)
     children_.erase(children_.begin() + static_cast<std::ptrdiff_t>(first), children_.end());
 }
 
+void Task::eraseChild(std::size_t i)
+{
+  children_.at(i)->halt();
+  children_.erase(children_.begin() + static_cast<std::ptrdiff_t>(i));
+}
+
 void TaskGroup::addSerialConstraint(std::size_t before, std::size_t after)
 {
   constraints_.emplace_back(before, after);

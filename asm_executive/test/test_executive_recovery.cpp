@@ -511,6 +511,78 @@ TEST_F(ReplanLimitTest, StillMakesTheRobotSafeBeforeAskingTheOperator)
   expectNothingRunning(*ex);
 }
 
+TEST_F(ReplanLimitTest, PlansTheSafeStateAgainWhenItsReturnIsBlocked)
+{
+  auto ex = makeBlocked();
+  planner_.on_replan = [this](const ReplanQuery& q)
+  {
+    ReplanAnswer a = completeFrom(plan_, q);
+    a.safe_setup = a.setup;
+    if (q.setup_only)
+    {
+      a.setup.clear();
+      a.steps.clear();
+    }
+    return a;
+  };
+  // The re-plan's return succeeds; the safe state's is BLOCKED (and its two retries): the
+  // return is planned again from where the robot stopped, and that one succeeds.
+  const std::string put_back = "ReturnComponent/ReturnComponent/c1";
+  factory_.add(put_back, Script::ok());
+  factory_.add(put_back, Script::fail(FailureType::BLOCKED), 3);
+  operator_.answers.push_back(Decision::abort("test"));
+  EXPECT_EQ(run(*ex), NodeStatus::FAILED);
+  ASSERT_EQ(planner_.replan_calls, 3);
+  EXPECT_TRUE(planner_.replan_queries[1].setup_only);
+  EXPECT_TRUE(planner_.replan_queries[2].setup_only);
+  EXPECT_EQ(planner_.replan_queries[2].carried, 1);
+  EXPECT_EQ(ex->world().recoveries.replan, 1);
+  EXPECT_EQ(factory_.count(put_back), 5);
+  ASSERT_EQ(operator_.requests.size(), 1u);
+  const DecisionContext& d = operator_.requests[0];
+  EXPECT_EQ(d.carried, -1);
+  EXPECT_EQ(d.braced, -1);
+  EXPECT_NE(d.reason.find("the robot was brought to a safe state first (ReturnComponent c1, "
+                          "ReleaseBrace c0)"),
+            std::string::npos)
+      << d.reason;
+  EXPECT_EQ(ex->world().carried, -1);
+  EXPECT_EQ(ex->world().braced, -1);
+  expectNothingRunning(*ex);
+}
+
+TEST_F(ReplanLimitTest, GivesUpTheSafeStateAfterThreeBlockedReturns)
+{
+  auto ex = makeBlocked();
+  planner_.on_replan = [this](const ReplanQuery& q)
+  {
+    ReplanAnswer a = completeFrom(plan_, q);
+    a.safe_setup = a.setup;
+    if (q.setup_only)
+    {
+      a.setup.clear();
+      a.steps.clear();
+    }
+    return a;
+  };
+  const std::string put_back = "ReturnComponent/ReturnComponent/c1";
+  factory_.add(put_back, Script::ok());
+  factory_.add(put_back, Script::fail(FailureType::BLOCKED), 100);
+  operator_.answers.push_back(Decision::abort("test"));
+  EXPECT_EQ(run(*ex), NodeStatus::FAILED);
+  // The re-plan, then three safe states (each return with its two retries), then the operator.
+  EXPECT_EQ(planner_.replan_calls, 4);
+  EXPECT_EQ(factory_.count(put_back), 1 + 3 * 3);
+  ASSERT_EQ(operator_.requests.size(), 1u);
+  const DecisionContext& d = operator_.requests[0];
+  EXPECT_EQ(d.carried, 1);  // still held, and the operator is told why
+  EXPECT_NE(d.reason.find("the robot could not be brought to a safe state: its setup tasks "
+                          "failed 3 times in a row"),
+            std::string::npos)
+      << d.reason;
+  expectNothingRunning(*ex);
+}
+
 TEST_F(ReplanLimitTest, AsksTheOperatorWhenTheComponentCannotBeReturned)
 {
   auto ex = makeBlocked();

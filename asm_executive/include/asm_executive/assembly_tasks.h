@@ -150,8 +150,9 @@ class AssembleStructure : public SequenceTask, public SequenceTarget
   void retryFailed() override;
   /// Inserts `setup` and an OperatorHold raising `failure` before the failed step, which stays
   /// FAILED until the operator's RETRY resets the hold: retryFailed() then makes the step run
-  /// again (AssembleComponent::restartAfterSetup). False (nothing changed) when the failed child
-  /// is not a step.
+  /// again (AssembleComponent::restartAfterSetup). A failed setup task (and the setup tasks
+  /// and hold after it) is replaced by `setup` and a new hold. False (nothing changed) when the
+  /// failed child is a hold or there is none.
   bool secureBeforeOperator(const std::vector<SetupTaskParams>& setup,
                             const Failure& failure) override;
 

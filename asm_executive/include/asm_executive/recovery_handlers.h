@@ -39,7 +39,8 @@ class SequenceTarget
   virtual void retryFailed() = 0;
   /// Before the operator is asked about the failed step: runs `setup` (ReturnComponent,
   /// ReleaseBrace) first, then stops with `failure` for the operator; RETRY then runs the step
-  /// again. False when the failed child is not a step (nothing changed).
+  /// again; a failed setup task is replaced by `setup` (planned again from where the robot
+  /// stopped). False when nothing changed.
   virtual bool secureBeforeOperator(const std::vector<SetupTaskParams>& setup,
                                     const Failure& failure) = 0;
 };
@@ -97,12 +98,16 @@ class ReplanHandler : public FailureHandler
   /// Passes `f` on to the operator, after `safe_setup` (when the robot holds a component or
   /// the crane braces) has put the component back and released the brace.
   Reaction passSafely(Failure f, const std::vector<SetupTaskParams>& safe_setup);
+  /// Passes `f` on with the component still held: the last safe states' setup tasks failed.
+  Reaction passUnsafe(Failure f);
 
   SequenceTarget& target_;
   PlannerInterface& planner_;
   WorldState& world_;
   int max_replans_;
   int attempts_ = 0;
+  /// Safe states planned again in a row because the last one's setup task failed.
+  int safe_retries_ = 0;
   OutcomeCode last_code_ = OutcomeCode::SUCCESS;
 };
 

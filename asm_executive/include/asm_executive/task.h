@@ -165,6 +165,8 @@ class Task
   Task& insertChild(std::size_t i, std::unique_ptr<Task> child);
   /// Removes the children from index `first` on (halting them).
   void eraseChildrenFrom(std::size_t first);
+  /// Removes child `i` (halting it).
+  void eraseChild(std::size_t i);
 
   std::vector<std::unique_ptr<Task>> children_;
 
