@@ -466,23 +466,28 @@ class ReplanLimitTest : public RecoveryTest
     factory_.add(INSTALL_GOTO_C1, Script::fail(FailureType::BLOCKED), 100);
     return make(config);
   }
+  /// Re-plans succeed; a setup_only request is answered with the setup tasks alone.
+  void answerSetupOnly()
+  {
+    planner_.on_replan = [this](const ReplanQuery& q)
+    {
+      ReplanAnswer a = completeFrom(plan_, q);
+      a.safe_setup = a.setup;
+      if (q.setup_only)
+      {
+        a.setup.clear();
+        a.steps.clear();
+      }
+      return a;
+    };
+  }
 };
 
 TEST_F(ReplanLimitTest, StillMakesTheRobotSafeBeforeAskingTheOperator)
 {
   auto ex = makeBlocked();
   // The re-plan succeeds; at the limit only the setup tasks are asked for.
-  planner_.on_replan = [this](const ReplanQuery& q)
-  {
-    ReplanAnswer a = completeFrom(plan_, q);
-    a.safe_setup = a.setup;
-    if (q.setup_only)
-    {
-      a.setup.clear();
-      a.steps.clear();
-    }
-    return a;
-  };
+  answerSetupOnly();
   operator_.answers.push_back(Decision::abort("test"));
   EXPECT_EQ(run(*ex), NodeStatus::FAILED);
   ASSERT_EQ(planner_.replan_calls, 2);
@@ -514,17 +519,7 @@ TEST_F(ReplanLimitTest, StillMakesTheRobotSafeBeforeAskingTheOperator)
 TEST_F(ReplanLimitTest, PlansTheSafeStateAgainWhenItsReturnIsBlocked)
 {
   auto ex = makeBlocked();
-  planner_.on_replan = [this](const ReplanQuery& q)
-  {
-    ReplanAnswer a = completeFrom(plan_, q);
-    a.safe_setup = a.setup;
-    if (q.setup_only)
-    {
-      a.setup.clear();
-      a.steps.clear();
-    }
-    return a;
-  };
+  answerSetupOnly();
   // The re-plan's return succeeds; the safe state's is BLOCKED (and its two retries): the
   // return is planned again from where the robot stopped, and that one succeeds.
   const std::string put_back = "ReturnComponent/ReturnComponent/c1";
@@ -554,17 +549,7 @@ TEST_F(ReplanLimitTest, PlansTheSafeStateAgainWhenItsReturnIsBlocked)
 TEST_F(ReplanLimitTest, GivesUpTheSafeStateAfterThreeBlockedReturns)
 {
   auto ex = makeBlocked();
-  planner_.on_replan = [this](const ReplanQuery& q)
-  {
-    ReplanAnswer a = completeFrom(plan_, q);
-    a.safe_setup = a.setup;
-    if (q.setup_only)
-    {
-      a.setup.clear();
-      a.steps.clear();
-    }
-    return a;
-  };
+  answerSetupOnly();
   const std::string put_back = "ReturnComponent/ReturnComponent/c1";
   factory_.add(put_back, Script::ok());
   factory_.add(put_back, Script::fail(FailureType::BLOCKED), 100);
