@@ -155,6 +155,7 @@ Reaction ReplanHandler::handle(Task& /*owner*/, const Failure& failure)
   if (answer.code == OutcomeCode::SUCCESS)
   {
     ++world_.recoveries.replan_succeeded;
+    safe_retries_ = 0;
     target_.replaceRemaining(answer);
     return Reaction::resume();
   }

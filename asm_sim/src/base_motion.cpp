@@ -185,16 +185,24 @@ const BehaviourState& SimWorld::startGoto(const GotoRequest& request)
     for (size_t k = i; k <= j; ++k)
       here.insert(here.end(), yaws[k].begin(), yaws[k].end());
     std::vector<double> turns;
-    if (i > 1 || (i == 1 && merged))  // not after the base's own approach to the path
+    // The arrival heading, but not after the base's own approach to the path (nor at the start).
+    const bool arrival = i > 1 || (i == 1 && merged);
+    if (arrival)
       turns.push_back(heading[i - 1]);
     turns.insert(turns.end(), here.begin(), here.end());
     if (j + 1 < n)
       turns.push_back(heading[j]);
     if (!turnsTheLongWay(turns))
       continue;
-    // turns[0] is the arrival heading, or at the start the start's yaw (here[0]).
-    for (std::size_t k = 1; k <= here.size() - (i == 0 ? 1 : 0); ++k)
-      g.via[j].push_back({turns[k], wrapAngle(turns[k] - turns[k - 1]) >= 0.0 ? 1 : -1});
+    // Without an arrival heading the sequence starts at here[0]: at the start the base's yaw;
+    // after its own approach a yaw it comes to the shorter way, so that the first via yaw is
+    // turned to the shorter way too.
+    const std::size_t count = arrival ? here.size() : here.size() - 1;
+    for (std::size_t k = 1; k <= count; ++k)
+    {
+      const int way = wrapAngle(turns[k] - turns[k - 1]) >= 0.0 ? 1 : -1;
+      g.via[j].push_back({turns[k], i == 1 && !arrival && k == 1 ? 0 : way});
+    }
   }
   g.via_vertex = 0;
   while (g.via_vertex < n && g.via[g.via_vertex].empty())

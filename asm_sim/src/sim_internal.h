@@ -29,7 +29,7 @@ struct SimWorld::Goto
   struct ViaTurn
   {
     double yaw = 0.0;
-    int direction = 0;  ///< +1 counter-clockwise, -1 clockwise: the planner's way to `yaw`
+    int direction = 0;  ///< +1 counter-clockwise, -1 clockwise: the planner's way; 0: shorter
   };
   std::vector<std::vector<ViaTurn>> via;
   std::size_t via_vertex = 0;  ///< the next vertex with via yaws (path.size(): none left)
