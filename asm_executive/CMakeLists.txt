@@ -56,7 +56,7 @@ install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   foreach(t test_task_tree test_task_template test_task_template_docking test_executive_recovery
-            test_executive_contingency test_in_flight)
+            test_executive_contingency test_executive_safe_state test_in_flight)
     catkin_add_gtest(${t} test/${t}.cpp)
     target_link_libraries(${t} asm_executive_core ${GTEST_MAIN_LIBRARIES})
   endforeach()
