@@ -23,8 +23,8 @@
   <arg name="threads" default="2" doc="planner: edges evaluated at once (one thread each; the plan does not depend on it)"/>
   <arg name="clearance_weight" default="5" doc="planner: cost per metre of drive clearance below 0.5 m (roomier drives execute more reliably)"/>
   <arg name="lattice_states" default="0" doc="planner: a drive RRTConnect does not find is looked for by the skid-steer lattice search, at most this many states (0: off; on, the four squares plan 4x faster but their runs complete less often, see asm_planner/README.md)"/>
-  <arg name="replan_lattice_states" default="0" doc="planner: a re-plan that finds no plan tries again with the skid-steer lattice on, at most this many states (only when lattice_states is 0; 0: off; 600000 rescues re-plans, but the runs it rescued did not complete, see asm_planner/README.md)"/>
-  <arg name="replan_lattice_time_limit" default="60" doc="planner: s that second re-plan may take (0: the request's time limit; 30 s rescued none of the four squares' failing re-plans, 60 s three of four)"/>
+  <arg name="replan_lattice_states" default="600000" doc="planner: a re-plan that finds no plan tries again with the skid-steer lattice on past observed obstacles (DriveOptions::lattice_observed_only), at most this many states per drive (only when lattice_states is 0; 0: off; session 22: the 50-run campaign completes 47 of 49 with it, 45 without, see asm_planner/README.md)"/>
+  <arg name="replan_lattice_time_limit" default="150" doc="planner: s that second re-plan may take (0: the request's time limit; 60 s left campaign runs 6 and 31 without a plan, 150 s rescued both; after a first re-plan of about 270 s it keeps within executive_sim.yaml's plan_time_limit 480 s)"/>
   <arg name="lcm_url" default="udpm://239.255.76.67:7667?ttl=0"/>
   <arg name="fault_channel" default="ASM_FAULT" doc="LCM fault channel (unique per run when several runs share a host)"/>
   <arg name="progress_file" default="" doc="executive progress file ('': none)"/>

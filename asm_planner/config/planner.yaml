@@ -30,7 +30,9 @@ threads: 1
 replan_escalate_after: 0.0
 # Motion: a re-plan that finds no plan is made again with the skid-steer lattice on (at most
 # this many collision checks per drive it searches; 0: off), within replan_lattice_time_limit s
-# (0: the request's time limit). Off in the loop: the runs it rescued did not complete.
+# (0: the request's time limit); its lattice paths are used only past observed obstacles
+# (DriveOptions::lattice_observed_only). Off here; the loop (assemble.launch) sets 600000 and
+# 150 s (session 22: campaign runs 6 and 31 then complete).
 replan_lattice_states: 0
 replan_lattice_time_limit: 0.0
 # Motion: a ReturnComponent drive (a re-plan's setup) that RRTConnect does not find with any of

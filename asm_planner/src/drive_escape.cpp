@@ -171,9 +171,13 @@ DriveResult DrivePlanner::planReturn(const Pose2D& start, const Pose2D& goal, ui
   if (r.found || !r.sampling_failed || !options_.skid_steer || states == 0 ||
       options_.lattice_states > 0)
     return r;
+  // A return is planned once: its tight drive is worth trying anywhere.
+  const bool observed_only = options_.lattice_observed_only;
   options_.lattice_states = states;
+  options_.lattice_observed_only = false;
   DriveResult l = planEscaping(start, goal, seed, 0, 1);
   options_.lattice_states = 0;
+  options_.lattice_observed_only = observed_only;
   l.seconds += r.seconds;
   if (l.found)
     return l;

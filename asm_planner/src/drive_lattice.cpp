@@ -20,6 +20,8 @@ constexpr double SAME = 1e-9;
 /// across a lane, sidestepped by dozens of short moves back and forth), which the lattice
 /// finds and a base does not follow.
 constexpr int LATTICE_MAX_REVERSALS = 2;
+/// nearObserved() samples a motion this often (m of footprint travel).
+constexpr double NEAR_STEP = 0.1;
 
 bool samePlace(const Pose2D& a, const Pose2D& b)
 {
@@ -114,6 +116,77 @@ std::vector<Pose2D> DrivePlanner::latticePath(const Pose2D& start, const Pose2D&
     path.push_back(goal);
   else
     path.back() = goal;
+  return path;
+}
+
+bool DrivePlanner::nearObserved(const Pose2D& a, const Pose2D& b) const
+{
+  const double reach = world_.footprintRadius() + LATTICE_NEAR_OBSERVED;
+  const PreparedMotion m = prepare(a, b);
+  const int n = std::max(1, steps(m, NEAR_STEP));
+  for (const WorldObject& o : world_.objects())
+  {
+    if (o.kind != WorldObjectKind::OBSERVED)
+      continue;
+    const double c = std::cos(o.box.yaw), s = std::sin(o.box.yaw);
+    for (int i = 0; i <= n; ++i)
+    {
+      const Pose2D p = interpolate(m, static_cast<double>(i) / n);
+      // The centre's distance from the box, in the box's frame.
+      const double dx = p.x - o.box.x, dy = p.y - o.box.y;
+      const double ex = std::max(0.0, std::fabs(c * dx + s * dy) - 0.5 * o.box.length);
+      const double ey = std::max(0.0, std::fabs(-s * dx + c * dy) - 0.5 * o.box.width);
+      if (std::hypot(ex, ey) <= reach)
+        return true;
+    }
+  }
+  return false;
+}
+
+std::vector<Pose2D> DrivePlanner::observedStretch(const std::vector<Pose2D>& lattice, uint32_t seed)
+{
+  // Segments k (lattice[k - 1] -> lattice[k]) that pass an observed obstacle: first .. last.
+  std::size_t first = 0, last = 0;
+  for (std::size_t k = 1; k < lattice.size(); ++k)
+    if (nearObserved(lattice[k - 1], lattice[k]))
+    {
+      if (first == 0)
+        first = k;
+      last = k;
+    }
+  if (first == 0)
+    return {};
+  // A stretch away from the observed obstacles is driven as any drive is (no lattice).
+  auto join = [&](const Pose2D& a, const Pose2D& b, uint32_t s)
+  {
+    std::vector<Pose2D> w = candidatePath(a, b, false);
+    if (w.empty())
+      w = candidatePath(a, b, true);
+    if (w.empty())
+    {
+      lattice_allowed_ = false;
+      std::string ignored;
+      w = sampledPath(a, b, s, ignored);
+      lattice_allowed_ = true;
+    }
+    return w;
+  };
+  std::vector<Pose2D> path{lattice.front()};
+  if (first > 1)
+  {
+    path = join(lattice.front(), lattice[first - 1], seed ^ 0x27d4eb2fu);
+    if (path.empty())
+      return {};
+  }
+  path.insert(path.end(), lattice.begin() + static_cast<std::ptrdiff_t>(first),
+              lattice.begin() + static_cast<std::ptrdiff_t>(last) + 1);
+  if (last + 1 < lattice.size())
+  {
+    const std::vector<Pose2D> tail = join(lattice[last], lattice.back(), seed ^ 0x165667b1u);
+    if (tail.empty())
+      return {};
+    path.insert(path.end(), tail.begin() + 1, tail.end());
+  }
   return path;
 }
 

@@ -339,6 +339,8 @@ std::vector<Pose2D> DrivePlanner::sampledPath(const Pose2D& start, const Pose2D&
   std::vector<Pose2D> lattice;
   if (status != ob::PlannerStatus::EXACT_SOLUTION && lattice_allowed_)
     lattice = latticePath(start, goal);
+  const bool unobserved = !lattice.empty() && options_.lattice_observed_only &&
+                          (lattice = observedStretch(lattice, seed)).empty();
   if (status != ob::PlannerStatus::EXACT_SOLUTION && lattice.empty())
   {
     // No measured time in the reason: it must be a deterministic function of the query.
@@ -348,7 +350,11 @@ std::vector<Pose2D> DrivePlanner::sampledPath(const Pose2D& start, const Pose2D&
     else
       std::snprintf(buf, sizeof buf, "RRTConnect: none in %u iterations", options_.max_iterations);
     reason = buf;
-    if (lattice_allowed_)
+    if (unobserved)
+      reason +=
+          "; skid-steer lattice: its path passes no observed obstacle, or the rest of it "
+          "is no drive without the lattice";
+    else if (lattice_allowed_)
       reason += "; skid-steer lattice: none within " + std::to_string(options_.lattice_states) +
                 " states";
     return {};

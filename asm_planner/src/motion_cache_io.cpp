@@ -224,6 +224,8 @@ std::string MotionEdgeEvaluator::evaluationsFingerprint() const
     s << " fixed_clearance " << d.fixed_clearance;
   if (d.lattice_states > 0)  // off: the fingerprint of the files written before it existed
     s << " lattice_states " << d.lattice_states;
+  if (d.lattice_states > 0 && d.lattice_observed_only)
+    s << " lattice_observed_only 1";
   return s.str();
 }
 

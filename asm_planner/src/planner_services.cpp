@@ -225,8 +225,8 @@ bool PlannerNode::onReplan(asm_msgs::Replan::Request& req, asm_msgs::Replan::Res
               lattice, s->lattice_bound.get(),
               replan_lattice_time_limit_ > 0 ? std::min(replan_lattice_time_limit_, req.time_limit)
                                              : req.time_limit,
-              "with the skid-steer lattice (" + std::to_string(overrides_.replan_lattice_states) +
-                  " states)");
+              "with the skid-steer lattice past observed obstacles (" +
+                  std::to_string(overrides_.replan_lattice_states) + " states)");
         const uint64_t computed = s->computed(), reused = s->reused();
         const uint64_t lattice_computed = lattice ? lattice->computedEvaluations() : 0;
         const uint64_t lattice_reused = lattice ? lattice->reusedEvaluations() : 0;

@@ -85,6 +85,7 @@ MotionEdgeEvaluator* GoalSession::replanFallback()
   {
     MotionCostOptions mo = motion->options();
     mo.drive.lattice_states = replan_lattice_states;
+    mo.drive.lattice_observed_only = true;
     lattice = std::make_unique<MotionEdgeEvaluator>(*model, mo);
     lattice_bound = std::make_unique<MotionBoundCost>(*lattice);
   }

@@ -228,11 +228,12 @@ int main(int argc, char** argv)
   {
     MotionCostOptions mo = session.motion->options();
     mo.drive.lattice_states = lattice_fallback;
+    mo.drive.lattice_observed_only = true;  // as planner_node's fallback
     fallback = std::make_unique<MotionEdgeEvaluator>(model, mo);
     fallback_bound = std::make_unique<MotionBoundCost>(*fallback);
-    recovery.setReplanFallback(
-        fallback.get(), fallback_bound.get(), 0.0,
-        "with the skid-steer lattice (" + std::to_string(lattice_fallback) + " states)");
+    recovery.setReplanFallback(fallback.get(), fallback_bound.get(), 0.0,
+                               "with the skid-steer lattice past observed obstacles (" +
+                                   std::to_string(lattice_fallback) + " states)");
   }
   Outcome outcome;
   Plan result_plan;

@@ -262,3 +262,58 @@ TEST(DrivePlanner, TheLatticeFindsTheOneLineThroughAGapThatSamplingMisses)
     EXPECT_EQ(again.path[i].yaw, through.path[i].yaw);
   }
 }
+
+TEST(DrivePlanner, TheLatticeRescuesOnlyDrivesPastObservedObstacles)
+{
+  // The gap of the test above, one side of it an obstacle observed during execution
+  // (DriveOptions::lattice_observed_only, as the re-plan fallback sets it): the lattice's line
+  // through it is used. The same gap between two of the goal's own obstacles is not rescued
+  // (the loop's drives there are RRTConnect's or none).
+  GoalSpec g = lattice(1, 1);
+  constexpr double LONG = 1.5;
+  const AssemblyModel probe(g);
+  const Component& beam = probe.component(probe.indexOf("bx0_0"));
+  const Rect room = g.environment.bounds;
+  const double gap = beam.size[0] + 2 * 0.1, gap_x = 0.5 * (room.min[0] + room.max[0]) + 0.13;
+  const double y = 0.5 * (room.min[1] + room.max[1]);
+  const double west = gap_x - 0.5 * gap - room.min[0], east = room.max[0] - gap_x - 0.5 * gap;
+  const ObstacleSpec barrier_w = box("barrier_w", room.min[0] + 0.5 * west, y, west, LONG);
+  const ObstacleSpec barrier_e = box("barrier_e", room.max[0] - 0.5 * east, y, east, LONG);
+  const Pose2D a{gap_x - 1.0, y - 0.5 * LONG - 2.4, 0.5 * M_PI};
+  const Pose2D b{gap_x + 1.0, y + 0.5 * LONG + 2.4, 0.5 * M_PI};
+  DriveOptions options;
+  options.drive_margin = true;
+  options.lattice_states = 600000;
+  options.lattice_observed_only = true;
+
+  g.environment.obstacles = {barrier_w};
+  const AssemblyModel m(g);
+  MotionWorld world(m);
+  world.addObstacle(barrier_e);
+  const int c = m.indexOf("bx0_0");
+  world.setScene({nullptr, c, {c, MotionWorld::carriedYaw(m, c, 0)}});
+  DrivePlanner planner(world, options);
+  const DriveResult through = planner.plan(a, b, 7);
+  ASSERT_TRUE(through.found) << through.reason;
+  EXPECT_TRUE(pathFreeDense(world, through.path));
+  const DriveResult again = planner.plan(a, b, 7);
+  ASSERT_EQ(again.path.size(), through.path.size());
+  for (std::size_t i = 0; i < through.path.size(); ++i)
+  {
+    EXPECT_EQ(again.path[i].x, through.path[i].x);
+    EXPECT_EQ(again.path[i].y, through.path[i].y);
+    EXPECT_EQ(again.path[i].yaw, through.path[i].yaw);
+  }
+
+  g.environment.obstacles = {barrier_w, barrier_e};
+  const AssemblyModel fixed(g);
+  MotionWorld fixed_world(fixed);
+  fixed_world.setScene({nullptr, c, {c, MotionWorld::carriedYaw(fixed, c, 0)}});
+  DrivePlanner fixed_planner(fixed_world, options);
+  const DriveResult none = fixed_planner.plan(a, b, 7);
+  EXPECT_FALSE(none.found);
+  // Without lattice_observed_only the lattice finds it there too (the test above).
+  options.lattice_observed_only = false;
+  DrivePlanner anywhere(fixed_world, options);
+  EXPECT_TRUE(anywhere.plan(a, b, 7).found);
+}

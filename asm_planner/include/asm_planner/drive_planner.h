@@ -80,6 +80,17 @@ struct DriveOptions
   /// then fails (its drives are the tightest the margin allows, past the cabinet and the
   /// pillar, and a drifting base is BLOCKED there): see asm_planner/README.md.
   uint64_t lattice_states = 0;
+  /// With lattice_states: the lattice rescues only drives that pass an obstacle observed during
+  /// execution (the robot, with what it carries, within LATTICE_NEAR_OBSERVED of one), and only
+  /// for that stretch: the drive is the lattice's path from the waypoint before it first comes
+  /// near an observed obstacle to the one after it last leaves, joined to the drive's ends by
+  /// the candidates or RRTConnect (no lattice); a lattice path that passes no observed obstacle,
+  /// or whose ends cannot be joined so, is not used. A box dropped in a storage lane leaves a
+  /// beam one narrow line past it, which uniform samples miss; the rest of such a drive is an
+  /// ordinary one, where the lattice's tight drives (past the pillar and the structure's east
+  /// side) were BLOCKED again and again in the loop. planner_node's lattice re-plan fallback
+  /// (~replan_lattice_states) sets it. Off by default.
+  bool lattice_observed_only = false;
   /// Skid-steer, lattice_states 0: a drive that brings a carried component back to its slot
   /// (planReturn(): the ReturnComponent of a re-plan's setup) that none of planOneOff()'s
   /// seeds finds is looked for by the skid-steer lattice search, at most this many states
@@ -89,6 +100,11 @@ struct DriveOptions
   /// drives. 0: off.
   uint64_t return_lattice_states = 2000000;
 };
+
+/// DriveOptions::lattice_observed_only: how close to an observed obstacle the robot (its
+/// footprint radius, with what it carries) comes on a stretch of a lattice path that counts as
+/// passing it (m).
+constexpr double LATTICE_NEAR_OBSERVED = 0.3;
 
 /// Most lattice states a caller may ask for (DriveOptions::lattice_states; ~10 minutes).
 constexpr uint64_t MAX_LATTICE_STATES = 100000000;
@@ -234,6 +250,12 @@ class DrivePlanner
   /// runs merged into waypoints, backward runs cut to max_reverse), or empty
   /// (DriveOptions::lattice_states).
   std::vector<Pose2D> latticePath(const Pose2D& start, const Pose2D& goal);
+  /// DriveOptions::lattice_observed_only: the lattice path's stretch past the observed
+  /// obstacles, its ends joined to the path's ends without the lattice, or empty.
+  std::vector<Pose2D> observedStretch(const std::vector<Pose2D>& lattice, uint32_t seed);
+  /// True when the robot at some pose of the motion a -> b comes within LATTICE_NEAR_OBSERVED
+  /// of an observed obstacle (its footprint radius in the current scene round its centre).
+  bool nearObserved(const Pose2D& a, const Pose2D& b) const;
   /// Skid-steer: gives every interior waypoint the heading of the segment after it (so that the
   /// base turns there exactly as a Goto controller turns between segments), keeping each
   /// segment's direction; false when the path is then no longer free (its reason in `why`).
