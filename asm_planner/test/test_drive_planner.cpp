@@ -1,5 +1,6 @@
 // The drive planner: the margin kept from walls and obstacles, paths round an obstacle (fixed
-// candidates, sampling, determinism, the corridor pre-check), escapes from a start in collision.
+// candidates, sampling, determinism, the corridor pre-check), escapes from a start in collision,
+// the skid-steer lattice's one line through a gap (anywhere, or past observed obstacles only).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -214,14 +215,20 @@ TEST(DrivePlanner, WithTheMarginNoTurnSweepsACornerToAWall)
   EXPECT_TRUE(left);
 }
 
-TEST(DrivePlanner, TheLatticeFindsTheOneLineThroughAGapThatSamplingMisses)
+namespace
 {
-  // A barrier across the room, 1.5 m thick, with one gap 20 cm wider than a beam carried
-  // crosswise: keeping the 8 cm drive margin, the beam passes only driven straight through, square
-  // to the barrier and within 3 cm of the gap's middle, a line that RRTConnect's uniform samples
-  // miss. The skid-steer lattice search finds it (DriveOptions::lattice_states); an independent
-  // dense re-check finds the path free.
-  GoalSpec g = lattice(1, 1);
+/// A barrier across the room, 1.5 m thick, with one gap 20 cm wider than a beam (bx0_0) carried
+/// crosswise, and the ends of a drive through it 2.4 m either side.
+struct OneLineGap
+{
+  ObstacleSpec west;
+  ObstacleSpec east;
+  Pose2D a;
+  Pose2D b;
+};
+
+OneLineGap oneLineGap(const GoalSpec& g)
+{
   constexpr double LONG = 1.5;  // the gap's length along the way through (m)
   const AssemblyModel probe(g);
   const Component& beam = probe.component(probe.indexOf("bx0_0"));
@@ -229,91 +236,89 @@ TEST(DrivePlanner, TheLatticeFindsTheOneLineThroughAGapThatSamplingMisses)
   const double gap = beam.size[0] + 2 * 0.1, gap_x = 0.5 * (room.min[0] + room.max[0]) + 0.13;
   const double y = 0.5 * (room.min[1] + room.max[1]);
   const double west = gap_x - 0.5 * gap - room.min[0], east = room.max[0] - gap_x - 0.5 * gap;
-  g.environment.obstacles = {box("barrier_w", room.min[0] + 0.5 * west, y, west, LONG),
-                             box("barrier_e", room.max[0] - 0.5 * east, y, east, LONG)};
+  return {box("barrier_w", room.min[0] + 0.5 * west, y, west, LONG),
+          box("barrier_e", room.max[0] - 0.5 * east, y, east, LONG),
+          {gap_x - 1.0, y - 0.5 * LONG - 2.4, 0.5 * M_PI},
+          {gap_x + 1.0, y + 0.5 * LONG + 2.4, 0.5 * M_PI}};
+}
+
+/// The same drive, bit for bit.
+void expectSamePath(const DriveResult& x, const DriveResult& y)
+{
+  ASSERT_EQ(x.path.size(), y.path.size());
+  for (std::size_t i = 0; i < x.path.size(); ++i)
+  {
+    EXPECT_EQ(x.path[i].x, y.path[i].x);
+    EXPECT_EQ(x.path[i].y, y.path[i].y);
+    EXPECT_EQ(x.path[i].yaw, y.path[i].yaw);
+  }
+}
+}  // namespace
+
+TEST(DrivePlanner, TheLatticeFindsTheOneLineThroughAGapThatSamplingMisses)
+{
+  // The gap (oneLineGap): keeping the 8 cm drive margin, the beam passes only driven straight
+  // through, square to the barrier and within 3 cm of the gap's middle, a line that
+  // RRTConnect's uniform samples miss. The skid-steer lattice search finds it
+  // (DriveOptions::lattice_states); an independent dense re-check finds the path free.
+  GoalSpec g = lattice(1, 1);
+  const OneLineGap gap = oneLineGap(g);
+  g.environment.obstacles = {gap.west, gap.east};
   const AssemblyModel m(g);
   MotionWorld world(m);
   const int c = m.indexOf("bx0_0");
   world.setScene({nullptr, c, {c, MotionWorld::carriedYaw(m, c, 0)}});
-  const Pose2D a{gap_x - 1.0, y - 0.5 * LONG - 2.4, 0.5 * M_PI};
-  const Pose2D b{gap_x + 1.0, y + 0.5 * LONG + 2.4, 0.5 * M_PI};
-  ASSERT_TRUE(world.robotFree(a));
-  ASSERT_TRUE(world.robotFree(b));
+  ASSERT_TRUE(world.robotFree(gap.a));
+  ASSERT_TRUE(world.robotFree(gap.b));
   DriveOptions options;
   options.drive_margin = true;
   options.lattice_states = 600000;
   DriveOptions sampling_only = options;
   sampling_only.lattice_states = 0;
   DrivePlanner rrt(world, sampling_only);
-  const DriveResult missed = rrt.plan(a, b, 7);
+  const DriveResult missed = rrt.plan(gap.a, gap.b, 7);
   EXPECT_FALSE(missed.found) << missed.path.size() << " sampled " << missed.sampled;
   DrivePlanner planner(world, options);
-  const DriveResult through = planner.plan(a, b, 7);
+  const DriveResult through = planner.plan(gap.a, gap.b, 7);
   ASSERT_TRUE(through.found) << through.reason;
   EXPECT_TRUE(through.sampled);
   EXPECT_TRUE(pathFreeDense(world, through.path));
-  // Deterministic: the same drive again.
-  const DriveResult again = planner.plan(a, b, 7);
-  ASSERT_EQ(again.path.size(), through.path.size());
-  for (std::size_t i = 0; i < through.path.size(); ++i)
-  {
-    EXPECT_EQ(again.path[i].x, through.path[i].x);
-    EXPECT_EQ(again.path[i].y, through.path[i].y);
-    EXPECT_EQ(again.path[i].yaw, through.path[i].yaw);
-  }
+  expectSamePath(planner.plan(gap.a, gap.b, 7), through);  // deterministic
 }
 
 TEST(DrivePlanner, TheLatticeRescuesOnlyDrivesPastObservedObstacles)
 {
-  // The gap of the test above, one side of it an obstacle observed during execution
+  // The gap, one side of it an obstacle observed during execution
   // (DriveOptions::lattice_observed_only, as the re-plan fallback sets it): the lattice's line
   // through it is used. The same gap between two of the goal's own obstacles is not rescued
   // (the loop's drives there are RRTConnect's or none).
   GoalSpec g = lattice(1, 1);
-  constexpr double LONG = 1.5;
-  const AssemblyModel probe(g);
-  const Component& beam = probe.component(probe.indexOf("bx0_0"));
-  const Rect room = g.environment.bounds;
-  const double gap = beam.size[0] + 2 * 0.1, gap_x = 0.5 * (room.min[0] + room.max[0]) + 0.13;
-  const double y = 0.5 * (room.min[1] + room.max[1]);
-  const double west = gap_x - 0.5 * gap - room.min[0], east = room.max[0] - gap_x - 0.5 * gap;
-  const ObstacleSpec barrier_w = box("barrier_w", room.min[0] + 0.5 * west, y, west, LONG);
-  const ObstacleSpec barrier_e = box("barrier_e", room.max[0] - 0.5 * east, y, east, LONG);
-  const Pose2D a{gap_x - 1.0, y - 0.5 * LONG - 2.4, 0.5 * M_PI};
-  const Pose2D b{gap_x + 1.0, y + 0.5 * LONG + 2.4, 0.5 * M_PI};
+  const OneLineGap gap = oneLineGap(g);
   DriveOptions options;
   options.drive_margin = true;
   options.lattice_states = 600000;
   options.lattice_observed_only = true;
 
-  g.environment.obstacles = {barrier_w};
+  g.environment.obstacles = {gap.west};
   const AssemblyModel m(g);
   MotionWorld world(m);
-  world.addObstacle(barrier_e);
+  world.addObstacle(gap.east);
   const int c = m.indexOf("bx0_0");
   world.setScene({nullptr, c, {c, MotionWorld::carriedYaw(m, c, 0)}});
   DrivePlanner planner(world, options);
-  const DriveResult through = planner.plan(a, b, 7);
+  const DriveResult through = planner.plan(gap.a, gap.b, 7);
   ASSERT_TRUE(through.found) << through.reason;
   EXPECT_TRUE(pathFreeDense(world, through.path));
-  const DriveResult again = planner.plan(a, b, 7);
-  ASSERT_EQ(again.path.size(), through.path.size());
-  for (std::size_t i = 0; i < through.path.size(); ++i)
-  {
-    EXPECT_EQ(again.path[i].x, through.path[i].x);
-    EXPECT_EQ(again.path[i].y, through.path[i].y);
-    EXPECT_EQ(again.path[i].yaw, through.path[i].yaw);
-  }
+  expectSamePath(planner.plan(gap.a, gap.b, 7), through);
 
-  g.environment.obstacles = {barrier_w, barrier_e};
+  g.environment.obstacles = {gap.west, gap.east};
   const AssemblyModel fixed(g);
   MotionWorld fixed_world(fixed);
   fixed_world.setScene({nullptr, c, {c, MotionWorld::carriedYaw(fixed, c, 0)}});
   DrivePlanner fixed_planner(fixed_world, options);
-  const DriveResult none = fixed_planner.plan(a, b, 7);
-  EXPECT_FALSE(none.found);
+  EXPECT_FALSE(fixed_planner.plan(gap.a, gap.b, 7).found);
   // Without lattice_observed_only the lattice finds it there too (the test above).
   options.lattice_observed_only = false;
   DrivePlanner anywhere(fixed_world, options);
-  EXPECT_TRUE(anywhere.plan(a, b, 7).found);
+  EXPECT_TRUE(anywhere.plan(gap.a, gap.b, 7).found);
 }
