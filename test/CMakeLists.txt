@@ -19,4 +19,6 @@ if(CATKIN_ENABLE_TESTING)
   foreach(t ${ASM_TEST_PASSING})
     add_rostest(test/${t}.test)
   endforeach()
+  # The run driver's own cleanup (no stack).
+  add_rostest(test/runner_cleanup.test)
 endif()

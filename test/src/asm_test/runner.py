@@ -182,20 +182,52 @@ def launch_stack(launch_file, port, args, log_path=None):
     return proc, uri
 
 
-def stop_process(proc, timeout=15.0):
-    """SIGINT to the process group of `proc` (started by us), then SIGKILL after `timeout`."""
-    import signal
-    if proc is None or proc.poll() is not None:
-        return
-    try:
-        os.killpg(proc.pid, signal.SIGINT)
-        proc.wait(timeout)
-    except subprocess.TimeoutExpired:
-        os.killpg(proc.pid, signal.SIGKILL)
-        proc.wait()
-    except ProcessLookupError:
-        pass
+def group_members(pgid):
+    """Pids of the live (not zombie) processes in process group `pgid` (from /proc)."""
+    pids = []
+    for entry in os.listdir('/proc'):
+        if not entry.isdigit():
+            continue
+        try:
+            with open('/proc/%s/stat' % entry) as f:
+                stat = f.read()
+        except OSError:
+            continue  # gone meanwhile
+        # pid (comm) state ppid pgrp ...: comm may hold spaces and parentheses.
+        fields = stat[stat.rindex(')') + 2:].split()
+        if len(fields) > 2 and int(fields[2]) == pgid and fields[0] != 'Z':
+            pids.append(int(entry))
+    return pids
 
 
-__all__ = ['RunMonitor', 'drive', 'completed', 'launch_stack', 'stop_process', 'free_port',
-           'wait_for_master', 'kill_node']
+def stop_process(proc, timeout=15.0, linger=5.0):
+    """SIGINT to the process group of `proc` (started by us in a new session, its leader), then
+    SIGKILL to the group after `timeout`. Processes of the group that outlive the leader (a node
+    that ignored its roslaunch's shutdown) get `linger` seconds, then SIGKILL. Returns how many
+    had to be killed so (0 when the group ended with its leader)."""
+    if proc is None:
+        return 0
+    if proc.poll() is None:
+        try:
+            os.killpg(proc.pid, signal.SIGINT)
+            proc.wait(timeout)
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+        except ProcessLookupError:
+            pass
+    deadline = time.monotonic() + linger
+    left = group_members(proc.pid)
+    while left and time.monotonic() < deadline:
+        time.sleep(0.1)
+        left = group_members(proc.pid)
+    if left:
+        try:
+            os.killpg(proc.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+    return len(left)
+
+
+__all__ = ['RunMonitor', 'drive', 'completed', 'launch_stack', 'stop_process', 'group_members',
+           'free_port', 'wait_for_master', 'kill_node']
