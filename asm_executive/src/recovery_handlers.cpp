@@ -121,7 +121,7 @@ Reaction ReplanHandler::handle(Task& /*owner*/, const Failure& failure)
     if (world_.carried < 0 && world_.braced < 0)
       return Reaction::pass(std::move(f));
     // No re-plan left, but the robot is still made safe first: the setup tasks alone.
-    if (!target_.failedStep() && safe_retries_ >= MAX_SAFE_RETRIES)
+    if (safeStatesSpent())
       return passUnsafe(std::move(f));
     ReplanQuery query = makeReplanQuery(world_, target_.failedStep(), &failure);
     query.setup_only = true;
@@ -172,9 +172,9 @@ Reaction ReplanHandler::passSafely(Failure f, const std::vector<SetupTaskParams>
   {
     // A setup task of the last safe state failed (no step failed): planned again from where
     // the robot stopped, a few times.
-    safe_retries_ = target_.failedStep() ? 0 : safe_retries_ + 1;
-    if (safe_retries_ > MAX_SAFE_RETRIES)
+    if (safeStatesSpent())
       return passUnsafe(std::move(f));
+    safe_retries_ = target_.failedStep() ? 0 : safe_retries_ + 1;
     Failure held = f;
     held.history.back() +=
         "; the robot was brought to a safe state first (" + describeSetup(safe_setup) + ")";
@@ -182,6 +182,11 @@ Reaction ReplanHandler::passSafely(Failure f, const std::vector<SetupTaskParams>
       return Reaction::resume();
   }
   return Reaction::pass(std::move(f));
+}
+
+bool ReplanHandler::safeStatesSpent() const
+{
+  return !target_.failedStep() && safe_retries_ >= MAX_SAFE_RETRIES;
 }
 
 Reaction ReplanHandler::passUnsafe(Failure f)

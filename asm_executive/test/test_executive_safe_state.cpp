@@ -11,10 +11,6 @@
 
 using namespace asm_executive;
 using asm_executive::test::completeFrom;
-using asm_executive::test::FakeFactory;
-using asm_executive::test::FakeOperator;
-using asm_executive::test::FakePlanner;
-using asm_executive::test::makePlan;
 using asm_executive::test::Script;
 
 using asm_executive::test::INSTALL_GOTO_C1;
@@ -108,6 +104,19 @@ class ReplanLimitTest : public RecoveryTest
       return a;
     };
   }
+  /// The operator was asked once, told `why`, with the robot safe (nothing held, nothing
+  /// braced); nothing runs.
+  void expectAskedSafe(const Executive& ex, const std::string& why)
+  {
+    ASSERT_EQ(operator_.requests.size(), 1u);
+    const DecisionContext& d = operator_.requests[0];
+    EXPECT_EQ(d.carried, -1);
+    EXPECT_EQ(d.braced, -1);
+    EXPECT_NE(d.reason.find(why), std::string::npos) << d.reason;
+    EXPECT_EQ(ex.world().carried, -1);
+    EXPECT_EQ(ex.world().braced, -1);
+    expectNothingRunning(ex);
+  }
 };
 
 TEST_F(ReplanLimitTest, StillMakesTheRobotSafeBeforeAskingTheOperator)
@@ -130,17 +139,9 @@ TEST_F(ReplanLimitTest, StillMakesTheRobotSafeBeforeAskingTheOperator)
   ASSERT_NE(returned, events_.rend());
   ASSERT_NE(asked, events_.rend());
   EXPECT_LT(asked - events_.rbegin(), returned - events_.rbegin()) << "returned, then asked";
-  ASSERT_EQ(operator_.requests.size(), 1u);
-  const DecisionContext& d = operator_.requests[0];
-  EXPECT_EQ(d.carried, -1);
-  EXPECT_EQ(d.braced, -1);
-  EXPECT_NE(d.reason.find("limit of 1 re-plans reached; the robot was brought to a safe state "
-                          "first (ReturnComponent c1, ReleaseBrace c0)"),
-            std::string::npos)
-      << d.reason;
-  EXPECT_EQ(ex->world().carried, -1);
-  EXPECT_EQ(ex->world().braced, -1);
-  expectNothingRunning(*ex);
+  expectAskedSafe(*ex,
+                  "limit of 1 re-plans reached; the robot was brought to a safe state "
+                  "first (ReturnComponent c1, ReleaseBrace c0)");
 }
 
 TEST_F(ReplanLimitTest, PlansTheSafeStateAgainWhenItsReturnIsBlocked)
@@ -160,17 +161,9 @@ TEST_F(ReplanLimitTest, PlansTheSafeStateAgainWhenItsReturnIsBlocked)
   EXPECT_EQ(planner_.replan_queries[2].carried, 1);
   EXPECT_EQ(ex->world().recoveries.replan, 1);
   EXPECT_EQ(factory_.count(put_back), 5);
-  ASSERT_EQ(operator_.requests.size(), 1u);
-  const DecisionContext& d = operator_.requests[0];
-  EXPECT_EQ(d.carried, -1);
-  EXPECT_EQ(d.braced, -1);
-  EXPECT_NE(d.reason.find("the robot was brought to a safe state first (ReturnComponent c1, "
-                          "ReleaseBrace c0)"),
-            std::string::npos)
-      << d.reason;
-  EXPECT_EQ(ex->world().carried, -1);
-  EXPECT_EQ(ex->world().braced, -1);
-  expectNothingRunning(*ex);
+  expectAskedSafe(*ex,
+                  "the robot was brought to a safe state first (ReturnComponent c1, "
+                  "ReleaseBrace c0)");
 }
 
 TEST_F(ReplanLimitTest, GivesUpTheSafeStateAfterThreeBlockedReturns)

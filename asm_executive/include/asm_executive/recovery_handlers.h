@@ -100,6 +100,9 @@ class ReplanHandler : public FailureHandler
   Reaction passSafely(Failure f, const std::vector<SetupTaskParams>& safe_setup);
   /// Passes `f` on with the component still held: the last safe states' setup tasks failed.
   Reaction passUnsafe(Failure f);
+  /// True when a setup task failed (no step did) and the safe state was planned again
+  /// MAX_SAFE_RETRIES times in a row already.
+  bool safeStatesSpent() const;
 
   SequenceTarget& target_;
   PlannerInterface& planner_;
