@@ -24,7 +24,9 @@
   <arg name="clearance_weight" default="5" doc="planner: cost per metre of drive clearance below 0.5 m (roomier drives execute more reliably)"/>
   <arg name="lattice_states" default="0" doc="planner: a drive RRTConnect does not find is looked for by the skid-steer lattice search, at most this many states (0: off; on, the four squares plan 4x faster but their runs complete less often, see asm_planner/README.md)"/>
   <arg name="replan_lattice_states" default="600000" doc="planner: a re-plan that finds no plan tries again with the skid-steer lattice on past observed obstacles (DriveOptions::lattice_observed_only), at most this many states per drive (only when lattice_states is 0; 0: off; session 22: the 50-run campaign completes 47 of 49 with it, 45 without, see asm_planner/README.md)"/>
-  <arg name="replan_lattice_time_limit" default="150" doc="planner: s that second re-plan may take (0: the request's time limit; 60 s left campaign runs 6 and 31 without a plan, 150 s rescued both; after a first re-plan of about 270 s it keeps within executive_sim.yaml's plan_time_limit 480 s)"/>
+  <arg name="replan_lattice_time_limit" default="0" doc="planner: s each lattice re-plan may take (0: what is left of the request's time limit, executive_sim.yaml's plan_time_limit 480 s, which bounds the whole re-plan; replan_lattice_max_evaluations is the limit meant to bind first)"/>
+  <arg name="replan_lattice_max_evaluations" default="12000" doc="planner: a lattice re-plan makes at most this many edge evaluations (0: replan_max_evaluations). The lattice's evaluations are slow (about 30 ms each), so a wall-clock limit decided its answers: with 150 s, its weight escalated after 19 s and campaign run 31 found no plan where it had before. Runs 6 and 31 found theirs after 660-970 evaluations; escalation comes after 1,500 of 12,000 (about 180 s for the extended half on an idle 2-core machine)"/>
+  <arg name="replan_lattice_anywhere" default="false" doc="planner: with replan_lattice_states, a re-plan the lattice past observed obstacles finds no plan for either tries a third time with the lattice anywhere (off: on campaign runs 37 and 43 its plans were found and their tight drives past the pillar failed, one with a contact, see asm_planner/README.md)"/>
   <arg name="lcm_url" default="udpm://239.255.76.67:7667?ttl=0"/>
   <arg name="fault_channel" default="ASM_FAULT" doc="LCM fault channel (unique per run when several runs share a host)"/>
   <arg name="progress_file" default="" doc="executive progress file ('': none)"/>
@@ -65,6 +67,8 @@
     <param name="replan_max_evaluations" value="$(arg replan_max_evaluations)"/>
     <param name="replan_lattice_states" value="$(arg replan_lattice_states)"/>
     <param name="replan_lattice_time_limit" value="$(arg replan_lattice_time_limit)"/>
+    <param name="replan_lattice_max_evaluations" value="$(arg replan_lattice_max_evaluations)"/>
+    <param name="replan_lattice_anywhere" value="$(arg replan_lattice_anywhere)"/>
   </node>
 
   <node pkg="asm_executive" type="executive_node" name="executive" output="log" respawn="$(arg respawn)">

@@ -31,10 +31,18 @@ replan_escalate_after: 0.0
 # Motion: a re-plan that finds no plan is made again with the skid-steer lattice on (at most
 # this many collision checks per drive it searches; 0: off), within replan_lattice_time_limit s
 # (0: the request's time limit); its lattice paths are used only past observed obstacles
-# (DriveOptions::lattice_observed_only). Off here; the loop (assemble.launch) sets 600000 and
-# 150 s (session 22: campaign runs 6 and 31 then complete).
+# (DriveOptions::lattice_observed_only). Each lattice re-plan gets at most what is left of the
+# request's time limit and replan_lattice_max_evaluations evaluations (0: replan_max_evaluations).
+# Off here; the loop (assemble.launch) sets 600000 states, 0 s and 12000 evaluations (session 22:
+# campaign runs 6 and 31 then complete; session 23: the budget, not the clock, decides).
 replan_lattice_states: 0
 replan_lattice_time_limit: 0.0
+replan_lattice_max_evaluations: 0
+# With replan_lattice_states: a re-plan that the lattice past observed obstacles finds no plan
+# for either tries a third time with the lattice anywhere, within what is left of the request's
+# time limit. Off here and in the loop (session 23: on campaign runs 37 and 43 its plans' tight
+# drives past the pillar failed).
+replan_lattice_anywhere: false
 # Motion: a ReturnComponent drive (a re-plan's setup) that RRTConnect does not find with any of
 # its seeds is looked for by the skid-steer lattice, at most this many collision checks (0:
 # off): without it the carried component stays in the gripper when the operator is asked.

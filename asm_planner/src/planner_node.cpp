@@ -42,6 +42,7 @@ bool PlannerNode::init()
   pnh_.param("drive_margin", overrides_.drive_margin, false);
   pnh_.param("fixed_clearance", overrides_.fixed_clearance, 0.0);
   pnh_.param("replan_lattice_time_limit", replan_lattice_time_limit_, 0.0);
+  pnh_.param("replan_lattice_anywhere", overrides_.replan_lattice_anywhere, false);
   pnh_.param("weight", weight_, 1.0);
   pnh_.param("anytime", anytime_, false);
   pnh_.param("threads", threads_, 1);
@@ -70,6 +71,11 @@ bool PlannerNode::init()
       !lattice_param("replan_lattice_states", overrides_.replan_lattice_states) ||
       !lattice_param("return_lattice_states", overrides_.return_lattice_states))
     return false;
+  if (overrides_.replan_lattice_anywhere && overrides_.replan_lattice_states == 0)
+  {
+    ROS_FATAL("~replan_lattice_anywhere needs ~replan_lattice_states > 0 (the lattice's states)");
+    return false;
+  }
   if (!(replan_lattice_time_limit_ >= 0.0 && replan_lattice_time_limit_ <= max_time_limit_))
   {
     ROS_FATAL(
@@ -94,17 +100,21 @@ bool PlannerNode::init()
               replan_base_fallback_after_);
     return false;
   }
-  int max_evaluations = 0;
-  pnh_.param("replan_max_evaluations", max_evaluations, 0);
-  if (max_evaluations < 0)
+  auto evaluations_param = [&](const char* name, uint64_t& out)
   {
-    ROS_FATAL(
-        "~replan_max_evaluations must be a whole number of edge evaluations, 0 for none "
-        "(got %d)",
-        max_evaluations);
+    int n = 0;
+    pnh_.param(name, n, 0);
+    if (n < 0)
+    {
+      ROS_FATAL("~%s must be a whole number of edge evaluations, 0 for none (got %d)", name, n);
+      return false;
+    }
+    out = static_cast<uint64_t>(n);
+    return true;
+  };
+  if (!evaluations_param("replan_max_evaluations", replan_max_evaluations_) ||
+      !evaluations_param("replan_lattice_max_evaluations", replan_lattice_max_evaluations_))
     return false;
-  }
-  replan_max_evaluations_ = static_cast<uint64_t>(max_evaluations);
   if (threads_ < 1 || threads_ > 64)
   {
     ROS_FATAL("~threads must be between 1 and 64 (got %d)", threads_);

@@ -134,8 +134,10 @@ class PlannerNode
   double weight_ = 1.0;      ///< ~weight: weighted A* (1: optimal)
   bool anytime_ = false;     ///< ~anytime: restart with smaller weights while time is left
   double replan_escalate_after_ = 0.0;  ///< ~replan_escalate_after (SearchOptions::escalate_after)
-  /// ~replan_max_evaluations (SearchOptions::max_evaluations of re-plans, the lattice's too)
+  /// ~replan_max_evaluations (SearchOptions::max_evaluations of re-plans)
   uint64_t replan_max_evaluations_ = 0;
+  /// ~replan_lattice_max_evaluations: the lattice re-plans' (0: replan_max_evaluations_)
+  uint64_t replan_lattice_max_evaluations_ = 0;
   /// ~replan_base_fallback_after (SearchOptions::base_fallback_after)
   double replan_base_fallback_after_ = 0.0;
   /// ~replan_lattice_time_limit: s the lattice fallback of a re-plan gets (0: the request's)

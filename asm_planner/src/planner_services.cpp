@@ -219,17 +219,31 @@ bool PlannerNode::onReplan(asm_msgs::Replan::Request& req, asm_msgs::Replan::Res
         if (options.graph == GraphKind::EXTENDED)
           options.base_fallback_after = replan_base_fallback_after_;
         RecoveryPlanner recovery(*s->graph, s->costs(), s->optimistic(), options);
-        MotionEdgeEvaluator* lattice = s->replanFallback();
-        if (lattice)
-          recovery.setReplanFallback(
-              lattice, s->lattice_bound.get(),
-              replan_lattice_time_limit_ > 0 ? std::min(replan_lattice_time_limit_, req.time_limit)
-                                             : req.time_limit,
-              "with the skid-steer lattice past observed obstacles (" +
-                  std::to_string(overrides_.replan_lattice_states) + " states)");
+        // The lattice past observed obstacles first; then, if the node allows it, anywhere.
+        const double lattice_limit = replan_lattice_time_limit_ > 0
+                                         ? std::min(replan_lattice_time_limit_, req.time_limit)
+                                         : req.time_limit;
+        const std::string states = std::to_string(overrides_.replan_lattice_states) + " states";
+        GoalSession::LatticeFallback* near = s->replanFallback(false);
+        GoalSession::LatticeFallback* any = s->replanFallback(true);
+        for (GoalSession::LatticeFallback* f : {near, any})
+          if (f)
+            recovery.addReplanFallback(ReplanFallback{
+                f->costs.get(), f->bound.get(), lattice_limit, replan_lattice_max_evaluations_,
+                std::string("with the skid-steer lattice ") +
+                    (f == near ? "past observed obstacles" : "anywhere") + " (" + states + ")"});
+        // The fallbacks' work, counted with the main evaluator's.
+        auto lattice_work = [&](bool reused)
+        {
+          uint64_t n = 0;
+          for (GoalSession::LatticeFallback* f : {near, any})
+            if (f)
+              n += reused ? f->costs->reusedEvaluations() : f->costs->computedEvaluations();
+          return n;
+        };
         const uint64_t computed = s->computed(), reused = s->reused();
-        const uint64_t lattice_computed = lattice ? lattice->computedEvaluations() : 0;
-        const uint64_t lattice_reused = lattice ? lattice->reusedEvaluations() : 0;
+        const uint64_t lattice_computed = lattice_work(false);
+        const uint64_t lattice_reused = lattice_work(true);
         const ReplanResult result = recovery.replan(r);
         for (const SetupTask& t : result.safe_setup)
           res.safe_setup.push_back(toSetupTaskMsg(t));
@@ -241,11 +255,8 @@ bool PlannerNode::onReplan(asm_msgs::Replan::Request& req, asm_msgs::Replan::Res
         res.plan.statistics.edges_evaluated =
             s->motion ? s->computed() - computed : result.search.edges_evaluated;
         res.plan.statistics.edges_reused = s->reused() - reused;
-        if (lattice)
-        {
-          res.plan.statistics.edges_evaluated += lattice->computedEvaluations() - lattice_computed;
-          res.plan.statistics.edges_reused += lattice->reusedEvaluations() - lattice_reused;
-        }
+        res.plan.statistics.edges_evaluated += lattice_work(false) - lattice_computed;
+        res.plan.statistics.edges_reused += lattice_work(true) - lattice_reused;
         res.plan.statistics.planning_time = result.stats.seconds;
         if (!result.outcome.ok() || r.setup_only)
           return result.outcome;  // setup_only: safe_setup is the answer, no plan is issued

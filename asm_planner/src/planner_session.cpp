@@ -71,30 +71,33 @@ std::shared_ptr<GoalSession> makeSession(const GoalSpec& goal, const std::string
     mo.drive.lattice_states = overrides.lattice_states;
     mo.drive.return_lattice_states = overrides.return_lattice_states;
     s->replan_lattice_states = overrides.replan_lattice_states;
+    s->replan_lattice_anywhere = overrides.replan_lattice_anywhere;
     s->motion = std::make_unique<MotionEdgeEvaluator>(*s->model, mo);
     s->motion_bound = std::make_unique<MotionBoundCost>(*s->motion);
   }
   return s;
 }
 
-MotionEdgeEvaluator* GoalSession::replanFallback()
+GoalSession::LatticeFallback* GoalSession::replanFallback(bool anywhere)
 {
-  if (!motion || replan_lattice_states == 0 || motion->options().drive.lattice_states != 0)
+  if (!motion || replan_lattice_states == 0 || motion->options().drive.lattice_states != 0 ||
+      (anywhere && !replan_lattice_anywhere))
     return nullptr;
-  if (!lattice)
+  LatticeFallback& f = anywhere ? lattice_any : lattice_near;
+  if (!f.costs)
   {
     MotionCostOptions mo = motion->options();
     mo.drive.lattice_states = replan_lattice_states;
-    mo.drive.lattice_observed_only = true;
-    lattice = std::make_unique<MotionEdgeEvaluator>(*model, mo);
-    lattice_bound = std::make_unique<MotionBoundCost>(*lattice);
+    mo.drive.lattice_observed_only = !anywhere;
+    f.costs = std::make_unique<MotionEdgeEvaluator>(*model, mo);
+    f.bound = std::make_unique<MotionBoundCost>(*f.costs);
   }
-  // Observed obstacles are only ever added, in the same order: the ones `lattice` lacks are
-  // the last ones `motion` has.
+  // Observed obstacles are only ever added, in the same order: the ones `f` lacks are the last
+  // ones `motion` has.
   const std::vector<ObstacleSpec> known = motion->observedObstacles();
-  for (std::size_t k = lattice->observedObstacles().size(); k < known.size(); ++k)
-    lattice->addObstacle(known[k]);
-  return lattice.get();
+  for (std::size_t k = f.costs->observedObstacles().size(); k < known.size(); ++k)
+    f.costs->addObstacle(known[k]);
+  return &f;
 }
 
 }  // namespace node

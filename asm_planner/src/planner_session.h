@@ -28,6 +28,9 @@ struct GoalOverrides
   /// ~replan_lattice_states: with the motion model and lattice_states 0, re-plans that find no
   /// plan try again with an evaluator whose DriveOptions::lattice_states is this (0: off)
   uint64_t replan_lattice_states = 0;
+  /// ~replan_lattice_anywhere: with replan_lattice_states, a re-plan that the lattice past
+  /// observed obstacles finds no plan for either tries a third time with the lattice anywhere
+  bool replan_lattice_anywhere = false;
   /// ~return_lattice_states (DriveOptions::return_lattice_states)
   uint64_t return_lattice_states = DriveOptions().return_lattice_states;
 };
@@ -44,13 +47,19 @@ struct GoalSession
   std::unique_ptr<GeometricProxyCost> proxy;
   std::unique_ptr<MotionEdgeEvaluator> motion;
   std::unique_ptr<MotionBoundCost> motion_bound;  ///< the optimistic model over `motion`
-  /// The re-plans' fallback: `motion`'s options with the skid-steer lattice on (made at first
-  /// use; see GoalOverrides::replan_lattice_states), and its optimistic model.
-  std::unique_ptr<MotionEdgeEvaluator> lattice;
-  std::unique_ptr<MotionBoundCost> lattice_bound;
-  uint64_t replan_lattice_states = 0;  ///< GoalOverrides::replan_lattice_states
-  std::vector<ObstacleSpec> observed;  ///< proxy: obstacles reported (the proxy ignores them)
-  bool counted = false;                ///< counts / count_outcome hold the (cached) count
+  /// A re-plan fallback: `motion`'s options with the skid-steer lattice on (made at first use;
+  /// see GoalOverrides::replan_lattice_states), and its optimistic model.
+  struct LatticeFallback
+  {
+    std::unique_ptr<MotionEdgeEvaluator> costs;
+    std::unique_ptr<MotionBoundCost> bound;
+  };
+  LatticeFallback lattice_near;  ///< the lattice past observed obstacles only
+  LatticeFallback lattice_any;   ///< the lattice anywhere (GoalOverrides::replan_lattice_anywhere)
+  uint64_t replan_lattice_states = 0;    ///< GoalOverrides::replan_lattice_states
+  bool replan_lattice_anywhere = false;  ///< GoalOverrides::replan_lattice_anywhere
+  std::vector<ObstacleSpec> observed;    ///< proxy: obstacles reported (the proxy ignores them)
+  bool counted = false;                  ///< counts / count_outcome hold the (cached) count
   Outcome count_outcome;
   GraphCounts counts;
 
@@ -61,8 +70,9 @@ struct GoalSession
   /// Evaluations computed / answered from the cache so far (the proxy counts none: no cache).
   uint64_t computed() { return costs().computedEvaluations(); }
   uint64_t reused() { return costs().reusedEvaluations(); }
-  /// The re-plans' lattice fallback, told every obstacle `motion` knows; nullptr when off.
-  MotionEdgeEvaluator* replanFallback();
+  /// A re-plan's lattice fallback, told every obstacle `motion` knows (lattice_near, or with
+  /// `anywhere` lattice_any); nullptr when off.
+  LatticeFallback* replanFallback(bool anywhere);
   /// Obstacles reported by repair / re-plan requests so far.
   std::vector<ObstacleSpec> observedObstacles() const
   {

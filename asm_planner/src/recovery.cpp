@@ -247,7 +247,8 @@ RepairResult RecoveryPlanner::repair(const Plan& plan, const FailureReport& fail
 }
 
 ReplanResult RecoveryPlanner::replanOn(EdgeCostModel& costs, EdgeCostModel* optimistic,
-                                       double time_limit, const ReplanRequest& request)
+                                       double time_limit, uint64_t max_evaluations,
+                                       const ReplanRequest& request)
 {
   const WorkMeter meter(costs);
   ReplanResult result;
@@ -377,6 +378,7 @@ ReplanResult RecoveryPlanner::replanOn(EdgeCostModel& costs, EdgeCostModel* opti
 
   SearchOptions options = options_;
   options.time_limit = time_limit;
+  options.max_evaluations = max_evaluations;
   options.impassable.insert(options.impassable.end(), request.impassable.begin(),
                             request.impassable.end());
   options.use_start_pose = true;
@@ -404,35 +406,47 @@ ReplanResult RecoveryPlanner::replanOn(EdgeCostModel& costs, EdgeCostModel* opti
 
 ReplanResult RecoveryPlanner::replan(const ReplanRequest& request)
 {
-  ReplanResult first = replanOn(costs_, optimistic_, options_.time_limit, request);
+  ReplanResult first =
+      replanOn(costs_, optimistic_, options_.time_limit, options_.max_evaluations, request);
   const StatusCode code = first.outcome.code;
-  if (!fallback_.costs || (code != StatusCode::TIMEOUT && code != StatusCode::INFEASIBLE))
+  if (code != StatusCode::TIMEOUT && code != StatusCode::INFEASIBLE)
     return first;
-  ReplanResult second =
-      replanOn(*fallback_.costs, fallback_.optimistic,
-               fallback_.time_limit > 0.0 ? fallback_.time_limit : options_.time_limit, request);
-  second.stats.edges_evaluated += first.stats.edges_evaluated;
-  second.stats.edges_reused += first.stats.edges_reused;
-  second.stats.seconds += first.stats.seconds;
-  const std::string first_why = statusName(code) + std::string(": ") + first.outcome.message;
-  if (second.outcome.ok())
+  RecoveryStats total = first.stats;
+  for (const ReplanFallback& f : fallbacks_)
   {
-    second.outcome.message += " (" + fallback_.name + "; without it " + first_why + ")";
-    return second;
+    // The request's time limit bounds the whole re-plan: the caller waits for no more.
+    const double left = options_.time_limit - total.seconds;
+    if (left <= 0.0)
+    {
+      first.outcome.message += "; then " + f.name + ": not tried, the time limit is spent";
+      break;
+    }
+    ReplanResult next =
+        replanOn(*f.costs, f.optimistic, f.time_limit > 0.0 ? std::min(f.time_limit, left) : left,
+                 f.max_evaluations > 0 ? f.max_evaluations : options_.max_evaluations, request);
+    total.edges_evaluated += next.stats.edges_evaluated;
+    total.edges_reused += next.stats.edges_reused;
+    total.seconds += next.stats.seconds;
+    if (next.outcome.ok())
+    {
+      next.outcome.message +=
+          " (" + f.name + "; without it " + statusName(code) + ": " + first.outcome.message + ")";
+      next.stats = total;
+      return next;
+    }
+    first.outcome.message +=
+        "; then " + f.name + ": " + statusName(next.outcome.code) + ": " + next.outcome.message;
+    // A fallback may find the drive back to the slot the evaluators before it did not.
+    if (first.safe_setup.empty() && !next.safe_setup.empty())
+      first.safe_setup = next.safe_setup;
   }
-  first.outcome.message += "; then " + fallback_.name + ": " + statusName(second.outcome.code) +
-                           ": " + second.outcome.message;
-  first.stats = second.stats;
-  // The fallback may find the drive back to the slot the first evaluator did not.
-  if (first.safe_setup.empty() && !second.safe_setup.empty())
-    first.safe_setup = second.safe_setup;
+  first.stats = total;
   return first;
 }
 
-void RecoveryPlanner::setReplanFallback(EdgeCostModel* costs, EdgeCostModel* optimistic,
-                                        double time_limit, std::string name)
+void RecoveryPlanner::addReplanFallback(ReplanFallback fallback)
 {
-  fallback_ = Fallback{costs, optimistic, time_limit, std::move(name)};
+  fallbacks_.push_back(std::move(fallback));
 }
 
 }  // namespace asm_planner

@@ -7,8 +7,10 @@
 // One source for both tools: ASM_RECOVERY_TOOL is "repair" or "replan".
 #include <algorithm>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "asm_planner/file_io.h"
 #include "asm_planner/recovery.h"
@@ -50,7 +52,14 @@ std::string usage()
          "                         step K's component, not installed, is the impassable edge's)\n"
          "  --lattice-fallback N   motion, without --lattice: a re-plan that finds no plan\n"
          "                         tries again with the skid-steer lattice on, at most N states\n"
-         "                         (as planner_node's ~replan_lattice_states; default 0: off)\n";
+         "                         past observed obstacles only (as planner_node's\n"
+         "                         ~replan_lattice_states; default 0: off)\n"
+         "  --lattice-anywhere     with --lattice-fallback: when that finds no plan either, a\n"
+         "                         third try with the lattice anywhere (as planner_node's\n"
+         "                         ~replan_lattice_anywhere)\n"
+         "  --lattice-evaluations N  with --lattice-fallback: each lattice try's evaluation\n"
+         "                         budget (as ~replan_lattice_max_evaluations; default 0: the\n"
+         "                         --max-evaluations)\n";
   u += "  --json                 end stdout with one JSON line\n"
        "  --out FILE             write the repaired / re-planned plan as YAML\n";
   u += cli::SESSION_FLAGS_HELP;
@@ -76,6 +85,8 @@ int main(int argc, char** argv)
   std::string installed_ids;
   bool have_installed = false;
   uint64_t lattice_fallback = 0;
+  bool lattice_anywhere = false;
+  uint64_t lattice_evaluations = 0;
   cli::SessionFlags flags;
   for (int i = 1; i < argc; ++i)
   {
@@ -105,6 +116,16 @@ int main(int argc, char** argv)
       if (!value(installed_ids))
         return cli::invalidRequest(json, "--installed takes a comma-separated list of ids");
       have_installed = true;
+    }
+    else if (arg == "--lattice-anywhere" && !REPAIR)
+      lattice_anywhere = true;
+    else if (arg == "--lattice-evaluations" && !REPAIR)
+    {
+      long n = 0;
+      if (!value(v) || !cli::parseInt(v, n) || n < 0)
+        return cli::invalidRequest(
+            json, "--lattice-evaluations takes a whole number of edge evaluations (0: none)");
+      lattice_evaluations = static_cast<uint64_t>(n);
     }
     else if (arg == "--lattice-fallback" && !REPAIR)
     {
@@ -171,6 +192,9 @@ int main(int argc, char** argv)
 
   if (lattice_fallback > 0 && (flags.cost != "motion" || flags.lattice_states > 0))
     return cli::invalidRequest(json, "--lattice-fallback needs --cost motion and no --lattice");
+  if ((lattice_anywhere || lattice_evaluations > 0) && lattice_fallback == 0)
+    return cli::invalidRequest(
+        json, "--lattice-anywhere and --lattice-evaluations need --lattice-fallback N");
   cli::Session session;
   if (!cli::openSession(goal_path, flags, json, session))
     return cli::EXIT_INVALID;
@@ -222,18 +246,23 @@ int main(int argc, char** argv)
   const uint64_t warm_edges = costs.computedEvaluations();
 
   RecoveryPlanner recovery(*session.graph, costs, session.optimistic(), session.options);
-  std::unique_ptr<MotionEdgeEvaluator> fallback;
-  std::unique_ptr<MotionBoundCost> fallback_bound;
-  if (lattice_fallback > 0)
+  // As planner_node's fallbacks: the lattice past observed obstacles, then (if asked) anywhere.
+  std::vector<std::unique_ptr<MotionEdgeEvaluator>> fallbacks;
+  std::vector<std::unique_ptr<MotionBoundCost>> fallback_bounds;
+  for (const bool anywhere : {false, true})
   {
+    if (lattice_fallback == 0 || (anywhere && !lattice_anywhere))
+      continue;
     MotionCostOptions mo = session.motion->options();
     mo.drive.lattice_states = lattice_fallback;
-    mo.drive.lattice_observed_only = true;  // as planner_node's fallback
-    fallback = std::make_unique<MotionEdgeEvaluator>(model, mo);
-    fallback_bound = std::make_unique<MotionBoundCost>(*fallback);
-    recovery.setReplanFallback(fallback.get(), fallback_bound.get(), 0.0,
-                               "with the skid-steer lattice past observed obstacles (" +
-                                   std::to_string(lattice_fallback) + " states)");
+    mo.drive.lattice_observed_only = !anywhere;
+    fallbacks.push_back(std::make_unique<MotionEdgeEvaluator>(model, mo));
+    fallback_bounds.push_back(std::make_unique<MotionBoundCost>(*fallbacks.back()));
+    recovery.addReplanFallback(ReplanFallback{
+        fallbacks.back().get(), fallback_bounds.back().get(), 0.0, lattice_evaluations,
+        std::string("with the skid-steer lattice ") +
+            (anywhere ? "anywhere" : "past observed obstacles") + " (" +
+            std::to_string(lattice_fallback) + " states)"});
   }
   Outcome outcome;
   Plan result_plan;

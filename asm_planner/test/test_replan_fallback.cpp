@@ -1,8 +1,10 @@
-// Re-plan fallback (RecoveryPlanner::setReplanFallback): a re-plan that finds no plan is made
-// again on a second evaluator, and only then.
+// Re-plan fallbacks (RecoveryPlanner::addReplanFallback): a re-plan that finds no plan is made
+// again on the next evaluator, and only then, within what is left of the request's time limit.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "asm_planner/goal_parser.h"
@@ -20,13 +22,15 @@ namespace
 class CountingCost : public GeometricProxyCost
 {
  public:
-  CountingCost(const AssemblyModel& model, bool feasible)
-      : GeometricProxyCost(model), feasible_(feasible)
+  CountingCost(const AssemblyModel& model, bool feasible, double seconds_each = 0.0)
+      : GeometricProxyCost(model), feasible_(feasible), seconds_each_(seconds_each)
   {
   }
   EdgeCost evaluate(const EdgeQuery& query) override
   {
     ++evaluations;
+    if (seconds_each_ > 0.0)
+      std::this_thread::sleep_for(std::chrono::duration<double>(seconds_each_));
     EdgeCost c = GeometricProxyCost::evaluate(query);
     if (!feasible_)
     {
@@ -47,6 +51,7 @@ class CountingCost : public GeometricProxyCost
 
  private:
   bool feasible_;
+  double seconds_each_;
 };
 
 struct Fixture
@@ -86,7 +91,7 @@ TEST(ReplanFallback, NoPlanOnTheFirstEvaluatorIsPlannedOnTheFallback)
   ASSERT_EQ(alone.outcome.code, StatusCode::INFEASIBLE) << alone.outcome.message;
   EXPECT_EQ(fallback.evaluations, 0);
 
-  recovery.setReplanFallback(&fallback, nullptr, 0.0, "with the test fallback");
+  recovery.addReplanFallback(ReplanFallback{&fallback, nullptr, 0.0, 0, "with the test fallback"});
   const int blocked_before = blocked.evaluations;
   const ReplanResult r = recovery.replan(req);
   ASSERT_EQ(r.outcome.code, StatusCode::SUCCESS) << r.outcome.message;
@@ -109,7 +114,7 @@ TEST(ReplanFallback, APlanFoundFirstOrARefusedRequestNeverReachesTheFallback)
   Fixture f;
   CountingCost first(f.model, true), fallback(f.model, true);
   RecoveryPlanner recovery(f.graph, first, nullptr, f.options);
-  recovery.setReplanFallback(&fallback, nullptr, 0.0, "with the test fallback");
+  recovery.addReplanFallback(ReplanFallback{&fallback, nullptr, 0.0, 0, "with the test fallback"});
   ReplanRequest req = f.request();
   const ReplanResult r = recovery.replan(req);
   ASSERT_TRUE(r.outcome.ok()) << r.outcome.message;
@@ -129,7 +134,7 @@ TEST(ReplanFallback, BothWithoutAPlanKeepTheFirstOutcomeAndSayWhatTheFallbackFou
   Fixture f;
   CountingCost first(f.model, false), fallback(f.model, false);
   RecoveryPlanner recovery(f.graph, first, nullptr, f.options);
-  recovery.setReplanFallback(&fallback, nullptr, 0.0, "with the test fallback");
+  recovery.addReplanFallback(ReplanFallback{&fallback, nullptr, 0.0, 0, "with the test fallback"});
   const ReplanResult r = recovery.replan(f.request());
   ASSERT_EQ(r.outcome.code, StatusCode::INFEASIBLE) << r.outcome.message;
   EXPECT_NE(r.outcome.message.find("; then with the test fallback: INFEASIBLE: "),
@@ -137,4 +142,75 @@ TEST(ReplanFallback, BothWithoutAPlanKeepTheFirstOutcomeAndSayWhatTheFallbackFou
       << r.outcome.message;
   EXPECT_GT(fallback.evaluations, 0);
   EXPECT_TRUE(r.plan.steps.empty());
+}
+
+TEST(ReplanFallback, FallbacksAreTriedInTurnUntilOneFindsAPlan)
+{
+  Fixture f;
+  CountingCost first(f.model, false), second(f.model, false), third(f.model, true),
+      unused(f.model, true);
+  RecoveryPlanner recovery(f.graph, first, nullptr, f.options);
+  recovery.addReplanFallback(ReplanFallback{&second, nullptr, 0.0, 0, "with the second"});
+  recovery.addReplanFallback(ReplanFallback{&third, nullptr, 0.0, 0, "with the third"});
+  recovery.addReplanFallback(ReplanFallback{&unused, nullptr, 0.0, 0, "with the unused"});
+  const ReplanResult r = recovery.replan(f.request());
+  ASSERT_EQ(r.outcome.code, StatusCode::SUCCESS) << r.outcome.message;
+  EXPECT_GT(first.evaluations, 0);
+  EXPECT_GT(second.evaluations, 0);
+  EXPECT_GT(third.evaluations, 0);
+  EXPECT_EQ(unused.evaluations, 0) << "a fallback after the one that found a plan was tried";
+  // The plan says which fallback found it and what the tries before it found.
+  const std::string& m = r.outcome.message;
+  const std::size_t by = m.find("(with the third; without it INFEASIBLE: ");
+  ASSERT_NE(by, std::string::npos) << m;
+  EXPECT_NE(m.find("; then with the second: INFEASIBLE: ", by), std::string::npos) << m;
+  EXPECT_EQ(m.find("with the unused"), std::string::npos) << m;
+  EXPECT_TRUE(validatePlan(f.graph, r.plan).ok());
+  EXPECT_EQ(second.obstacles.size(), 1u);
+  EXPECT_EQ(third.obstacles.size(), 1u);
+  EXPECT_TRUE(unused.obstacles.empty());
+}
+
+TEST(ReplanFallback, TheRequestsTimeLimitBoundsTheFallbacksToo)
+{
+  Fixture f;
+  // Every evaluation of the first takes longer than the whole time limit: its search stops
+  // after one, and nothing is left for the fallback.
+  SearchOptions o = f.options;
+  o.time_limit = 0.05;
+  CountingCost slow(f.model, false, 0.1), fallback(f.model, true);
+  RecoveryPlanner recovery(f.graph, slow, nullptr, o);
+  recovery.addReplanFallback(ReplanFallback{&fallback, nullptr, 0.0, 0, "with the test fallback"});
+  const ReplanResult r = recovery.replan(f.request());
+  EXPECT_TRUE(r.outcome.code == StatusCode::TIMEOUT || r.outcome.code == StatusCode::INFEASIBLE)
+      << r.outcome.message;
+  EXPECT_GE(r.stats.seconds, o.time_limit);
+  EXPECT_EQ(fallback.evaluations, 0);
+  EXPECT_NE(r.outcome.message.find("; then with the test fallback: not tried, the time limit is "
+                                   "spent"),
+            std::string::npos)
+      << r.outcome.message;
+  EXPECT_TRUE(r.plan.steps.empty());
+}
+
+TEST(ReplanFallback, AFallbackKeepsToItsOwnEvaluationBudget)
+{
+  Fixture f;
+  CountingCost blocked(f.model, false), budgeted(f.model, true);
+  RecoveryPlanner recovery(f.graph, blocked, nullptr, f.options);  // no budget of its own
+  recovery.addReplanFallback(ReplanFallback{&budgeted, nullptr, 0.0, 3, "with the budgeted"});
+  const ReplanResult r = recovery.replan(f.request());
+  ASSERT_EQ(r.outcome.code, StatusCode::INFEASIBLE) << r.outcome.message;
+  const std::size_t then = r.outcome.message.find("; then with the budgeted: TIMEOUT: ");
+  ASSERT_NE(then, std::string::npos) << r.outcome.message;
+  EXPECT_NE(r.outcome.message.find("budget of 3 edge evaluations", then), std::string::npos)
+      << r.outcome.message;
+
+  // The same fallback without a budget of its own finds the plan.
+  CountingCost unbudgeted(f.model, true);
+  RecoveryPlanner again(f.graph, blocked, nullptr, f.options);
+  again.addReplanFallback(ReplanFallback{&unbudgeted, nullptr, 0.0, 0, "with the unbudgeted"});
+  const ReplanResult found = again.replan(f.request());
+  ASSERT_EQ(found.outcome.code, StatusCode::SUCCESS) << found.outcome.message;
+  EXPECT_GT(unbudgeted.evaluations, budgeted.evaluations);
 }

@@ -79,6 +79,22 @@ struct ReplanResult
   RecoveryStats stats;
 };
 
+/// A re-plan fallback (RecoveryPlanner::addReplanFallback): another evaluator a re-plan that
+/// found no plan is made again on.
+struct ReplanFallback
+{
+  /// The evaluator: it must know the obstacles the main one knows (a request's own are given to
+  /// every evaluator) and outlive the planner.
+  EdgeCostModel* costs = nullptr;
+  EdgeCostModel* optimistic = nullptr;  ///< its optimistic model (nullptr: none)
+  /// s it may take (<= 0: the options' limit), never more than what is left of the options'
+  /// limit after the tries before it (none left: not tried, and the outcome says so).
+  double time_limit = 0.0;
+  /// Its SearchOptions::max_evaluations, the deterministic limit (0: the options').
+  uint64_t max_evaluations = 0;
+  std::string name;  ///< what it is in messages ("with ...")
+};
+
 /// Repairs and re-plans against one graph and evaluator (shared with the planner that made the
 /// plan, so cached evaluations are reused).
 class RecoveryPlanner
@@ -90,35 +106,25 @@ class RecoveryPlanner
   /// Another parameterisation of the failed step (another approach pose or path, the same end
   /// state), consistent with the rest of the plan under everything now known.
   RepairResult repair(const Plan& plan, const FailureReport& failure);
-  /// A new sequence from the request's state to the goal, prefixed by the setup tasks. With a
-  /// fallback set, a re-plan that ends TIMEOUT or INFEASIBLE is made again on the fallback
-  /// evaluator: its SUCCESS says so, and a failure of both keeps the first outcome, with the
-  /// fallback's reason appended.
+  /// A new sequence from the request's state to the goal, prefixed by the setup tasks. With
+  /// fallbacks added, a re-plan that ends TIMEOUT or INFEASIBLE is made again on each in turn
+  /// until one finds a plan: its SUCCESS says which and what the tries before it found; a
+  /// failure of all keeps the first outcome, with each fallback's reason appended.
   ReplanResult replan(const ReplanRequest& request);
-  /// Re-plans that find no plan try once more on `costs` (its optimistic model `optimistic`,
-  /// nullptr for none) within `time_limit` s (<= 0: the options' limit); `name` says what it is
-  /// in messages. `costs` must know the obstacles the main evaluator knows (the request's own
-  /// are given to both) and outlive this planner; nullptr: no fallback (the default).
-  void setReplanFallback(EdgeCostModel* costs, EdgeCostModel* optimistic, double time_limit,
-                         std::string name);
+  /// Adds a fallback, tried after the ones added before it on a re-plan that no earlier try
+  /// found a plan for (see ReplanFallback). No fallback by default.
+  void addReplanFallback(ReplanFallback fallback);
 
  private:
   Outcome checkObstacles(const std::vector<ObstacleSpec>& obstacles) const;
   ReplanResult replanOn(EdgeCostModel& costs, EdgeCostModel* optimistic, double time_limit,
-                        const ReplanRequest& request);
-  struct Fallback
-  {
-    EdgeCostModel* costs = nullptr;
-    EdgeCostModel* optimistic = nullptr;
-    double time_limit = 0.0;
-    std::string name;
-  };
+                        uint64_t max_evaluations, const ReplanRequest& request);
 
   const AssemblyGraph& graph_;
   EdgeCostModel& costs_;
   EdgeCostModel* optimistic_;
   SearchOptions options_;
-  Fallback fallback_;
+  std::vector<ReplanFallback> fallbacks_;
 };
 
 }  // namespace asm_planner
