@@ -124,7 +124,9 @@ int main(int argc, char** argv)
       long n = 0;
       if (!value(v) || !cli::parseInt(v, n) || n < 0)
         return cli::invalidRequest(
-            json, "--lattice-evaluations takes a whole number of edge evaluations (0: none)");
+            json,
+            "--lattice-evaluations takes a whole number of edge evaluations (0: those of "
+            "--max-evaluations)");
       lattice_evaluations = static_cast<uint64_t>(n);
     }
     else if (arg == "--lattice-fallback" && !REPAIR)

@@ -91,4 +91,10 @@ out=$(rosrun asm_planner replan "$goal" "$tmp/plan.yaml" --step 1 --lattice-fall
   && pass "replan --lattice-fallback with the proxy exits 2" || fail "--lattice-fallback proxy" "rc=$rc $out"
 out=$(rosrun asm_planner replan "$goal" "$tmp/plan.yaml" --step 1 --lattice-fallback -5 --json 2>/dev/null); rc=$?
 [ $rc -eq 2 ] && pass "replan --lattice-fallback -5 exits 2" || fail "--lattice-fallback -5" "rc=$rc"
+out=$(rosrun asm_planner replan "$goal" "$tmp/plan.yaml" --step 1 --cost motion --lattice-anywhere --json 2>/dev/null); rc=$?
+[ $rc -eq 2 ] && echo "$out" | tail -1 | grep -q 'need --lattice-fallback' \
+  && pass "replan --lattice-anywhere without --lattice-fallback exits 2" || fail "--lattice-anywhere alone" "rc=$rc $out"
+out=$(rosrun asm_planner replan "$goal" "$tmp/plan.yaml" --json --step 1 --cost motion --lattice-fallback 1000 --lattice-evaluations -1 2>/dev/null); rc=$?
+[ $rc -eq 2 ] && echo "$out" | tail -1 | grep -q 'lattice-evaluations takes' \
+  && pass "replan --lattice-evaluations -1 exits 2" || fail "--lattice-evaluations -1" "rc=$rc $out"
 echo cli-done
