@@ -159,16 +159,12 @@ std::vector<Pose2D> DrivePlanner::observedStretch(const std::vector<Pose2D>& lat
   // A stretch away from the observed obstacles is driven as any drive is (no lattice).
   auto join = [&](const Pose2D& a, const Pose2D& b, uint32_t s)
   {
-    std::vector<Pose2D> w = candidatePath(a, b, false);
-    if (w.empty())
-      w = candidatePath(a, b, true);
-    if (w.empty())
-    {
-      lattice_allowed_ = false;
-      std::string ignored;
-      w = sampledPath(a, b, s, ignored);
-      lattice_allowed_ = true;
-    }
+    const bool allowed = lattice_allowed_;
+    lattice_allowed_ = false;
+    std::string ignored;
+    bool sampled = false;
+    std::vector<Pose2D> w = firstPath(a, b, s, ignored, sampled);
+    lattice_allowed_ = allowed;
     return w;
   };
   std::vector<Pose2D> path{lattice.front()};

@@ -339,8 +339,12 @@ std::vector<Pose2D> DrivePlanner::sampledPath(const Pose2D& start, const Pose2D&
   std::vector<Pose2D> lattice;
   if (status != ob::PlannerStatus::EXACT_SOLUTION && lattice_allowed_)
     lattice = latticePath(start, goal);
-  const bool unobserved = !lattice.empty() && options_.lattice_observed_only &&
-                          (lattice = observedStretch(lattice, seed)).empty();
+  bool unobserved = false;  // lattice_observed_only dropped the lattice's path
+  if (!lattice.empty() && options_.lattice_observed_only)
+  {
+    lattice = observedStretch(lattice, seed);
+    unobserved = lattice.empty();
+  }
   if (status != ob::PlannerStatus::EXACT_SOLUTION && lattice.empty())
   {
     // No measured time in the reason: it must be a deterministic function of the query.
@@ -417,6 +421,29 @@ std::vector<Pose2D> DrivePlanner::sampledPath(const Pose2D& start, const Pose2D&
   return path;
 }
 
+std::vector<Pose2D> DrivePlanner::firstPath(const Pose2D& start, const Pose2D& goal, uint32_t seed,
+                                            std::string& reason, bool& sampled)
+{
+  sampled = false;
+  std::vector<Pose2D> path = candidatePath(start, goal, false);
+  if (!path.empty())
+    return path;
+  if (!connected(start, goal))
+  {
+    reason = "no free corridor for the robot's base connects them";
+    return {};
+  }
+  path = candidatePath(start, goal, true);
+  if (!path.empty())
+    return path;
+  sampled = true;
+  std::string detail;
+  path = sampledPath(start, goal, seed, detail);
+  if (path.empty())
+    reason = detail;
+  return path;
+}
+
 DriveResult DrivePlanner::planFrom(const Pose2D& start, const Pose2D& goal, uint32_t seed)
 {
   const auto t0 = std::chrono::steady_clock::now();
@@ -470,22 +497,13 @@ DriveResult DrivePlanner::planFrom(const Pose2D& start, const Pose2D& goal, uint
       r.reason = why("start pose", start);
     else if (!poseFree(goal))
       r.reason = why("goal pose", goal);
-    else if (!(r.path = frame(candidatePath(from, to, false))).empty())
-      r.found = true;
-    else if (!connected(from, to))
-      r.reason = "no free corridor for the robot's base connects them";
-    else if (!(r.path = frame(candidatePath(from, to, true))).empty())
-      r.found = true;
     else
     {
-      std::string detail;
-      r.path = frame(sampledPath(from, to, seed, detail));
-      r.found = r.sampled = !r.path.empty();
-      if (!r.found)
-      {
-        r.reason = detail;
-        r.sampling_failed = true;
-      }
+      bool sampled = false;
+      r.path = frame(firstPath(from, to, seed, r.reason, sampled));
+      r.found = !r.path.empty();
+      r.sampled = r.found && sampled;
+      r.sampling_failed = !r.found && sampled;
     }
     world_.setWide(false);
     if (r.found && !canonicalYaws(r.path, r.reason, wide))

@@ -246,6 +246,11 @@ class DrivePlanner
   std::vector<Pose2D> candidatePath(const Pose2D& start, const Pose2D& goal, bool detours) const;
   std::vector<Pose2D> sampledPath(const Pose2D& start, const Pose2D& goal, uint32_t seed,
                                   std::string& reason);
+  /// A drive start -> goal in the current scene, the first found of: a fixed candidate, one with
+  /// detours (when a corridor connects them, connected()), sampledPath(); else empty with the
+  /// reason in `reason`. `sampled`: sampledPath() was tried.
+  std::vector<Pose2D> firstPath(const Pose2D& start, const Pose2D& goal, uint32_t seed,
+                                std::string& reason, bool& sampled);
   /// The skid-steer lattice search's path start -> goal in the current scene (its straight
   /// runs merged into waypoints, backward runs cut to max_reverse), or empty
   /// (DriveOptions::lattice_states).
