@@ -331,4 +331,17 @@ const MotionCostOptions& MotionEdgeEvaluator::options() const
   return impl_->options;
 }
 
+LatticeFallback::LatticeFallback(const AssemblyModel& model, const MotionCostOptions& base,
+                                 uint64_t states, bool anywhere)
+{
+  MotionCostOptions mo = base;
+  mo.drive.lattice_states = states;
+  mo.drive.lattice_observed_only = !anywhere;
+  costs = std::make_unique<MotionEdgeEvaluator>(model, mo);
+  bound = std::make_unique<MotionBoundCost>(*costs);
+  name = std::string("with the skid-steer lattice ") +
+         (anywhere ? "anywhere" : "past observed obstacles") + " (" + std::to_string(states) +
+         " states)";
+}
+
 }  // namespace asm_planner

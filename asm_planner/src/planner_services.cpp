@@ -223,20 +223,17 @@ bool PlannerNode::onReplan(asm_msgs::Replan::Request& req, asm_msgs::Replan::Res
         const double lattice_limit = replan_lattice_time_limit_ > 0
                                          ? std::min(replan_lattice_time_limit_, req.time_limit)
                                          : req.time_limit;
-        const std::string states = std::to_string(overrides_.replan_lattice_states) + " states";
-        GoalSession::LatticeFallback* near = s->replanFallback(false);
-        GoalSession::LatticeFallback* any = s->replanFallback(true);
-        for (GoalSession::LatticeFallback* f : {near, any})
+        LatticeFallback* near = s->replanFallback(false);
+        LatticeFallback* any = s->replanFallback(true);
+        for (LatticeFallback* f : {near, any})
           if (f)
-            recovery.addReplanFallback(ReplanFallback{
-                f->costs.get(), f->bound.get(), lattice_limit, replan_lattice_max_evaluations_,
-                std::string("with the skid-steer lattice ") +
-                    (f == near ? "past observed obstacles" : "anywhere") + " (" + states + ")"});
+            recovery.addReplanFallback(ReplanFallback{f->costs.get(), f->bound.get(), lattice_limit,
+                                                      replan_lattice_max_evaluations_, f->name});
         // The fallbacks' work, counted with the main evaluator's.
         auto lattice_work = [&](bool reused)
         {
           uint64_t n = 0;
-          for (GoalSession::LatticeFallback* f : {near, any})
+          for (LatticeFallback* f : {near, any})
             if (f)
               n += reused ? f->costs->reusedEvaluations() : f->costs->computedEvaluations();
           return n;

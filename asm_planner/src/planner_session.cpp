@@ -78,26 +78,21 @@ std::shared_ptr<GoalSession> makeSession(const GoalSpec& goal, const std::string
   return s;
 }
 
-GoalSession::LatticeFallback* GoalSession::replanFallback(bool anywhere)
+LatticeFallback* GoalSession::replanFallback(bool anywhere)
 {
   if (!motion || replan_lattice_states == 0 || motion->options().drive.lattice_states != 0 ||
       (anywhere && !replan_lattice_anywhere))
     return nullptr;
-  LatticeFallback& f = anywhere ? lattice_any : lattice_near;
-  if (!f.costs)
-  {
-    MotionCostOptions mo = motion->options();
-    mo.drive.lattice_states = replan_lattice_states;
-    mo.drive.lattice_observed_only = !anywhere;
-    f.costs = std::make_unique<MotionEdgeEvaluator>(*model, mo);
-    f.bound = std::make_unique<MotionBoundCost>(*f.costs);
-  }
+  std::unique_ptr<LatticeFallback>& f = anywhere ? lattice_any : lattice_near;
+  if (!f)
+    f = std::make_unique<LatticeFallback>(*model, motion->options(), replan_lattice_states,
+                                          anywhere);
   // Observed obstacles are only ever added, in the same order: the ones `f` lacks are the last
   // ones `motion` has.
   const std::vector<ObstacleSpec> known = motion->observedObstacles();
-  for (std::size_t k = f.costs->observedObstacles().size(); k < known.size(); ++k)
-    f.costs->addObstacle(known[k]);
-  return &f;
+  for (std::size_t k = f->costs->observedObstacles().size(); k < known.size(); ++k)
+    f->costs->addObstacle(known[k]);
+  return f.get();
 }
 
 }  // namespace node

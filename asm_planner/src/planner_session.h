@@ -47,15 +47,11 @@ struct GoalSession
   std::unique_ptr<GeometricProxyCost> proxy;
   std::unique_ptr<MotionEdgeEvaluator> motion;
   std::unique_ptr<MotionBoundCost> motion_bound;  ///< the optimistic model over `motion`
-  /// A re-plan fallback: `motion`'s options with the skid-steer lattice on (made at first use;
-  /// see GoalOverrides::replan_lattice_states), and its optimistic model.
-  struct LatticeFallback
-  {
-    std::unique_ptr<MotionEdgeEvaluator> costs;
-    std::unique_ptr<MotionBoundCost> bound;
-  };
-  LatticeFallback lattice_near;  ///< the lattice past observed obstacles only
-  LatticeFallback lattice_any;   ///< the lattice anywhere (GoalOverrides::replan_lattice_anywhere)
+  /// The re-plans' lattice fallbacks over `motion`'s options (made at first use; see
+  /// GoalOverrides::replan_lattice_states): past observed obstacles only, and anywhere
+  /// (GoalOverrides::replan_lattice_anywhere).
+  std::unique_ptr<LatticeFallback> lattice_near;
+  std::unique_ptr<LatticeFallback> lattice_any;
   uint64_t replan_lattice_states = 0;    ///< GoalOverrides::replan_lattice_states
   bool replan_lattice_anywhere = false;  ///< GoalOverrides::replan_lattice_anywhere
   std::vector<ObstacleSpec> observed;    ///< proxy: obstacles reported (the proxy ignores them)

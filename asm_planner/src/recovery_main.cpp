@@ -249,22 +249,16 @@ int main(int argc, char** argv)
 
   RecoveryPlanner recovery(*session.graph, costs, session.optimistic(), session.options);
   // As planner_node's fallbacks: the lattice past observed obstacles, then (if asked) anywhere.
-  std::vector<std::unique_ptr<MotionEdgeEvaluator>> fallbacks;
-  std::vector<std::unique_ptr<MotionBoundCost>> fallback_bounds;
+  std::vector<std::unique_ptr<LatticeFallback>> fallbacks;
   for (const bool anywhere : {false, true})
   {
     if (lattice_fallback == 0 || (anywhere && !lattice_anywhere))
       continue;
-    MotionCostOptions mo = session.motion->options();
-    mo.drive.lattice_states = lattice_fallback;
-    mo.drive.lattice_observed_only = !anywhere;
-    fallbacks.push_back(std::make_unique<MotionEdgeEvaluator>(model, mo));
-    fallback_bounds.push_back(std::make_unique<MotionBoundCost>(*fallbacks.back()));
-    recovery.addReplanFallback(ReplanFallback{
-        fallbacks.back().get(), fallback_bounds.back().get(), 0.0, lattice_evaluations,
-        std::string("with the skid-steer lattice ") +
-            (anywhere ? "anywhere" : "past observed obstacles") + " (" +
-            std::to_string(lattice_fallback) + " states)"});
+    fallbacks.push_back(std::make_unique<LatticeFallback>(model, session.motion->options(),
+                                                          lattice_fallback, anywhere));
+    recovery.addReplanFallback(ReplanFallback{fallbacks.back()->costs.get(),
+                                              fallbacks.back()->bound.get(), 0.0,
+                                              lattice_evaluations, fallbacks.back()->name});
   }
   Outcome outcome;
   Plan result_plan;

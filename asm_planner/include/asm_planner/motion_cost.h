@@ -165,4 +165,17 @@ class MotionBoundCost : public EdgeCostModel
   MotionEdgeEvaluator& motion_;
 };
 
+/// A re-plan fallback evaluator (RecoveryPlanner::addReplanFallback) made from a motion
+/// evaluator's options: the skid-steer lattice on, at most `states` per drive, past observed
+/// obstacles only (DriveOptions::lattice_observed_only) unless `anywhere`; with its optimistic
+/// model and its name in re-plan messages. planner_node's and the replan tool's fallbacks.
+struct LatticeFallback
+{
+  LatticeFallback(const AssemblyModel& model, const MotionCostOptions& base, uint64_t states,
+                  bool anywhere);
+  std::unique_ptr<MotionEdgeEvaluator> costs;
+  std::unique_ptr<MotionBoundCost> bound;  ///< over `costs`
+  std::string name;  ///< "with the skid-steer lattice past observed obstacles (N states)", ...
+};
+
 }  // namespace asm_planner
