@@ -33,6 +33,7 @@ add_library(asm_executive_core
   src/snapshot.cpp
   src/progress.cpp
   src/executive.cpp
+  src/lockstep.cpp
 )
 target_link_libraries(asm_executive_core ${YAML_CPP_LIBRARIES})
 
@@ -56,7 +57,7 @@ install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   foreach(t test_task_tree test_task_template test_task_template_docking test_executive_recovery
-            test_executive_contingency test_executive_safe_state test_in_flight)
+            test_executive_contingency test_executive_safe_state test_in_flight test_executive_lockstep)
     catkin_add_gtest(${t} test/${t}.cpp)
     target_link_libraries(${t} asm_executive_core ${GTEST_MAIN_LIBRARIES})
   endforeach()

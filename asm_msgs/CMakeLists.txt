@@ -26,6 +26,8 @@ add_message_files(FILES
   SimState.msg
   SimFault.msg
   SimFaultStatus.msg
+  LockstepStatus.msg
+  LockstepGrant.msg
 )
 add_service_files(FILES
   PlanAssembly.srv

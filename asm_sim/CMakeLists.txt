@@ -58,6 +58,7 @@ add_library(asm_sim_core
   src/manipulation.cpp
   src/faults.cpp
   src/plan_requests.cpp
+  src/lockstep.cpp
 )
 target_include_directories(asm_sim_core PUBLIC include ${ASM_PLANNER_CORE_INCLUDE_DIRS})
 target_include_directories(asm_sim_core SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})
@@ -101,6 +102,8 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(${t} asm_sim_core ${GTEST_MAIN_LIBRARIES})
     target_compile_definitions(${t} PRIVATE ${ASM_SIM_TEST_DEFS})
   endforeach()
+  catkin_add_gtest(test_sim_lockstep test/test_sim_lockstep.cpp)
+  target_link_libraries(test_sim_lockstep asm_sim_core ${GTEST_MAIN_LIBRARIES})
   catkin_add_gtest(test_fault_io test/test_fault_io.cpp)
   target_link_libraries(test_fault_io asm_sim_faults ${GTEST_MAIN_LIBRARIES})
   # lcm-gen's decode() reads msg_hash through a pointer GCC cannot follow.

@@ -15,6 +15,7 @@
   <arg name="seed" default="0" doc="simulator seed (slip, placement noise)"/>
   <arg name="real_time_factor" default="0" doc="simulator pacing while a behaviour runs (0: as fast as possible)"/>
   <arg name="pause_while_planning" default="true" doc="the simulated clock stands still while the planner answers a request (runs do not depend on how fast it plans)"/>
+  <arg name="lockstep" default="true" doc="the simulator steps in lockstep with the executive's ticks (asm_sim/README.md, &quot;Lockstep&quot;): a run with the same seed, faults and plan repeats itself exactly, whatever the machine's load (false: both run on their own, the simulator idling at real time)"/>
   <arg name="cost_model" default="motion" doc="planner edge cost: motion (OMPL drives the robot can follow) or proxy"/>
   <arg name="weight" default="2" doc="planner weighted A* (1: optimal; with the drive margin the four-square search takes 19-25 s at 2 with 2 threads on a 2-core machine)"/>
   <arg name="replan_base_fallback_after" default="0.5" doc="planner: a re-plan without a plan after this fraction of its time limit hands the rest to the base-graph method (a feasible plan fast; 0: off)"/>
@@ -44,6 +45,8 @@
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="pause_while_planning" value="$(arg pause_while_planning)"/>
     <param name="planner_busy_topic" value="/planner_node/busy"/>
+    <param name="lockstep" value="$(arg lockstep)"/>
+    <param name="lockstep_grant_topic" value="/executive/lockstep_grant"/>
     <param name="lcm_url" value="$(arg lcm_url)"/>
     <param name="fault_channel" value="$(arg fault_channel)"/>
     <!-- One square fiducial gives the full pose: a carried component shows the camera one face,
@@ -76,6 +79,8 @@
     <rosparam command="load" file="$(arg executive_config)"/>
     <param name="progress_file" value="$(arg progress_file)"/>
     <param name="operator" value="$(arg operator)"/>
+    <param name="lockstep" value="$(arg lockstep)"/>
+    <param name="lockstep_status_topic" value="/sim/lockstep_status"/>
   </node>
 
   <node if="$(eval faults != '')" pkg="asm_test" type="send_faults" name="send_faults" output="screen">

@@ -102,6 +102,11 @@ std::vector<NodeSnapshot> Executive::snapshot() const
   return tree_ ? snapshotTree(*tree_) : std::vector<NodeSnapshot>();
 }
 
+std::vector<uint8_t> Executive::signature() const
+{
+  return tree_ ? treeSignature(*tree_) : std::vector<uint8_t>();
+}
+
 Progress Executive::progress() const
 {
   if (!tree_)

@@ -11,12 +11,15 @@
 
 #include <actionlib/server/simple_action_server.h>
 #include <asm_msgs/AssembleStructureAction.h>
+#include <asm_msgs/LockstepGrant.h>
+#include <asm_msgs/LockstepStatus.h>
 #include <asm_msgs/SimState.h>
 #include <asm_msgs/TaskTree.h>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 
 #include "asm_executive/executive.h"
+#include "asm_executive/lockstep.h"
 #include "ros_behaviours.h"
 #include "ros_config.h"
 #include "ros_conversions.h"
@@ -77,6 +80,12 @@ class ExecutiveNode
     pnh_.param("actions/brace", bo.brace_action, bo.brace_action);
     pnh_.param("actions/reposition", bo.reposition_action, bo.reposition_action);
     pnh_.param("behaviour_server_timeout", bo.server_timeout, bo.server_timeout);
+    pnh_.param("lockstep", lockstep_, false);
+    pnh_.param("lockstep_slice", lockstep_slice_, 1.0);
+    pnh_.param("lockstep_wait", lockstep_wait_, 5.0);
+    std::string status_topic;
+    pnh_.param<std::string>("lockstep_status_topic", status_topic, "/sim/lockstep_status");
+    bo.lockstep = lockstep_;
     RosPlannerOptions po;
     pnh_.param("services/plan", po.plan_service, po.plan_service);
     pnh_.param("services/repair", po.repair_service, po.repair_service);
@@ -93,6 +102,11 @@ class ExecutiveNode
     if (po.timeout <= 0.0 || po.time_limit <= 0.0 || rate_ <= 0.0 || bo.server_timeout <= 0.0)
     {
       error = "~planner_timeout, ~plan_time_limit, ~rate and ~behaviour_server_timeout must be > 0";
+      return false;
+    }
+    if (lockstep_ && !(lockstep_slice_ > 0.0 && lockstep_wait_ > 0.0))
+    {
+      error = "~lockstep_slice and ~lockstep_wait must be > 0 (s)";
       return false;
     }
 
@@ -122,25 +136,37 @@ class ExecutiveNode
     server_->registerGoalCallback([this]() { onGoal(); });
     server_->registerPreemptCallback([this]() { onPreempt(); });
     server_->start();
+    // Last: the simulator stops for this executive once it sees the grant publisher.
+    if (lockstep_)
+    {
+      session_ = static_cast<uint64_t>(ros::WallTime::now().toNSec());
+      grant_pub_ = pnh_.advertise<asm_msgs::LockstepGrant>("lockstep_grant", 10);
+      status_sub_ = nh_.subscribe<asm_msgs::LockstepStatus>(
+          status_topic, 10,
+          boost::function<void(const asm_msgs::LockstepStatus::ConstPtr&)>(
+              [this](const asm_msgs::LockstepStatus::ConstPtr& m) {
+                turn_.onStatus(m->seq, m->stamp.toSec(), m->results_sent,
+                               ros::WallTime::now().toSec());
+              }),
+          ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
+    }
     return true;
   }
 
   /// Ticks until shutdown.
   void spin()
   {
-    ros::Rate rate(rate_);
-    while (ros::ok())
+    if (lockstep_)
+      spinLockstep();
+    else
     {
-      ros::spinOnce();
-      if (has_pending_)
+      ros::Rate rate(rate_);
+      while (ros::ok())
       {
-        has_pending_ = false;
-        startGoal(pending_goal_);
+        ros::spinOnce();
+        tickAll();
+        rate.sleep();
       }
-      if (active_)
-        tickOnce();
-      publishTree(false);
-      rate.sleep();
     }
     if (active_)
     {
@@ -150,6 +176,74 @@ class ExecutiveNode
   }
 
  private:
+  void tickAll()
+  {
+    if (has_pending_)
+    {
+      has_pending_ = false;
+      startGoal(pending_goal_);
+    }
+    if (active_)
+      tickOnce();
+    publishTree(false);
+  }
+
+  /// Ticks once per simulator stop and answers it with a grant (asm_sim/README.md, "Lockstep").
+  /// With no simulator in lockstep (no status publisher, or none for ~lockstep_wait), it ticks
+  /// at ~rate on ROS time.
+  void spinLockstep()
+  {
+    const double period = 1.0 / rate_;
+    ros::Time next_tick;
+    ros::WallTime last_grant;
+    while (ros::ok())
+    {
+      ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(1e-3));
+      const double wall = ros::WallTime::now().toSec();
+      const bool engaged =
+          status_sub_.getNumPublishers() > 0 && turn_.engaged(wall, lockstep_wait_);
+      if (!engaged)
+      {
+        const ros::Time now = ros::Time::now();
+        if (now >= next_tick)
+        {
+          tickAll();
+          next_tick = now + ros::Duration(period);
+        }
+        continue;
+      }
+      bool late = false;
+      const ActionCounts& counts = behaviours_->counts();
+      const LockstepTurn::Turn t = turn_.turn(ros::Time::now().toSec(), wall,
+                                              counts.results_received, lockstep_wait_, &late);
+      if (t == LockstepTurn::Turn::WAIT)
+        continue;
+
+      if (late)
+        ROS_WARN(
+            "executive: lockstep: the clock or the results of stop %u did not arrive in "
+            "%.1f s (wall): ticking anyway",
+            turn_.seq(), lockstep_wait_);
+      if (t == LockstepTurn::Turn::TICK)
+      {
+        // Nothing to assemble: let simulated time pass at about the wall clock's pace.
+        if (!active_ && !has_pending_)
+          ros::WallTime::sleepUntil(last_grant + ros::WallDuration(period));
+        tickAll();
+      }
+      asm_msgs::LockstepGrant g;
+      g.seq = turn_.seq();
+      g.session = session_;
+      g.until = ros::Time(turn_.stamp() + period);
+      g.run_until = ros::Time(turn_.stamp() + lockstep_slice_);
+      g.goals_sent = counts.goals_sent;
+      g.cancels_sent = counts.cancels_sent;
+      grant_pub_.publish(g);
+      last_grant = ros::WallTime::now();
+      turn_.answered(last_grant.toSec());
+    }
+  }
+
   void onGoal()
   {
     if (active_)
@@ -328,10 +422,24 @@ class ExecutiveNode
   /// Publishes the tree when it changed, or every 0.5 s, or when `force`.
   void publishTree(bool force)
   {
+    const ros::Time now = ros::Time::now();
+    const bool due = force || (now - last_tree_pub_).toSec() >= 0.5;
+    // The snapshot of a large tree takes milliseconds; ticks in lockstep wait for it. A retry
+    // can leave every status as it was: the counters and the world are in the signature too.
+    std::vector<uint8_t> signature = executive_->signature();
+    const WorldState& w = executive_->world();
+    const RecoveryCounters& rc = w.recoveries;
+    for (int v : {rc.contingency, rc.repair, rc.repair_succeeded, rc.replan, rc.replan_succeeded,
+                  rc.operator_requests, static_cast<int>(w.installed.size()), w.carried, w.braced,
+                  static_cast<int>(executive_->tree() ? executive_->tree()->generation() : 0)})
+      for (int b = 0; b < 4; ++b)
+        signature.push_back(static_cast<uint8_t>((v >> (8 * b)) & 0xff));
+    if (!due && signature == last_signature_)
+      return;
+    last_signature_ = std::move(signature);
     last_nodes_ = executive_->snapshot();
     const std::string text = snapshotToText(last_nodes_);
-    const ros::Time now = ros::Time::now();
-    if (!force && text == last_tree_text_ && (now - last_tree_pub_).toSec() < 0.5)
+    if (!due && text == last_tree_text_)
       return;
     asm_msgs::TaskTree t = toTaskTree(last_nodes_, executive_->world(), components_);
     t.header.stamp = now;
@@ -421,11 +529,18 @@ class ExecutiveNode
   bool robot_busy_ = true;
   std::string gripper_held_;
   double rate_ = 50.0;
+  bool lockstep_ = false;
+  double lockstep_slice_ = 1.0, lockstep_wait_ = 5.0;
+  uint64_t session_ = 0;
+  LockstepTurn turn_;
+  ros::Publisher grant_pub_;
+  ros::Subscriber status_sub_;
   bool active_ = false;
   bool has_pending_ = false;
   asm_msgs::AssembleStructureGoal pending_goal_;
   std::vector<NodeSnapshot> last_nodes_;
   std::string last_tree_text_;
+  std::vector<uint8_t> last_signature_;
   ros::Time last_tree_pub_;
   std::string last_saved_key_;
 };

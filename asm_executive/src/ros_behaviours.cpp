@@ -28,11 +28,13 @@ class ActionBehaviour : public Behaviour
   using Feedback = typename ActionT::_action_feedback_type::_feedback_type;
   using GoalBuilder = std::function<Goal(const BehaviourParams&)>;
 
-  ActionBehaviour(Client& client, std::string name, GoalBuilder build, double server_timeout)
+  ActionBehaviour(Client& client, std::string name, GoalBuilder build, double server_timeout,
+                  ActionCounts& counts)
       : client_(client),
         name_(std::move(name)),
         build_(std::move(build)),
-        server_timeout_(server_timeout)
+        server_timeout_(server_timeout),
+        counts_(counts)
   {
   }
 
@@ -108,7 +110,10 @@ class ActionBehaviour : public Behaviour
     {
       const auto s = client_.getState();
       if (!s.isDone())
+      {
         client_.cancelGoal();
+        ++counts_.cancels_sent;
+      }
     }
     done_ = true;
     final_ = BehaviourResult::failed(FailureType::PREEMPTED, name_ + " halted");
@@ -127,6 +132,7 @@ class ActionBehaviour : public Behaviour
                        live->pose = fromPose2D(f->robot_pose);
                        live->has_pose = true;
                      });
+    ++counts_.goals_sent;
     sent_ = true;
     return true;
   }
@@ -162,6 +168,7 @@ class ActionBehaviour : public Behaviour
   std::string name_;
   GoalBuilder build_;
   double server_timeout_;
+  ActionCounts& counts_;
   Goal goal_;
   bool sent_ = false;
   bool done_ = false;
@@ -279,26 +286,77 @@ asm_msgs::RepositionGoal repositionGoal(const BehaviourParams& p)
 }
 }  // namespace
 
+/// Lockstep: before the clients, a subscriber without a callback's work on each result topic.
+/// The first subscriber of a topic sets its transport: with TCP_NODELAY, Nagle's algorithm
+/// does not hold back the small result messages lockstep waits for.
+struct NoDelayResults
+{
+  explicit NoDelayResults(const RosBehaviourOptions& o)
+  {
+    if (!o.lockstep)
+      return;
+    add<asm_msgs::GotoActionResult>(o.goto_action);
+    add<asm_msgs::AlignActionResult>(o.align_action);
+    add<asm_msgs::ManipulateActionResult>(o.manipulate_action);
+    add<asm_msgs::BraceActionResult>(o.brace_action);
+    add<asm_msgs::RepositionActionResult>(o.reposition_action);
+  }
+  template <class ResultT>
+  void add(const std::string& action)
+  {
+    ros::NodeHandle nh;
+    subs.push_back(nh.subscribe<ResultT>(action + "/result", 0,
+                                         boost::function<void(const typename ResultT::ConstPtr&)>(
+                                             [](const typename ResultT::ConstPtr&) {}),
+                                         ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
+  }
+  std::vector<ros::Subscriber> subs;
+};
+
 struct RosBehaviourFactory::Clients
 {
-  explicit Clients(const RosBehaviourOptions& o)
-      : go(o.goto_action, true),
-        align(o.align_action, true),
-        manipulate(o.manipulate_action, true),
-        brace(o.brace_action, true),
-        reposition(o.reposition_action, true)
+  Clients(const RosBehaviourOptions& o, ActionCounts& counts)
+      : no_delay(o),
+        go(o.goto_action, !o.lockstep),
+        align(o.align_action, !o.lockstep),
+        manipulate(o.manipulate_action, !o.lockstep),
+        brace(o.brace_action, !o.lockstep),
+        reposition(o.reposition_action, !o.lockstep)
   {
+    if (!o.lockstep)
+      return;
+    // After the clients' own subscriptions to the same topics, on the same (global) queue: a
+    // counted result has been handled by its client.
+    ros::NodeHandle nh;
+    countResults<asm_msgs::GotoActionResult>(nh, o.goto_action, counts);
+    countResults<asm_msgs::AlignActionResult>(nh, o.align_action, counts);
+    countResults<asm_msgs::ManipulateActionResult>(nh, o.manipulate_action, counts);
+    countResults<asm_msgs::BraceActionResult>(nh, o.brace_action, counts);
+    countResults<asm_msgs::RepositionActionResult>(nh, o.reposition_action, counts);
   }
+
+  template <class ResultT>
+  void countResults(ros::NodeHandle& nh, const std::string& action, ActionCounts& counts)
+  {
+    subs.push_back(nh.subscribe<ResultT>(action + "/result", 0,
+                                         [&counts](const typename ResultT::ConstPtr&)
+                                         { ++counts.results_received; }));
+  }
+
+  NoDelayResults no_delay;  ///< first: it sets the result topics' transport
   actionlib::SimpleActionClient<asm_msgs::GotoAction> go;
   actionlib::SimpleActionClient<asm_msgs::AlignAction> align;
   actionlib::SimpleActionClient<asm_msgs::ManipulateAction> manipulate;
   actionlib::SimpleActionClient<asm_msgs::BraceAction> brace;
   actionlib::SimpleActionClient<asm_msgs::RepositionAction> reposition;
+  std::vector<ros::Subscriber> subs;
 };
 
 RosBehaviourFactory::RosBehaviourFactory(const RosBehaviourOptions& options,
                                          const ComponentMap& components)
-    : options_(options), components_(components), clients_(std::make_unique<Clients>(options))
+    : options_(options),
+      components_(components),
+      clients_(std::make_unique<Clients>(options, counts_))
 {
 }
 
@@ -308,41 +366,44 @@ std::unique_ptr<Behaviour> RosBehaviourFactory::create(BehaviourKind kind)
 {
   const double t = options_.server_timeout;
   Clients& c = *clients_;
+  ActionCounts& n = counts_;
   switch (kind)
   {
     case BehaviourKind::GOTO:
       return std::make_unique<ActionBehaviour<asm_msgs::GotoAction>>(c.go, options_.goto_action,
-                                                                     gotoGoal, t);
+                                                                     gotoGoal, t, n);
     case BehaviourKind::ALIGN:
       return std::make_unique<ActionBehaviour<asm_msgs::AlignAction>>(
-          c.align, options_.align_action, alignGoal, t);
+          c.align, options_.align_action, alignGoal, t, n);
     case BehaviourKind::MANIPULATE:
       return std::make_unique<ActionBehaviour<asm_msgs::ManipulateAction>>(
-          c.manipulate, options_.manipulate_action, manipulateGoal, t);
+          c.manipulate, options_.manipulate_action, manipulateGoal, t, n);
     case BehaviourKind::BRACE:
     case BehaviourKind::RELEASE_BRACE:
       return std::make_unique<ActionBehaviour<asm_msgs::BraceAction>>(
-          c.brace, options_.brace_action, braceGoal, t);
+          c.brace, options_.brace_action, braceGoal, t, n);
     case BehaviourKind::REPOSITION:
       return std::make_unique<ActionBehaviour<asm_msgs::RepositionAction>>(
-          c.reposition, options_.reposition_action, repositionGoal, t);
+          c.reposition, options_.reposition_action, repositionGoal, t, n);
     case BehaviourKind::RETURN_COMPONENT:
       return std::make_unique<SequenceBehaviour>(
           std::make_unique<ActionBehaviour<asm_msgs::GotoAction>>(c.go, options_.goto_action,
-                                                                  gotoGoal, t),
+                                                                  gotoGoal, t, n),
           std::make_unique<ActionBehaviour<asm_msgs::ManipulateAction>>(
-              c.manipulate, options_.manipulate_action, manipulateGoal, t));
+              c.manipulate, options_.manipulate_action, manipulateGoal, t, n));
   }
   return nullptr;
 }
 
 void RosBehaviourFactory::cancelAll()
 {
+  // One cancel message per client.
   clients_->go.cancelAllGoals();
   clients_->align.cancelAllGoals();
   clients_->manipulate.cancelAllGoals();
   clients_->brace.cancelAllGoals();
   clients_->reposition.cancelAllGoals();
+  counts_.cancels_sent += 5;
 }
 
 }  // namespace asm_executive

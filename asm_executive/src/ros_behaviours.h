@@ -5,8 +5,10 @@
 /// state is read in poll(), which the node calls from its tick loop.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <actionlib/client/simple_action_client.h>
 #include <asm_msgs/AlignAction.h>
@@ -39,6 +41,18 @@ struct RosBehaviourOptions
   std::string reposition_action = "sim/reposition";
   /// Wall-clock seconds a behaviour waits for its server before it fails UNAVAILABLE.
   double server_timeout = 5.0;
+  /// Lockstep with the simulator: the clients run on the node's callback queue (no spin thread),
+  /// so a result is in its client once the node's loop has handled it, and the factory counts
+  /// goals and cancels sent and results received.
+  bool lockstep = false;
+};
+
+/// Messages of the behaviour actions, counted for lockstep (totals since the node started).
+struct ActionCounts
+{
+  uint32_t goals_sent = 0;
+  uint32_t cancels_sent = 0;
+  uint32_t results_received = 0;  ///< every result message on the actions' result topics
 };
 
 /// Creates action-client behaviours. The clients are made once (one per action) and shared by
@@ -53,11 +67,14 @@ class RosBehaviourFactory : public BehaviourFactory
   std::unique_ptr<Behaviour> create(BehaviourKind kind) override;
   /// Cancels every goal the clients track (shutdown, preemption).
   void cancelAll();
+  /// What the clients sent and received (counted with RosBehaviourOptions::lockstep).
+  const ActionCounts& counts() const { return counts_; }
 
  private:
   struct Clients;
   RosBehaviourOptions options_;
   const ComponentMap& components_;
+  ActionCounts counts_;  ///< before clients_, which count into it
   std::unique_ptr<Clients> clients_;
 };
 

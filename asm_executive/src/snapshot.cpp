@@ -32,7 +32,26 @@ void visit(const Task& task, int parent, int depth, const std::string& recovery_
     if (const Task* r = h->recoveryTask())
       visit(*r, self, depth + 1, h->name(), out);
 }
+void sign(const Task& task, std::vector<uint8_t>& out)
+{
+  out.push_back(static_cast<uint8_t>(static_cast<int>(task.status()) * 2 + task.handlerWaiting()));
+  for (std::size_t i = 0; i < task.childCount(); ++i)
+    sign(task.child(i), out);
+  for (const auto& h : task.handlers())
+    if (const Task* r = h->recoveryTask())
+    {
+      out.push_back(0xff);  // a recovery subtree begins
+      sign(*r, out);
+    }
+}
 }  // namespace
+
+std::vector<uint8_t> treeSignature(const Task& root)
+{
+  std::vector<uint8_t> out;
+  sign(root, out);
+  return out;
+}
 
 std::vector<NodeSnapshot> snapshotTree(const Task& root)
 {

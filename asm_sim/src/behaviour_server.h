@@ -55,6 +55,7 @@ class BehaviourServer : public ServerBase
       server_.setPreempted(r, text);
     else
       server_.setAborted(r, text);
+    node_.noteResultSent();
     node_.goalEnded(this, state);
   }
 

@@ -10,6 +10,10 @@
 #include <thread>
 
 #include <actionlib/server/simple_action_server.h>
+#include <actionlib_msgs/GoalID.h>
+#include <asm_msgs/LockstepGrant.h>
+#include <asm_msgs/LockstepStatus.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
 #include <std_msgs/Bool.h>
@@ -57,8 +61,33 @@ void SimNode::addServer(
   const std::string timeout = name + "/status_list_timeout";
   if (!pnh_.hasParam(timeout))
     pnh_.setParam(timeout, 120.0);
+  using ActionGoal = typename ActionT::_action_goal_type;
+  if (params_.lockstep)
+  {
+    // The first subscriber of a topic sets its transport: without TCP_NODELAY, Nagle's
+    // algorithm holds back small goal messages for milliseconds, and lockstep waits for each.
+    count_subs_.push_back(
+        pnh_.subscribe<ActionGoal>(name + "/goal", 0,
+                                   boost::function<void(const typename ActionGoal::ConstPtr&)>(
+                                       [](const typename ActionGoal::ConstPtr&) {}),
+                                   ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
+    count_subs_.push_back(pnh_.subscribe<actionlib_msgs::GoalID>(
+        name + "/cancel", 0,
+        boost::function<void(const actionlib_msgs::GoalID::ConstPtr&)>(
+            [](const actionlib_msgs::GoalID::ConstPtr&) {}),
+        ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
+  }
   servers_.push_back(
       std::make_unique<BehaviourServer<ActionT>>(pnh_, name, *this, kind, reject_code, start));
+  if (!params_.lockstep)
+    return;
+  // Subscribed after the server, so on the same topic and queue the server's callback runs
+  // first: once a message is counted, the server has handled it.
+  count_subs_.push_back(pnh_.subscribe<ActionGoal>(
+      name + "/goal", 0, [this](const typename ActionGoal::ConstPtr&) { ++goals_received_; }));
+  count_subs_.push_back(pnh_.subscribe<actionlib_msgs::GoalID>(
+      name + "/cancel", 0,
+      [this](const actionlib_msgs::GoalID::ConstPtr&) { ++cancels_received_; }));
 }
 
 bool SimNode::start()
@@ -84,6 +113,26 @@ bool SimNode::start()
   state_pub_ = pnh_.advertise<asm_msgs::SimState>("state", 1, true);
   markers_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 1, true);
   faults_pub_ = pnh_.advertise<asm_msgs::SimFaultStatus>("faults", 1, true);
+  if (params_.lockstep)
+  {
+    lockstep_pub_ = pnh_.advertise<asm_msgs::LockstepStatus>("lockstep_status", 1, true);
+    grant_sub_ = nh_.subscribe<asm_msgs::LockstepGrant>(
+        params_.lockstep_grant_topic, 10,
+        boost::function<void(const asm_msgs::LockstepGrant::ConstPtr&)>(
+            [this](const asm_msgs::LockstepGrant::ConstPtr& m)
+            {
+              LockstepGrant g;
+              g.seq = m->seq;
+              g.session = m->session;
+              g.until = m->until.toSec();
+              g.run_until = m->run_until.toSec();
+              g.goals_sent = m->goals_sent;
+              g.cancels_sent = m->cancels_sent;
+              if (gate_.offer(g, goals_received_, cancels_received_))
+                wait_since_ = wallNow();
+            }),
+        ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
+  }
 
   // A Goto while carrying turns the held component to the approach its last waypoint stands on
   // (ManipulateGoal GRASP names no approach).
@@ -143,12 +192,14 @@ bool SimNode::start()
                                           world_.startReposition(repositionRequest(g));
                                           return true;
                                         });
-  ROS_INFO("sim: %d components, seed %d, dt %g s, real-time factor %s, faults on LCM %s %s",
-           world_.model().size(), params_.seed, params_.dt,
-           params_.real_time_factor > 0 ? std::to_string(params_.real_time_factor).c_str()
-                                        : "as fast as possible",
-           params_.lcm_url.empty() ? "off" : params_.lcm_url.c_str(),
-           params_.fault_channel.c_str());
+  ROS_INFO(
+      "sim: %d components, seed %d, dt %g s, real-time factor %s, faults on LCM %s %s, "
+      "lockstep %s",
+      world_.model().size(), params_.seed, params_.dt,
+      params_.real_time_factor > 0 ? std::to_string(params_.real_time_factor).c_str()
+                                   : "as fast as possible",
+      params_.lcm_url.empty() ? "off" : params_.lcm_url.c_str(), params_.fault_channel.c_str(),
+      params_.lockstep ? ("with grants on " + params_.lockstep_grant_topic).c_str() : "off");
   return true;
 }
 
@@ -177,9 +228,9 @@ void SimNode::goalEnded(ServerBase* server, const BehaviourState& state)
   ended_ = true;
 }
 
-void SimNode::pollIo()
+void SimNode::pollIo(double wait)
 {
-  ros::spinOnce();
+  ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(wait));
   if (lcm_)
     while (lcm_->handleTimeout(0) > 0)
     {
@@ -322,10 +373,100 @@ bool SimNode::plannerHolds() const
   return planner_busy_ && planner_busy_sub_ && planner_busy_sub_.getNumPublishers() > 0;
 }
 
+void SimNode::stepOnce(bool busy)
+{
+  const double before = wallNow();
+  world_.step(params_.dt);
+  if (busy)
+  {
+    busy_wall_ += wallNow() - before;
+    busy_sim_ += params_.dt;
+  }
+  afterStep(wallNow());
+}
+
+void SimNode::publishStop()
+{
+  // /clock first: the executive ticks only once its clock has reached the stop.
+  publishClock();
+  last_clock_ = wallNow();
+  asm_msgs::LockstepStatus m;
+  m.seq = gate_.stop();
+  m.stamp = ros::Time(world_.time());
+  m.step = static_cast<uint64_t>(world_.stepCount());
+  m.behaviour_running = world_.behaviour().running();
+  m.goals_received = goals_received_;
+  m.cancels_received = cancels_received_;
+  m.results_sent = results_sent_;
+  lockstep_pub_.publish(m);
+  wait_since_ = wallNow();
+}
+
+bool SimNode::lockstepTurn()
+{
+  if (grant_sub_.getNumPublishers() == 0)
+  {
+    gate_.reset();  // no executive: step freely; the next one gets a fresh stop
+    lockstep_free_ = false;
+    return false;
+  }
+  if (!gate_.waiting())
+    publishStop();
+  // Blocks until a callback (the grant) arrives, at most 1 ms: no busy wait beside the planner.
+  pollIo(1e-3);
+  const double now = wallNow();
+  const bool ready = gate_.granted() && gate_.arrived(goals_received_, cancels_received_);
+  if (!ready)
+  {
+    if (plannerHolds())
+      wait_since_ = now;  // the executive waits for the planner: so does the clock
+    if (now - wait_since_ < params_.lockstep_timeout && !lockstep_free_)
+    {
+      // Stopped, but still seen: a resuming executive reads the gripper from sim/state while
+      // it holds the grant back.
+      if (now - last_state_ >= 0.1)
+      {
+        state_pub_.publish(stateMsg(world_, ros::Time(world_.time())));
+        last_state_ = now;
+      }
+      return true;
+    }
+    if (!lockstep_free_)
+      ROS_WARN("sim: lockstep: %s stop %u for %.1f s (wall): stepping freely until the next grant",
+               gate_.granted() ? "the goals and cancels of the grant did not arrive at"
+                               : "no grant answered",
+               gate_.seq(), now - wait_since_);
+    lockstep_free_ = true;
+    if (!gate_.granted())
+      return false;  // step freely, keep waiting for a grant of this stop
+  }
+  lockstep_free_ = false;
+  const LockstepGrant grant = gate_.take();
+  const uint32_t results = results_sent_;
+  bool busy = world_.behaviour().running();
+  do
+  {
+    // ~real_time_factor paces the steps as it does without lockstep (rviz); idle steps are
+    // paced only then: otherwise the executive's grants pace them.
+    const double rate = busy                             ? params_.real_time_factor
+                        : params_.real_time_factor > 0.0 ? params_.idle_real_time_factor
+                                                         : 0.0;
+    const double now_wall = wallNow();
+    const double at = pacer_.next(now_wall, params_.dt, rate);
+    if (at > now_wall)
+      std::this_thread::sleep_for(std::chrono::duration<double>(at - now_wall));
+    stepOnce(busy);
+    busy = world_.behaviour().running();
+  } while (results_sent_ == results && world_.time() < LockstepGate::target(grant, busy) - 1e-9);
+  return true;
+}
+
 int SimNode::run()
 {
   while (ros::ok())
   {
+    if (params_.lockstep && lockstepTurn())
+      continue;
     double now = wallNow();
     bool busy = world_.behaviour().running();
     if (!busy || now - last_io_ >= 1e-3)
@@ -343,20 +484,13 @@ int SimNode::run()
     const double at = pacer_.next(now, params_.dt, rate);
     if (at > now)
       std::this_thread::sleep_for(std::chrono::duration<double>(at - now));
-    const double before = wallNow();
-    world_.step(params_.dt);
-    if (busy)
-    {
-      busy_wall_ += wallNow() - before;
-      busy_sim_ += params_.dt;
-    }
-    afterStep(wallNow());
+    stepOnce(busy);
   }
   ROS_INFO(
       "sim: %ld steps, %.1f s simulated; behaviours ran %.1f simulated s in %.3f s of "
-      "stepping (real-time factor %.3g)",
+      "stepping (real-time factor %.3g); %u lockstep stops",
       world_.stepCount(), world_.time(), busy_sim_, busy_wall_,
-      busy_wall_ > 0 ? busy_sim_ / busy_wall_ : 0.0);
+      busy_wall_ > 0 ? busy_sim_ / busy_wall_ : 0.0, gate_.seq());
   return 0;
 }
 
@@ -378,6 +512,14 @@ int main(int argc, char** argv)
   pnh.param("state_sim_period", p.state_sim_period, 0.0);
   pnh.param("pause_while_planning", p.pause_while_planning, false);
   pnh.param<std::string>("planner_busy_topic", p.planner_busy_topic, p.planner_busy_topic);
+  pnh.param("lockstep", p.lockstep, false);
+  pnh.param<std::string>("lockstep_grant_topic", p.lockstep_grant_topic, p.lockstep_grant_topic);
+  pnh.param("lockstep_timeout", p.lockstep_timeout, p.lockstep_timeout);
+  if (p.lockstep && !(p.lockstep_timeout > 0.0))
+  {
+    ROS_FATAL("sim: ~lockstep_timeout: %g must be > 0 (wall s)", p.lockstep_timeout);
+    return 2;
+  }
   if (p.align_min_visible < 1)
   {
     ROS_FATAL("sim: ~align_min_visible: %d must be >= 1", p.align_min_visible);

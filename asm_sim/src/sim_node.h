@@ -13,6 +13,7 @@
 
 #include "asm_planner/goal.h"
 #include "asm_sim/fault_io.h"
+#include "asm_sim/lockstep.h"
 #include "asm_sim/sim_report.h"
 #include "sim_ros.h"
 
@@ -36,6 +37,13 @@ struct SimNodeParams
   /// simulated time, so faults and timeouts do not depend on how fast the planner was.
   bool pause_while_planning = false;
   std::string planner_busy_topic = "/planner_node/busy";
+  /// Lockstep with the executive (README, "Lockstep"): while a grant publisher is connected the
+  /// simulator stops after each grant, publishes ~lockstep_status and waits for the next grant.
+  bool lockstep = false;
+  std::string lockstep_grant_topic = "/executive/lockstep_grant";
+  /// Wall s without an answer (and without a busy planner) before the simulator steps on freely
+  /// until the next grant: an executive that died or hangs does not stop the clock.
+  double lockstep_timeout = 5.0;
 };
 
 class SimNode;
@@ -73,6 +81,8 @@ class SimNode
   void goalEnded(ServerBase* server, const BehaviourState& state);
   /// Align is starting: remember the belief (Align moves world -> odom, not odom -> base_link).
   void noteAlignStart() { align_start_belief_ = world_.odomPose(); }
+  /// A server published a result (counted for the lockstep status).
+  void noteResultSent() { ++results_sent_; }
 
  private:
   template <class ActionT>
@@ -80,7 +90,13 @@ class SimNode
       const std::string& name, BehaviourKind kind, ResultCode reject_code,
       std::function<bool(const typename ActionT::_action_goal_type::_goal_type&, std::string&)>
           start);
-  void pollIo();
+  /// ROS callbacks (waiting up to `wait` wall s for the first) and LCM messages.
+  void pollIo(double wait = 0.0);
+  /// One turn of lockstep: waits for, or steps under, a grant. False when the loop must step
+  /// freely instead (no executive connected, or it has not answered for ~lockstep_timeout).
+  bool lockstepTurn();
+  void publishStop();
+  void stepOnce(bool busy);
   /// True when the clock stands still (SimNodeParams::pause_while_planning).
   bool plannerHolds() const;
   void afterStep(double wall_now);
@@ -111,6 +127,13 @@ class SimNode
          last_markers_ = -1.0, last_feedback_ = -1.0;
   double busy_wall_ = 0.0, busy_sim_ = 0.0;
   double last_state_sim_ = 0.0;  ///< simulated time of the last sim/state
+  LockstepGate gate_;
+  ros::Publisher lockstep_pub_;
+  ros::Subscriber grant_sub_;
+  std::vector<ros::Subscriber> count_subs_;  ///< goal and cancel messages, counted
+  uint32_t goals_received_ = 0, cancels_received_ = 0, results_sent_ = 0;
+  double wait_since_ = 0.0;     ///< wall time the current stop began, or its grant arrived
+  bool lockstep_free_ = false;  ///< stepping freely after ~lockstep_timeout
 };
 
 }  // namespace asm_sim

@@ -60,6 +60,8 @@ class Executive
   const AssembleStructure* tree() const { return tree_.get(); }
   /// Flat snapshot of the tree (empty before load).
   std::vector<NodeSnapshot> snapshot() const;
+  /// treeSignature() of the tree (empty before load).
+  std::vector<uint8_t> signature() const;
   /// Current progress (installed set, plan steps, next step).
   Progress progress() const;
 

@@ -2,6 +2,7 @@
 /// A flat, serialisable view of the task tree (for the later `~task_tree` topic and show_tree).
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,6 +29,10 @@ struct NodeSnapshot
 
 /// The tree under `root`, depth-first, including handlers' recovery subtrees.
 std::vector<NodeSnapshot> snapshotTree(const Task& root);
+/// Each node's status and waiting flag, in snapshotTree()'s order, with no text: when it is
+/// unchanged, so is the snapshot but for handler counters and failures, which change only
+/// with a status. Cheap enough for every tick; a snapshot of a large tree is not.
+std::vector<uint8_t> treeSignature(const Task& root);
 /// Indented text, one node a line: "  InstallComponent [RUNNING] ... | last failure: ...".
 std::string snapshotToText(const std::vector<NodeSnapshot>& nodes);
 /// Number of nodes with `status`.

@@ -1,0 +1,88 @@
+/// @file test_executive_lockstep.cpp
+/// The executive's lockstep turn: it ticks once per simulator stop, and only when its clock
+/// has reached the stop and every result the simulator sent has arrived.
+#include <gtest/gtest.h>
+
+#include "asm_executive/lockstep.h"
+
+using namespace asm_executive;
+using Turn = LockstepTurn::Turn;
+
+TEST(LockstepTurn, NothingToAnswerBeforeAStatus)
+{
+  LockstepTurn t;
+  EXPECT_FALSE(t.hasStatus());
+  EXPECT_EQ(t.turn(0.0, 0.0, 0, 5.0), Turn::WAIT);
+}
+
+TEST(LockstepTurn, TheFirstStatusIsAnsweredWithoutATick)
+{
+  LockstepTurn t;
+  // Two results were sent before this executive counted any: they are never waited for.
+  t.onStatus(3, 10.0, 2, 100.0);
+  EXPECT_TRUE(t.pending());
+  EXPECT_EQ(t.turn(0.0, 100.0, 0, 5.0), Turn::HELLO) << "even with the clock behind";
+  t.answered(0.0);
+  EXPECT_FALSE(t.pending());
+  EXPECT_EQ(t.turn(10.0, 100.0, 0, 5.0), Turn::WAIT) << "answered already";
+  t.onStatus(4, 10.02, 2, 100.1);
+  EXPECT_EQ(t.turn(10.02, 100.1, 0, 5.0), Turn::TICK);
+}
+
+TEST(LockstepTurn, WaitsForTheClockAndTheResults)
+{
+  LockstepTurn t;
+  t.onStatus(1, 1.0, 0, 0.0);
+  ASSERT_EQ(t.turn(1.0, 0.0, 0, 5.0), Turn::HELLO);
+  t.answered(0.0);
+  // The stop after a behaviour ended: one result sent.
+  t.onStatus(2, 7.5, 1, 1.0);
+  EXPECT_EQ(t.turn(7.4, 1.0, 1, 5.0), Turn::WAIT) << "/clock is behind the stop";
+  EXPECT_EQ(t.turn(7.5, 1.0, 0, 5.0), Turn::WAIT) << "the result is on its way";
+  EXPECT_EQ(t.turn(7.5, 1.0, 1, 5.0), Turn::TICK);
+  t.answered(0.0);
+  EXPECT_EQ(t.seq(), 2u);
+  EXPECT_DOUBLE_EQ(t.stamp(), 7.5);
+}
+
+TEST(LockstepTurn, TicksLateRatherThanHang)
+{
+  LockstepTurn t;
+  t.onStatus(1, 1.0, 0, 0.0);
+  t.turn(1.0, 0.0, 0, 5.0);
+  t.answered(0.0);
+  t.onStatus(2, 2.0, 1, 10.0);
+  bool late = true;
+  EXPECT_EQ(t.turn(2.0, 14.9, 0, 5.0, &late), Turn::WAIT);
+  EXPECT_FALSE(late);
+  EXPECT_EQ(t.turn(2.0, 15.1, 0, 5.0, &late), Turn::TICK) << "the result never came";
+  EXPECT_TRUE(late);
+}
+
+TEST(LockstepTurn, OlderOrRepeatedStatusesAreIgnored)
+{
+  LockstepTurn t;
+  t.onStatus(5, 5.0, 0, 0.0);
+  t.turn(5.0, 0.0, 0, 5.0);
+  t.answered(0.0);
+  t.onStatus(5, 5.0, 0, 1.0);
+  EXPECT_FALSE(t.pending()) << "the same stop again (a latched status on reconnect)";
+  t.onStatus(4, 4.0, 0, 1.0);
+  EXPECT_FALSE(t.pending()) << "an older stop";
+  EXPECT_EQ(t.seq(), 5u);
+  t.onStatus(6, 6.0, 0, 2.0);
+  EXPECT_TRUE(t.pending());
+}
+
+TEST(LockstepTurn, EngagedFromTheAnswerNotFromTheStatus)
+{
+  LockstepTurn t;
+  EXPECT_FALSE(t.engaged(0.0, 5.0)) << "no status yet";
+  t.onStatus(1, 1.0, 0, 0.0);
+  EXPECT_TRUE(t.engaged(100.0, 5.0)) << "a status waits for its answer, however long";
+  t.turn(1.0, 0.0, 0, 5.0);
+  // The tick on it waited 135 s for the planner; the next stop comes after the answer.
+  t.answered(135.0);
+  EXPECT_TRUE(t.engaged(135.1, 5.0));
+  EXPECT_FALSE(t.engaged(140.1, 5.0)) << "no next stop 5 s after the answer: the simulator is gone";
+}
