@@ -105,7 +105,10 @@ AssembleComponent::AssembleComponent(const StepParams& step, int index, TaskTemp
 void AssembleComponent::applyRepair(const StepParams& step,
                                     const std::vector<StepParams>& following)
 {
+  std::vector<Pose2D> along =
+      step_.carried_along.empty() ? step_.install_path : step_.carried_along;
   step_ = step;
+  step_.carried_along = std::move(along);
   ++repairs_;
   rebuildUnfinished();
   if (!following.empty() && following_sink_)

@@ -42,8 +42,10 @@ ReplanQuery makeReplanQuery(const WorldState& world, const StepParams* failed,
     q.impassable.push_back(ImpassableEdge{failed->source, failed->component, -1});
   if (failed && world.carried >= 0 && world.carried == failed->component)
   {
-    // Holding the step's component: somewhere on its install drive, or at its end.
-    q.retrace = failed->install_path;
+    // Holding the step's component: somewhere on its install drive, or at its end. After a
+    // repair, on the drive as first planned: the repaired one starts where the robot stopped
+    // (a turn in place there, say), and backing out along it goes nowhere.
+    q.retrace = failed->carried_along.empty() ? failed->install_path : failed->carried_along;
     q.retrace_approach = failed->approach;
   }
   if (failure && failure->obstacle)

@@ -158,6 +158,38 @@ TEST_F(RecoveryTest, RepairCanReparameteriseTheFollowingSteps)
   EXPECT_DOUBLE_EQ(p.waypoints[0].x, 9.0);
 }
 
+TEST_F(RecoveryTest, AfterARepairTheReplanBacksOutAlongTheDriveAsFirstPlanned)
+{
+  // Campaign run 6: the carrying drive stopped in a turn; the repairs planned a turn in place
+  // from there, which stopped too. Backing out along the repaired drive (a few centimetres
+  // from where the robot stood) found no way; the drive it came along is the plan's.
+  auto ex = make();
+  factory_.add(INSTALL_GOTO_C1, Script::fail(FailureType::BLOCKED), 100);
+  int repairs = 0;
+  planner_.on_repair = [this, &repairs](int step, const Failure&)
+  {
+    RepairAnswer a;
+    a.code = OutcomeCode::SUCCESS;
+    a.step = plan_.steps[static_cast<std::size_t>(step)];
+    a.step->install_path = {Pose2D{5.0 + repairs, 5.0, 2.4}, Pose2D{5.0 + repairs, 5.0, 0.8}};
+    ++repairs;
+    return a;
+  };
+  replanToGoal();
+  run(*ex);
+  ASSERT_GE(repairs, 1);
+  ASSERT_GE(planner_.replan_calls, 1);
+  const std::vector<Pose2D>& planned = plan_.steps[1].install_path;
+  const std::vector<Pose2D>& retrace = planner_.replan_queries[0].retrace;
+  ASSERT_EQ(retrace.size(), planned.size());
+  for (std::size_t i = 0; i < planned.size(); ++i)
+  {
+    EXPECT_EQ(retrace[i].x, planned[i].x);
+    EXPECT_EQ(retrace[i].y, planned[i].y);
+    EXPECT_EQ(retrace[i].yaw, planned[i].yaw);
+  }
+}
+
 TEST_F(RecoveryTest, NoRepairReplansWithSetupTasksFirst)
 {
   auto ex = make();

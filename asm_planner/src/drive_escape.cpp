@@ -25,6 +25,100 @@ geometry::OrientedBox planar(const WorldBox& b, double shrink)
 }
 }  // namespace
 
+/// How deep a start pose in collision overlaps what it touches, and whether a pose goes no
+/// deeper. The check is planar and per object: what the start overlaps may be overlapped no
+/// deeper than at the start (the robot shrunk by that overlap stays clear of it), anything else
+/// not at all. (Shrinking against everything would let a turn swing a corner into a wall that a
+/// robot standing in truth a few centimetres off would hit.)
+class DrivePlanner::StartOverlap
+{
+ public:
+  StartOverlap(const MotionWorld& w, const Pose2D& start, double most)
+      : w_(w), held_(w.scene().carried)
+  {
+    for (std::size_t i = 0; i < w.objects().size(); ++i)
+    {
+      if (!w.counts(static_cast<int>(i)))
+        continue;
+      const WorldObject& o = w.objects()[i];
+      boxes_.push_back(planar(o.box, 0.0));
+      carried_counts_.push_back(w.countsForCarried(static_cast<int>(i)));
+      grow_.push_back(w.isFixed(static_cast<int>(i)) ? w.fixedClearance() : 0.0);
+    }
+    stuck_.assign(boxes_.size(), 0);
+    for (std::size_t i = 0; i < boxes_.size(); ++i)
+      stuck_[i] = hits(start, i, 0.0);
+    while (overlap_ <= most + 1e-9 && !clearOfStuck(start, overlap_))
+      overlap_ += ESCAPE_SHRINK;
+    within_ = overlap_ <= most + 1e-9;
+  }
+
+  /// True when the start overlaps what it touches by at most the `most` it was built with.
+  bool within() const { return within_; }
+  /// True when `p` is in the room, overlaps what the start overlaps no deeper, and touches
+  /// nothing else.
+  bool clear(const Pose2D& p) const
+  {
+    const Rect& room = w_.model().goal().environment.bounds;
+    if (p.x < room.min[0] || p.x > room.max[0] || p.y < room.min[1] || p.y > room.max[1])
+      return false;
+    for (std::size_t i = 0; i < boxes_.size(); ++i)
+      if (hits(p, i, stuck_[i] ? overlap_ : 0.0))
+        return false;
+    return true;
+  }
+
+ private:
+  bool hits(const Pose2D& p, std::size_t i, double shrink) const
+  {
+    if (geometry::overlap(planar(w_.robotBox(p), shrink - grow_[i]), boxes_[i]))
+      return true;
+    // The world grows the carried component's true size by the clearance (not its shrunk one).
+    const double carried_shrink = grow_[i] > 0.0 ? shrink - grow_[i] : shrink + CARRY_MARGIN;
+    return held_.component >= 0 && carried_counts_[i] &&
+           geometry::overlap(planar(w_.carriedBox(p, held_), carried_shrink), boxes_[i]);
+  }
+  bool clearOfStuck(const Pose2D& p, double shrink) const
+  {
+    for (std::size_t i = 0; i < boxes_.size(); ++i)
+      if (stuck_[i] && hits(p, i, shrink))
+        return false;
+    return true;
+  }
+
+  const MotionWorld& w_;
+  CarriedComponent held_;
+  std::vector<geometry::OrientedBox> boxes_;
+  std::vector<char> carried_counts_;
+  std::vector<double> grow_;  // the world's fixed clearance round walls and obstacles
+  std::vector<char> stuck_;
+  double overlap_ = 0.0;
+  bool within_ = false;
+};
+
+std::size_t DrivePlanner::firstCollision(const std::vector<Pose2D>& path) const
+{
+  std::size_t i = 1;
+  if (!path.empty() && !poseFree(path.front()) && options_.escape_distance > 0.0)
+  {
+    // Left as an escape is: no deeper into what the start overlaps, until a pose is free.
+    const StartOverlap overlap(world_, path.front(), options_.escape_overlap);
+    if (!overlap.within())
+      return 1;
+    for (; i < path.size() && !poseFree(path[i - 1]); ++i)
+    {
+      const int n = std::max(1, steps(path[i - 1], path[i], options_.resolution));
+      for (int k = 1; k <= n; ++k)
+        if (!overlap.clear(interpolate(path[i - 1], path[i], static_cast<double>(k) / n)))
+          return i;
+    }
+  }
+  for (; i < path.size(); ++i)
+    if (!motionFree(path[i - 1], path[i]))
+      return i;
+  return 0;
+}
+
 std::vector<std::vector<Pose2D>> DrivePlanner::escapes(const Pose2D& start, std::size_t most) const
 {
   struct Move
@@ -53,57 +147,10 @@ std::vector<std::vector<Pose2D>> DrivePlanner::escapes(const Pose2D& start, std:
     }
   std::stable_sort(moves.begin(), moves.end(),
                    [](const Move& a, const Move& b) { return a.effort < b.effort - 1e-9; });
-  // The check is planar and per object: what the start overlaps may be overlapped no deeper
-  // than at the start (the robot shrunk by that overlap stays clear of it), anything else not
-  // at all. (Shrinking against everything would let a turn swing a corner into a wall that a
-  // robot standing in truth a few centimetres off would hit.)
-  const MotionWorld& w = world_;
-  const CarriedComponent& held = w.scene().carried;
-  std::vector<geometry::OrientedBox> boxes;
-  std::vector<char> carried_counts;
-  std::vector<double> grow;  // the world's fixed clearance round walls and obstacles
-  for (std::size_t i = 0; i < w.objects().size(); ++i)
-  {
-    if (!w.counts(static_cast<int>(i)))
-      continue;
-    const WorldObject& o = w.objects()[i];
-    boxes.push_back(planar(o.box, 0.0));
-    carried_counts.push_back(w.countsForCarried(static_cast<int>(i)));
-    grow.push_back(w.isFixed(static_cast<int>(i)) ? w.fixedClearance() : 0.0);
-  }
-  auto hits = [&](const Pose2D& p, std::size_t i, double shrink)
-  {
-    if (geometry::overlap(planar(w.robotBox(p), shrink - grow[i]), boxes[i]))
-      return true;
-    // The world grows the carried component's true size by the clearance (not its shrunk one).
-    const double carried_shrink = grow[i] > 0.0 ? shrink - grow[i] : shrink + CARRY_MARGIN;
-    return held.component >= 0 && carried_counts[i] &&
-           geometry::overlap(planar(w.carriedBox(p, held), carried_shrink), boxes[i]);
-  };
-  std::vector<char> stuck(boxes.size(), 0);
-  for (std::size_t i = 0; i < boxes.size(); ++i)
-    stuck[i] = hits(start, i, 0.0);
-  double overlap = 0.0;
-  auto clear_of_stuck = [&](const Pose2D& p, double shrink)
-  {
-    for (std::size_t i = 0; i < boxes.size(); ++i)
-      if (stuck[i] && hits(p, i, shrink))
-        return false;
-    return true;
-  };
-  while (overlap <= options_.escape_overlap + 1e-9 && !clear_of_stuck(start, overlap))
-    overlap += ESCAPE_SHRINK;
+  const StartOverlap overlap(world_, start, options_.escape_overlap);
   std::vector<std::vector<Pose2D>> found;
-  if (overlap > options_.escape_overlap + 1e-9)
+  if (!overlap.within())
     return found;
-  auto clear = [&](const Pose2D& p)
-  {
-    for (std::size_t i = 0; i < boxes.size(); ++i)
-      if (hits(p, i, stuck[i] ? overlap : 0.0))
-        return false;
-    return true;
-  };
-  const Rect& room = w.model().goal().environment.bounds;
   auto goes_no_deeper = [&](const Pose2D& a, const Pose2D& b)
   {
     const double turn = std::remainder(b.yaw - a.yaw, 2.0 * M_PI);
@@ -112,9 +159,7 @@ std::vector<std::vector<Pose2D>> DrivePlanner::escapes(const Pose2D& start, std:
     for (int i = 1; i <= n; ++i)
     {
       const double t = static_cast<double>(i) / n;
-      const Pose2D p{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.yaw + t * turn};
-      if (p.x < room.min[0] || p.x > room.max[0] || p.y < room.min[1] || p.y > room.max[1] ||
-          !clear(p))
+      if (!overlap.clear({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.yaw + t * turn}))
         return false;
     }
     return true;

@@ -201,10 +201,8 @@ EdgeCost MotionEdgeEvaluator::evaluateRetrace(const Word* state, const Pose2D& f
   scene.carried =
       CarriedComponent{carried, MotionWorld::carriedYaw(impl_->model, carried, approach)};
   w->world->setScene(scene);
-  std::size_t bad = 0;
-  for (std::size_t i = 1; i < path.size() && bad == 0; ++i)
-    if (!w->planner->motionFree(path[i - 1], path[i]))
-      bad = i;
+  // The robot stopped against what it touched: the way back out starts in collision.
+  const std::size_t bad = w->planner->firstCollision(path);
   const double clearance =
       bad ? 0.0 : w->planner->pathClearance(path, impl_->options.drive.clearance_cap);
   impl_->release(std::move(w));

@@ -154,6 +154,31 @@ TEST(DrivePlanner, EscapesAStartPoseDriftPutInCollision)
       << none.reason;
 }
 
+TEST(DrivePlanner, APathOutOfAStartInCollisionIsCheckedAsAnEscape)
+{
+  // The base 5 cm into a crate at its rear-left corner (as above): forward and on leaves the
+  // crate and is free; a clockwise turn swings that corner deeper into it and is not; from a
+  // free start, the first colliding motion is named.
+  GoalSpec g = lattice(1, 1);
+  g.environment.obstacles.push_back(box("crate", 2.65, 9.95, 0.4, 0.2));
+  g.environment.obstacles.push_back(box("post", 6.0, 9.5, 0.3, 0.3));
+  const AssemblyModel m(g);
+  MotionWorld world(m);
+  world.setScene({nullptr, -1, {}});
+  DrivePlanner planner(world);
+  const Pose2D start{3.0, 9.5, 0.0};
+  ASSERT_FALSE(planner.poseFree(start));
+  ASSERT_FALSE(planner.motionFree(start, {3.5, 9.5, 0.0}));  // the strict check refuses it
+  EXPECT_EQ(planner.firstCollision({start, {3.5, 9.5, 0.0}, {4.5, 9.5, 0.0}}), 0u);
+  EXPECT_EQ(planner.firstCollision({start, {3.0, 9.5, -0.3}}), 1u) << "deeper into the crate";
+  EXPECT_EQ(planner.firstCollision({start, {3.5, 9.5, 0.0}, {7.0, 9.5, 0.0}}), 2u)
+      << "out of the crate, then into the post";
+  EXPECT_EQ(planner.firstCollision({{3.5, 9.5, 0.0}, {4.5, 9.5, 0.0}, {7.0, 9.5, 0.0}}), 2u);
+  EXPECT_EQ(planner.firstCollision({{3.5, 9.5, 0.0}, {4.5, 9.5, 0.0}}), 0u);
+  // Deeper than escape_overlap (10 cm) is refused at once.
+  EXPECT_EQ(planner.firstCollision({{3.0, 9.75, 0.0}, {3.5, 9.75, 0.0}}), 1u);
+}
+
 TEST(DrivePlanner, WithTheMarginNoTurnSweepsACornerToAWall)
 {
   // Campaign run 28: the robot stood 2 cm from the east wall (a base corner 2 cm off it),

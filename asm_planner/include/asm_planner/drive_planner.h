@@ -209,6 +209,11 @@ class DrivePlanner
   bool poseFree(const Pose2D& pose) const;
   /// True when the interpolated motion a -> b is free (a itself is not checked).
   bool motionFree(const Pose2D& a, const Pose2D& b) const;
+  /// The first motion path[i-1] -> path[i] of `path` that collides, as i; 0 when none does. A
+  /// start in collision (a robot stopped against what it touched) may be left as an escape
+  /// leaves it (DriveOptions::escape_distance): the motions until the first free pose go no
+  /// deeper into what the start overlaps, at most escape_overlap, and touch nothing else.
+  std::size_t firstCollision(const std::vector<Pose2D>& path) const;
   /// min(cap, smallest base clearance at samples every `clearance_step` along the path).
   double pathClearance(const std::vector<Pose2D>& path, double cap) const;
 
@@ -233,6 +238,7 @@ class DrivePlanner
 
  private:
   struct Impl;
+  class StartOverlap;
 
   /// plan() with at most `tries` escapes from a start in collision, beginning with the escape
   /// `first` (modulo their number).

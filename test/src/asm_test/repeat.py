@@ -1,7 +1,8 @@
 """Whether two run records describe the same run: what the simulator and the executive did,
 step for step, with times counted from the first behaviour (the assembly goal itself arrives
 at a wall-clock moment). Sampled quantities of the record (the trace, the poses the monitor
-read when a fault fired, the ends it saw) are left out: they are the monitor's, not the run's."""
+read when a fault fired, the ends it saw, the times at which it saw a recovery counted in the
+task tree, whose messages it may drop) are left out: they are the monitor's, not the run's."""
 import re
 
 _GOAL_NUMBER = re.compile(r'-(\d+)-[0-9.]+$')
@@ -15,7 +16,7 @@ def _goal_order(b):
 def signature(rec):
     """The run's facts in a comparable form: behaviours in the order they were sent (kind,
     start, code, message, component), faults (type, when they fired, what they did), recovery
-    events, the final components and the result."""
+    events in order (level and failure), the final components and the result."""
     behaviours = sorted(rec.get('behaviours', []), key=_goal_order)
     t0 = behaviours[0]['start'] if behaviours else 0.0
 
@@ -28,8 +29,7 @@ def signature(rec):
         'faults': [(f['id'], f['type'], f['fired'], f['applied'], f['expired'], f.get('effect'),
                     t(f['fire_time']) if f.get('fired') else None)
                    for f in rec.get('faults', [])],
-        'recovery_events': [(t(e['time']), e['level'], e['failure'])
-                            for e in rec.get('recovery_events', [])],
+        'recovery_events': [(e['level'], e['failure']) for e in rec.get('recovery_events', [])],
         'final_components': [(c['id'], c['location'], [round(v, 4) for v in c['pose']])
                              for c in rec.get('final_components', [])],
         'result': (rec.get('result') or {}).get('name'),
