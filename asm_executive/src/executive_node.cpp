@@ -145,7 +145,7 @@ class ExecutiveNode
           status_topic, 10,
           boost::function<void(const asm_msgs::LockstepStatus::ConstPtr&)>(
               [this](const asm_msgs::LockstepStatus::ConstPtr& m) {
-                turn_.onStatus(m->seq, m->stamp.toSec(), m->results_sent,
+                turn_.onStatus(m->seq, m->stamp.toSec(), m->results, m->stepped_freely,
                                ros::WallTime::now().toSec());
               }),
           ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());

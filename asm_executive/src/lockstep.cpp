@@ -3,7 +3,8 @@
 
 namespace asm_executive
 {
-void LockstepTurn::onStatus(uint32_t seq, double stamp, uint32_t results_sent, double wall_now)
+void LockstepTurn::onStatus(uint32_t seq, double stamp, uint32_t results, bool stepped_freely,
+                            double wall_now)
 {
   if (has_status_ && seq == seq_)
     return;
@@ -14,7 +15,8 @@ void LockstepTurn::onStatus(uint32_t seq, double stamp, uint32_t results_sent, d
   has_status_ = true;
   seq_ = seq;
   stamp_ = stamp;
-  results_sent_ = results_sent;
+  results_ = results;
+  stepped_freely_ = stepped_freely;
   status_wall_ = wall_now;
 }
 
@@ -25,21 +27,26 @@ LockstepTurn::Turn LockstepTurn::turn(double ros_now, double wall_now, uint32_t 
     *late = false;
   if (!pending())
     return Turn::WAIT;
-  if (!has_base_)
+  if (!hello_)
   {
-    // Results sent before this executive counted (another session's, or before it subscribed)
-    // are never waited for.
-    has_base_ = true;
-    base_ = static_cast<int64_t>(results_sent_) - results_received;
+    // The first status: what came before is another executive's (or no one's).
+    hello_ = true;
+    taken_ = results_received;
     return Turn::HELLO;
   }
-  const bool clock = ros_now >= stamp_ - 1e-9;
-  if (clock && static_cast<int64_t>(results_received) + base_ >= results_sent_)
+  // The results of this stop were published after the previous one was taken, and each one
+  // reaches this executive unless the simulator stepped while no one was answering.
+  const bool results = stepped_freely_ || results_received - taken_ >= results_;
+  if (ros_now >= stamp_ - 1e-9 && results)
+  {
+    taken_ = results_received;
     return Turn::TICK;
+  }
   if (wall_now - status_wall_ < wait_limit)
     return Turn::WAIT;
   if (late)
     *late = true;
+  taken_ = results_received;
   return Turn::TICK;
 }
 

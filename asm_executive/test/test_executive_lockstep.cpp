@@ -1,6 +1,7 @@
 /// @file test_executive_lockstep.cpp
 /// The executive's lockstep turn: it ticks once per simulator stop, and only when its clock
-/// has reached the stop and every result the simulator sent has arrived.
+/// has reached the stop and every result the simulator published since the previous stop has
+/// arrived.
 #include <gtest/gtest.h>
 
 #include "asm_executive/lockstep.h"
@@ -18,40 +19,61 @@ TEST(LockstepTurn, NothingToAnswerBeforeAStatus)
 TEST(LockstepTurn, TheFirstStatusIsAnsweredWithoutATick)
 {
   LockstepTurn t;
-  // Two results were sent before this executive counted any: they are never waited for.
-  t.onStatus(3, 10.0, 2, 100.0);
+  // Two results went to another executive before this one counted any: never waited for.
+  t.onStatus(3, 10.0, 2, false, 100.0);
   EXPECT_TRUE(t.pending());
   EXPECT_EQ(t.turn(0.0, 100.0, 0, 5.0), Turn::HELLO) << "even with the clock behind";
-  t.answered(0.0);
+  t.answered(100.0);
   EXPECT_FALSE(t.pending());
   EXPECT_EQ(t.turn(10.0, 100.0, 0, 5.0), Turn::WAIT) << "answered already";
-  t.onStatus(4, 10.02, 2, 100.1);
+  t.onStatus(4, 10.02, 0, false, 100.1);
   EXPECT_EQ(t.turn(10.02, 100.1, 0, 5.0), Turn::TICK);
 }
 
-TEST(LockstepTurn, WaitsForTheClockAndTheResults)
+TEST(LockstepTurn, WaitsForTheClockAndTheResultsOfTheStop)
 {
   LockstepTurn t;
-  t.onStatus(1, 1.0, 0, 0.0);
-  ASSERT_EQ(t.turn(1.0, 0.0, 0, 5.0), Turn::HELLO);
+  t.onStatus(1, 1.0, 0, true, 0.0);
+  ASSERT_EQ(t.turn(1.0, 0.0, 4, 5.0), Turn::HELLO);  // 4 results of before: not this one's
   t.answered(0.0);
-  // The stop after a behaviour ended: one result sent.
-  t.onStatus(2, 7.5, 1, 1.0);
-  EXPECT_EQ(t.turn(7.4, 1.0, 1, 5.0), Turn::WAIT) << "/clock is behind the stop";
-  EXPECT_EQ(t.turn(7.5, 1.0, 0, 5.0), Turn::WAIT) << "the result is on its way";
-  EXPECT_EQ(t.turn(7.5, 1.0, 1, 5.0), Turn::TICK);
-  t.answered(0.0);
+  // The stop after a behaviour ended: one result published since the previous stop.
+  t.onStatus(2, 7.5, 1, false, 1.0);
+  EXPECT_EQ(t.turn(7.4, 1.0, 5, 5.0), Turn::WAIT) << "/clock is behind the stop";
+  EXPECT_EQ(t.turn(7.5, 1.0, 4, 5.0), Turn::WAIT) << "the result is on its way";
+  EXPECT_EQ(t.turn(7.5, 1.0, 5, 5.0), Turn::TICK);
+  t.answered(1.0);
   EXPECT_EQ(t.seq(), 2u);
   EXPECT_DOUBLE_EQ(t.stamp(), 7.5);
+  // Counted from the stop taken: the next stop's result is a new one.
+  t.onStatus(3, 8.5, 1, false, 2.0);
+  EXPECT_EQ(t.turn(8.5, 2.0, 5, 5.0), Turn::WAIT);
+  EXPECT_EQ(t.turn(8.5, 2.0, 6, 5.0), Turn::TICK);
+}
+
+TEST(LockstepTurn, AfterFreeSteppingItDoesNotWaitForResultsItMayHaveMissed)
+{
+  // The executive restarted: the latched status it answered first was the old executive's
+  // stop; the simulator stepped on freely meanwhile and its next stop counts results that
+  // went to no one.
+  LockstepTurn t;
+  t.onStatus(220, 200.0, 0, false, 0.0);
+  ASSERT_EQ(t.turn(200.0, 0.0, 0, 5.0), Turn::HELLO);
+  t.answered(0.0);
+  t.onStatus(221, 208.0, 3, true, 0.5);
+  EXPECT_EQ(t.turn(208.0, 0.5, 0, 5.0), Turn::TICK);
+  t.answered(0.5);
+  t.onStatus(222, 209.0, 1, false, 0.6);
+  EXPECT_EQ(t.turn(209.0, 0.6, 0, 5.0), Turn::WAIT) << "granted steps: their result counts";
+  EXPECT_EQ(t.turn(209.0, 0.6, 1, 5.0), Turn::TICK);
 }
 
 TEST(LockstepTurn, TicksLateRatherThanHang)
 {
   LockstepTurn t;
-  t.onStatus(1, 1.0, 0, 0.0);
+  t.onStatus(1, 1.0, 0, false, 0.0);
   t.turn(1.0, 0.0, 0, 5.0);
   t.answered(0.0);
-  t.onStatus(2, 2.0, 1, 10.0);
+  t.onStatus(2, 2.0, 1, false, 10.0);
   bool late = true;
   EXPECT_EQ(t.turn(2.0, 14.9, 0, 5.0, &late), Turn::WAIT);
   EXPECT_FALSE(late);
@@ -62,15 +84,15 @@ TEST(LockstepTurn, TicksLateRatherThanHang)
 TEST(LockstepTurn, OlderOrRepeatedStatusesAreIgnored)
 {
   LockstepTurn t;
-  t.onStatus(5, 5.0, 0, 0.0);
+  t.onStatus(5, 5.0, 0, false, 0.0);
   t.turn(5.0, 0.0, 0, 5.0);
   t.answered(0.0);
-  t.onStatus(5, 5.0, 0, 1.0);
+  t.onStatus(5, 5.0, 0, false, 1.0);
   EXPECT_FALSE(t.pending()) << "the same stop again (a latched status on reconnect)";
-  t.onStatus(4, 4.0, 0, 1.0);
+  t.onStatus(4, 4.0, 0, false, 1.0);
   EXPECT_FALSE(t.pending()) << "an older stop";
   EXPECT_EQ(t.seq(), 5u);
-  t.onStatus(6, 6.0, 0, 2.0);
+  t.onStatus(6, 6.0, 0, false, 2.0);
   EXPECT_TRUE(t.pending());
 }
 
@@ -78,7 +100,7 @@ TEST(LockstepTurn, EngagedFromTheAnswerNotFromTheStatus)
 {
   LockstepTurn t;
   EXPECT_FALSE(t.engaged(0.0, 5.0)) << "no status yet";
-  t.onStatus(1, 1.0, 0, 0.0);
+  t.onStatus(1, 1.0, 0, false, 0.0);
   EXPECT_TRUE(t.engaged(100.0, 5.0)) << "a status waits for its answer, however long";
   t.turn(1.0, 0.0, 0, 5.0);
   // The tick on it waited 135 s for the planner; the next stop comes after the answer.

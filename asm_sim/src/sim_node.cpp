@@ -397,7 +397,10 @@ void SimNode::publishStop()
   m.behaviour_running = world_.behaviour().running();
   m.goals_received = goals_received_;
   m.cancels_received = cancels_received_;
-  m.results_sent = results_sent_;
+  m.results = results_window_;
+  m.stepped_freely = stepped_freely_;
+  results_window_ = 0;
+  stepped_freely_ = false;
   lockstep_pub_.publish(m);
   wait_since_ = wallNow();
 }
@@ -408,6 +411,7 @@ bool SimNode::lockstepTurn()
   {
     gate_.reset();  // no executive: step freely; the next one gets a fresh stop
     lockstep_free_ = false;
+    stepped_freely_ = true;
     return false;
   }
   if (!gate_.waiting())
@@ -438,7 +442,10 @@ bool SimNode::lockstepTurn()
                gate_.seq(), now - wait_since_);
     lockstep_free_ = true;
     if (!gate_.granted())
+    {
+      stepped_freely_ = true;
       return false;  // step freely, keep waiting for a grant of this stop
+    }
   }
   lockstep_free_ = false;
   const LockstepGrant grant = gate_.take();

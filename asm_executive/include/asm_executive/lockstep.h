@@ -21,11 +21,15 @@ class LockstepTurn
     TICK,   ///< tick, then answer
   };
 
-  /// A status arrived (`wall_now`: wall s). Older or repeated numbers are ignored.
-  void onStatus(uint32_t seq, double stamp, uint32_t results_sent, double wall_now);
-  /// What to do, with the ROS clock at `ros_now` and `results_received` results so far. A
-  /// status that is not ready after `wait_limit` wall s is ticked on anyway, with `late` set.
-  /// (/clock and the results come on other connections than the status, and may come later.)
+  /// A status arrived (`wall_now`: wall s): stop `seq` at `stamp`, `results` published since
+  /// the previous stop, `stepped_freely` when not every step since was granted. Older or
+  /// repeated numbers are ignored.
+  void onStatus(uint32_t seq, double stamp, uint32_t results, bool stepped_freely, double wall_now);
+  /// What to do, with the ROS clock at `ros_now` and `results_received` results received so far
+  /// (a running total). A status that is not ready after `wait_limit` wall s is ticked on
+  /// anyway, with `late` set. (/clock and the results come on other connections than the
+  /// status, and may come later.) HELLO and TICK take the status: the next one's results are
+  /// counted from here.
   Turn turn(double ros_now, double wall_now, uint32_t results_received, double wait_limit,
             bool* late = nullptr);
   /// The newest status is answered, at `wall_now`.
@@ -51,10 +55,10 @@ class LockstepTurn
   double statusWall() const { return status_wall_; }
 
  private:
-  bool has_status_ = false, has_answered_ = false, has_base_ = false;
-  uint32_t seq_ = 0, answered_ = 0, results_sent_ = 0;
+  bool has_status_ = false, has_answered_ = false, hello_ = false, stepped_freely_ = false;
+  uint32_t seq_ = 0, answered_ = 0, results_ = 0;
   double stamp_ = 0.0, status_wall_ = 0.0, answered_wall_ = 0.0;
-  int64_t base_ = 0;  ///< results the simulator sent that this executive never counts
+  uint32_t taken_ = 0;  ///< results received when the previous status was taken
 };
 
 }  // namespace asm_executive
