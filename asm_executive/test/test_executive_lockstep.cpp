@@ -9,6 +9,19 @@
 using namespace asm_executive;
 using Turn = LockstepTurn::Turn;
 
+namespace
+{
+/// A turn that has answered its first status, stop `seq` at `stamp` (the HELLO).
+LockstepTurn helloAnswered(uint32_t seq, double stamp)
+{
+  LockstepTurn t;
+  t.onStatus(seq, stamp, 0, false, 0.0);
+  EXPECT_EQ(t.turn(stamp, 0.0, 0, 5.0), Turn::HELLO);
+  t.answered(0.0);
+  return t;
+}
+}  // namespace
+
 TEST(LockstepTurn, NothingToAnswerBeforeAStatus)
 {
   LockstepTurn t;
@@ -69,10 +82,7 @@ TEST(LockstepTurn, AfterFreeSteppingItDoesNotWaitForResultsItMayHaveMissed)
 
 TEST(LockstepTurn, TicksLateRatherThanHang)
 {
-  LockstepTurn t;
-  t.onStatus(1, 1.0, 0, false, 0.0);
-  t.turn(1.0, 0.0, 0, 5.0);
-  t.answered(0.0);
+  LockstepTurn t = helloAnswered(1, 1.0);
   t.onStatus(2, 2.0, 1, false, 10.0);
   bool late = true;
   EXPECT_EQ(t.turn(2.0, 14.9, 0, 5.0, &late), Turn::WAIT);
@@ -83,10 +93,7 @@ TEST(LockstepTurn, TicksLateRatherThanHang)
 
 TEST(LockstepTurn, OlderOrRepeatedStatusesAreIgnored)
 {
-  LockstepTurn t;
-  t.onStatus(5, 5.0, 0, false, 0.0);
-  t.turn(5.0, 0.0, 0, 5.0);
-  t.answered(0.0);
+  LockstepTurn t = helloAnswered(5, 5.0);
   t.onStatus(5, 5.0, 0, false, 1.0);
   EXPECT_FALSE(t.pending()) << "the same stop again (a latched status on reconnect)";
   t.onStatus(4, 4.0, 0, false, 1.0);
