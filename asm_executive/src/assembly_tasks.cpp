@@ -105,8 +105,11 @@ AssembleComponent::AssembleComponent(const StepParams& step, int index, TaskTemp
 void AssembleComponent::applyRepair(const StepParams& step,
                                     const std::vector<StepParams>& following)
 {
-  std::vector<Pose2D> along =
-      step_.carried_along.empty() ? step_.install_path : step_.carried_along;
+  // Repaired while carrying: the robot is somewhere on the install drive it began with. (A
+  // repair before the grasp changes the drive the robot will begin with.)
+  std::vector<Pose2D> along;
+  if (world_.carried == step_.component)
+    along = step_.carried_along.empty() ? step_.install_path : step_.carried_along;
   step_ = step;
   step_.carried_along = std::move(along);
   ++repairs_;

@@ -190,6 +190,37 @@ TEST_F(RecoveryTest, AfterARepairTheReplanBacksOutAlongTheDriveAsFirstPlanned)
   }
 }
 
+TEST_F(RecoveryTest, ARepairBeforeTheGraspChangesTheDriveToBackOutAlong)
+{
+  // The retrieve drive was repaired, with a new install drive: that is the one the robot
+  // carries along, and the one a re-plan backs out along.
+  auto ex = make();
+  factory_.add("RetrieveComponent/Goto/c1", Script::fail(FailureType::BLOCKED), 3);
+  factory_.add(INSTALL_GOTO_C1, Script::fail(FailureType::BLOCKED), 100);
+  const std::vector<Pose2D> repaired{Pose2D{1.0, 2.0, 0.0}, Pose2D{3.0, 2.0, 0.0}};
+  int repairs = 0;
+  planner_.on_repair = [this, &repairs, &repaired](int step, const Failure&)
+  {
+    RepairAnswer a;
+    if (repairs++ > 0)
+    {
+      a.code = OutcomeCode::NO_REPAIR;
+      return a;
+    }
+    a.code = OutcomeCode::SUCCESS;
+    a.step = plan_.steps[static_cast<std::size_t>(step)];
+    a.step->install_path = repaired;
+    return a;
+  };
+  replanToGoal();
+  run(*ex);
+  ASSERT_GE(planner_.replan_calls, 1);
+  const std::vector<Pose2D>& retrace = planner_.replan_queries[0].retrace;
+  ASSERT_EQ(retrace.size(), repaired.size());
+  EXPECT_EQ(retrace[0].x, repaired[0].x);
+  EXPECT_EQ(retrace[1].x, repaired[1].x);
+}
+
 TEST_F(RecoveryTest, NoRepairReplansWithSetupTasksFirst)
 {
   auto ex = make();

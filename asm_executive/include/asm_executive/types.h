@@ -55,9 +55,9 @@ struct StepParams
   Pose2D storage;                     ///< the component's storage slot (world): where it is grasped
   std::vector<Pose2D> retrieve_path;  ///< Goto waypoints to the pick pose (world)
   std::vector<Pose2D> install_path;   ///< Goto waypoints, carrying, to the approach pose (world)
-  /// The carrying drive as planned before the first repair of this step: a repaired drive
-  /// begins where the robot stopped, so backing out (ReplanQuery::retrace) follows this one.
-  /// Empty until a repair.
+  /// The carrying drive as planned before the first repair made while carrying: a repaired
+  /// drive begins where the robot stopped, so backing out (ReplanQuery::retrace) follows this
+  /// one. Empty until such a repair.
   std::vector<Pose2D> carried_along;
   std::vector<int> retrieve_markers;  ///< marker ids Align must see at the storage slot
   std::vector<int> install_markers;   ///< marker ids Align must see at the approach pose
