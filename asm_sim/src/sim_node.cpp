@@ -449,7 +449,7 @@ bool SimNode::lockstepTurn()
   }
   lockstep_free_ = false;
   const LockstepGrant grant = gate_.take();
-  const uint32_t results = results_sent_;
+  const uint32_t results = results_window_;  // reset only when the next stop is published
   bool busy = world_.behaviour().running();
   do
   {
@@ -464,7 +464,7 @@ bool SimNode::lockstepTurn()
       std::this_thread::sleep_for(std::chrono::duration<double>(at - now_wall));
     stepOnce(busy);
     busy = world_.behaviour().running();
-  } while (results_sent_ == results && world_.time() < LockstepGate::target(grant, busy) - 1e-9);
+  } while (results_window_ == results && world_.time() < LockstepGate::target(grant, busy) - 1e-9);
   return true;
 }
 

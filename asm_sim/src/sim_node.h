@@ -82,7 +82,7 @@ class SimNode
   /// Align is starting: remember the belief (Align moves world -> odom, not odom -> base_link).
   void noteAlignStart() { align_start_belief_ = world_.odomPose(); }
   /// A server published a result (counted for the lockstep status).
-  void noteResultSent() { ++results_sent_, ++results_window_; }
+  void noteResultSent() { ++results_window_; }
 
  private:
   template <class ActionT>
@@ -131,7 +131,7 @@ class SimNode
   ros::Publisher lockstep_pub_;
   ros::Subscriber grant_sub_;
   std::vector<ros::Subscriber> count_subs_;  ///< goal and cancel messages, counted
-  uint32_t goals_received_ = 0, cancels_received_ = 0, results_sent_ = 0;
+  uint32_t goals_received_ = 0, cancels_received_ = 0;
   uint32_t results_window_ = 0;  ///< results published since the last stop
   bool stepped_freely_ = true;   ///< steps since the last stop that no grant allowed
   double wait_since_ = 0.0;      ///< wall time the current stop began, or its grant arrived

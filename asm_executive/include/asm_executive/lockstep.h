@@ -51,8 +51,6 @@ class LockstepTurn
   uint32_t seq() const { return seq_; }
   /// Simulated time of the newest status.
   double stamp() const { return stamp_; }
-  /// Wall time the newest status arrived.
-  double statusWall() const { return status_wall_; }
 
  private:
   bool has_status_ = false, has_answered_ = false, hello_ = false, stepped_freely_ = false;
