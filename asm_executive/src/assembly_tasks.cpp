@@ -165,6 +165,8 @@ void AssembleComponent::annotateFailure(Failure& failure, std::size_t child) con
   failure.step = index_;
   failure.component_id = step_.component_id;
   failure.carrying = world_.carried >= 0 && world_.carried == step_.component;
+  failure.structure_dx = world_.structure_dx;
+  failure.structure_dy = world_.structure_dy;
   if (failure.subtask.empty())
     failure.subtask = subTaskName(static_cast<SubTaskKind>(child));
 }

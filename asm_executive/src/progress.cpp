@@ -2,6 +2,7 @@
 /// Progress as YAML (yaml-cpp).
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -185,6 +186,8 @@ Progress makeProgress(const WorldState& world, const std::vector<StepParams>& st
   p.braced = world.braced;
   p.has_robot_pose = world.has_robot_pose;
   p.robot_pose = world.robot_pose;
+  p.structure_dx = world.structure_dx;
+  p.structure_dy = world.structure_dy;
   p.recoveries = world.recoveries;
   p.in_flight = world.in_flight;
   p.steps = steps;
@@ -199,6 +202,8 @@ void applyProgress(const Progress& progress, WorldState& world)
   world.braced = progress.braced;
   world.has_robot_pose = progress.has_robot_pose;
   world.robot_pose = progress.robot_pose;
+  world.structure_dx = progress.structure_dx;
+  world.structure_dy = progress.structure_dy;
   world.recoveries = progress.recoveries;
   world.in_flight = progress.in_flight;
 }
@@ -216,6 +221,8 @@ std::string progressToYaml(const Progress& p)
   e << YAML::Key << "has_robot_pose" << YAML::Value << p.has_robot_pose;
   e << YAML::Key << "robot_pose" << YAML::Value;
   emitPose(e, p.robot_pose);
+  e << YAML::Key << "structure_offset" << YAML::Value << YAML::Flow << YAML::BeginSeq
+    << p.structure_dx << p.structure_dy << YAML::EndSeq;
   const RecoveryCounters& r = p.recoveries;
   e << YAML::Key << "recoveries" << YAML::Value << YAML::Flow << YAML::BeginMap;
   e << YAML::Key << "contingency" << YAML::Value << r.contingency;
@@ -278,6 +285,18 @@ bool progressFromYaml(const std::string& text, Progress& progress, std::string* 
          r.scalar(rc["replan"], "recoveries.replan", c.replan) &&
          r.scalar(rc["replan_succeeded"], "recoveries.replan_succeeded", c.replan_succeeded) &&
          r.scalar(rc["operator_requests"], "recoveries.operator_requests", c.operator_requests);
+  }
+  if (ok && root["structure_offset"])  // optional: absent in files of older executives
+  {
+    std::vector<double> d;
+    ok = r.list(root["structure_offset"], "structure_offset", d);
+    if (ok && (d.size() != 2 || !std::isfinite(d[0]) || !std::isfinite(d[1])))
+      ok = r.fail("structure_offset", "must be [dx, dy], two finite numbers (m)");
+    if (ok)
+    {
+      p.structure_dx = d[0];
+      p.structure_dy = d[1];
+    }
   }
   if (ok && root["in_flight"])  // optional: absent while no gripper operation is in flight
   {

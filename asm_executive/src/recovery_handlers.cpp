@@ -38,6 +38,8 @@ ReplanQuery makeReplanQuery(const WorldState& world, const StepParams* failed,
   q.robot_pose = world.robot_pose;
   q.carried = world.carried;
   q.braced = world.braced;
+  q.structure_dx = world.structure_dx;
+  q.structure_dy = world.structure_dy;
   if (failed)
     q.impassable.push_back(ImpassableEdge{failed->source, failed->component, -1});
   if (failed && world.carried >= 0 && world.carried == failed->component)

@@ -242,6 +242,8 @@ asm_msgs::FailureReport toFailureReport(const Failure& failure)
   r.progress = std::min(1.0, std::max(0.0, p));
   if (failure.obstacle)
     r.obstacles.push_back(toObstacle(*failure.obstacle));
+  r.structure_offset.x = failure.structure_dx;
+  r.structure_offset.y = failure.structure_dy;
   return r;
 }
 

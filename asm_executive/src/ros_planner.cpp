@@ -183,6 +183,8 @@ ReplanAnswer RosPlanner::replan(const ReplanQuery& query)
   for (const Pose2D& p : query.retrace)
     r.retrace.push_back(toPose(p));
   r.retrace_approach = query.retrace_approach;
+  r.structure_offset.x = query.structure_dx;
+  r.structure_offset.y = query.structure_dy;
   r.time_limit = options_.time_limit;
   r.setup_only = query.setup_only;
   // A second attempt only when a restarted planner no longer knows the plan and the goal could

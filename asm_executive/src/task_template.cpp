@@ -163,7 +163,12 @@ std::unique_ptr<Task> TaskTemplate::buildSubTask(const StepParams& step, int ind
       BehaviourParams move = base;
       move.kind = BehaviourKind::REPOSITION;
       move.crane = crane;
-      t->addChild(buildBehaviour(move));
+      t->addChild(buildBehaviour(move,
+                                 [crane](WorldState& w, const BehaviourResult&)
+                                 {
+                                   w.structure_dx = crane.dx;
+                                   w.structure_dy = crane.dy;
+                                 }));
       break;
     }
     case SubTaskKind::INSTALL_COMPONENT:

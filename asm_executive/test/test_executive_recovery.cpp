@@ -221,6 +221,32 @@ TEST_F(RecoveryTest, ARepairBeforeTheGraspChangesTheDriveToBackOutAlong)
   EXPECT_EQ(retrace[1].x, repaired[1].x);
 }
 
+TEST_F(RecoveryTest, AReplanKnowsWhereTheRepositionLeftTheStructure)
+{
+  // Step 3 (c2) moves the structure 1 cm (its RepositionStructure), then its carrying drive
+  // fails: the re-plan's setup drives are planned round the structure where it stands.
+  auto ex = make();
+  factory_.add("InstallComponent/Goto/c2", Script::fail(FailureType::BLOCKED), 3);
+  replanToGoal();
+  EXPECT_EQ(run(*ex), NodeStatus::SUCCEEDED);
+  ASSERT_EQ(planner_.replan_calls, 1);
+  EXPECT_EQ(planner_.replan_queries[0].carried, 2);
+  EXPECT_DOUBLE_EQ(planner_.replan_queries[0].structure_dx, plan_.steps[2].reposition.dx);
+  EXPECT_DOUBLE_EQ(planner_.replan_queries[0].structure_dy, plan_.steps[2].reposition.dy);
+  EXPECT_DOUBLE_EQ(ex->world().structure_dx, plan_.steps[2].reposition.dx);
+}
+
+TEST_F(RecoveryTest, BeforeAnyRepositionTheStructureStandsAtItsPlacement)
+{
+  auto ex = make();
+  factory_.add(INSTALL_GOTO_C1, Script::fail(FailureType::BLOCKED), 3);
+  replanToGoal();
+  EXPECT_EQ(run(*ex), NodeStatus::SUCCEEDED);
+  ASSERT_EQ(planner_.replan_calls, 1);
+  EXPECT_EQ(planner_.replan_queries[0].structure_dx, 0.0);
+  EXPECT_EQ(planner_.replan_queries[0].structure_dy, 0.0);
+}
+
 TEST_F(RecoveryTest, NoRepairReplansWithSetupTasksFirst)
 {
   auto ex = make();

@@ -275,6 +275,8 @@ TEST_F(TemplateTest, ProgressRoundTrip)
   w.braced = 0;
   w.has_robot_pose = true;
   w.robot_pose = Pose2D{1.25, -2.5, 0.1};
+  w.structure_dx = 0.017;
+  w.structure_dy = -0.005;
   w.recoveries.contingency = 3;
   w.recoveries.repair = 1;
   w.recoveries.operator_requests = 2;
@@ -290,6 +292,8 @@ TEST_F(TemplateTest, ProgressRoundTrip)
   EXPECT_TRUE(q.has_robot_pose);
   EXPECT_DOUBLE_EQ(q.robot_pose.x, 1.25);
   EXPECT_DOUBLE_EQ(q.robot_pose.yaw, 0.1);
+  EXPECT_DOUBLE_EQ(q.structure_dx, 0.017);
+  EXPECT_DOUBLE_EQ(q.structure_dy, -0.005);
   EXPECT_EQ(q.recoveries.contingency, 3);
   EXPECT_EQ(q.recoveries.operator_requests, 2);
   EXPECT_EQ(q.next_step, 1);
@@ -308,6 +312,16 @@ TEST_F(TemplateTest, ProgressRoundTrip)
   EXPECT_EQ(back.installed, w.installed);
   EXPECT_EQ(back.carried, 1);
   EXPECT_EQ(back.recoveries.repair, 1);
+  EXPECT_DOUBLE_EQ(back.structure_dx, 0.017);
+
+  // A file of an executive from before the structure offset: the structure at its placement.
+  const std::size_t at = text.find("structure_offset");
+  ASSERT_NE(at, std::string::npos);
+  const std::string older = text.substr(0, at) + text.substr(text.find('\n', at) + 1);
+  Progress o;
+  ASSERT_TRUE(progressFromYaml(older, o, &error)) << error << "\n" << older;
+  EXPECT_EQ(o.structure_dx, 0.0);
+  EXPECT_EQ(o.structure_dy, 0.0);
 }
 
 TEST_F(TemplateTest, MalformedProgressNamesTheField)
@@ -319,6 +333,12 @@ TEST_F(TemplateTest, MalformedProgressNamesTheField)
   std::string error;
   EXPECT_FALSE(progressFromYaml(bad, q, &error));
   EXPECT_NE(error.find("steps[0].install_pose"), std::string::npos) << error;
+  const std::size_t at = text.find("structure_offset");
+  ASSERT_NE(at, std::string::npos);
+  const std::string one_number =
+      text.substr(0, at) + "structure_offset: [0.01]\n" + text.substr(text.find('\n', at) + 1);
+  EXPECT_FALSE(progressFromYaml(one_number, q, &error));
+  EXPECT_NE(error.find("structure_offset"), std::string::npos) << error;
   EXPECT_FALSE(progressFromYaml("[1, 2", q, &error));
   EXPECT_FALSE(progressFromYaml("asm_executive_progress: 2\n", q, &error));
   EXPECT_NE(error.find("unknown version"), std::string::npos) << error;

@@ -18,3 +18,7 @@ geometry_msgs/Pose robot_pose  # where the robot stopped (`world`)
 bool carrying                  # the robot holds the step's component
 float64 progress               # fraction of the sub-task done when it failed, 0 .. 1
 Obstacle[] obstacles           # obstacles observed (new knowledge, kept for later requests)
+geometry_msgs/Vector3 structure_offset  # where the structure stands: moved by (x, y) from the
+                               # goal's placement by the last RepositionStructure (`world`, m; z
+                               # unused; at most the crane's max_reposition): the repaired drives
+                               # are planned round it there (zero: at the placement)

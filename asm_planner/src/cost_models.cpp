@@ -79,7 +79,8 @@ double GeometricProxyCost::retrieveLowerBoundFromPose(const Pose2D& pose, int co
   return distance(pose, model_.component(component).pick);
 }
 
-EdgeCost EdgeCostModel::evaluateDrive(const Word*, const Pose2D& from, const Pose2D& to, int)
+EdgeCost EdgeCostModel::evaluateDrive(const Word*, const Pose2D& from, const Pose2D& to, int,
+                                      const StructureOffset&)
 {
   EdgeCost e;
   e.retrieve_path = {from, to};
@@ -89,7 +90,8 @@ EdgeCost EdgeCostModel::evaluateDrive(const Word*, const Pose2D& from, const Pos
 }
 
 EdgeCost EdgeCostModel::evaluateRetrace(const Word*, const Pose2D& from,
-                                        const std::vector<Pose2D>& drive, int, int)
+                                        const std::vector<Pose2D>& drive, int, int,
+                                        const StructureOffset&)
 {
   EdgeCost e;
   e.retrieve_path = retracePath(from, drive, DriveOptions().max_reverse);

@@ -109,9 +109,19 @@ EdgeCost MotionEdgeEvaluator::Impl::compute(const EdgeQuery& q, Worker& w, bool&
            (hit >= 0 ? world.objects()[hit].name : std::string("?"));
   };
 
-  // InstallComponent at the approach pose.
+  // Where the structure stands: at the placement in a search's (cached) evaluations; from where
+  // the robot stopped, where the last reposition left it, and for the installation where this
+  // step's reposition puts it.
   const std::vector<Word> words(q.source, q.source + wordsFor(model));
-  world.setScene({words.data(), c, carried});
+  e.reposition = repositionStep(model, words.data(), c, options.misalignment);
+  const StructureOffset now = q.from_pose ? q.structure : StructureOffset{};
+  const StructureOffset installing =
+      q.from_pose && e.reposition.needed ? StructureOffset{e.reposition.dx, e.reposition.dy} : now;
+
+  // InstallComponent at the approach pose.
+  WorldScene install_scene{words.data(), c, carried};
+  install_scene.structure = installing;
+  world.setScene(install_scene);
   const std::string approach_text =
       "approach pose " + std::to_string(q.approach) + " of " + comp.id + " at " + at(approach);
   if (!planner.poseFree(approach))
@@ -135,7 +145,6 @@ EdgeCost MotionEdgeEvaluator::Impl::compute(const EdgeQuery& q, Worker& w, bool&
                                       " holding the free end of " +
                                       model.component(e.brace.component).id +
                                       " is outside the crane workspace " + rectText(workspace));
-  e.reposition = repositionStep(model, words.data(), c, options.misalignment);
   if (e.reposition.needed)
   {
     Rect moved = structureBounds(model, words.data(), c);
@@ -155,8 +164,9 @@ EdgeCost MotionEdgeEvaluator::Impl::compute(const EdgeQuery& q, Worker& w, bool&
 
   // RetrieveComponent: drive to the pick pose (the component still in its slot, an obstacle like
   // every other stored one: the robot stops approach_standoff short of it), then lift.
-  const WorldScene retrieve_scene{words.data(), -1, {}};
-  const WorldScene carry_scene{words.data(), c, carried};
+  WorldScene retrieve_scene{words.data(), -1, {}};
+  retrieve_scene.structure = now;
+  const WorldScene& carry_scene = install_scene;
   if (bound_only)
   {
     // Everything but the drives: straight lines instead of paths, and the clearance at the
@@ -251,9 +261,11 @@ EdgeCost MotionEdgeEvaluator::Impl::compute(const EdgeQuery& q, Worker& w, bool&
 
   // InstallComponent: the carrying drive.
   const Pose2D carry_from = held ? *q.from_pose : comp.pick;
+  // The drive cache holds drives round the structure at its placement.
+  const bool one_off = held || installing != StructureOffset{};
   const DriveResult d =
-      held ? poseDrive(w, carry_from, approach, carry_scene, -1 - q.approach)
-           : drive(w, Key{words, CARRY_DRIVE, c, q.approach}, comp.pick, approach, carry_scene);
+      one_off ? poseDrive(w, carry_from, approach, carry_scene, -1 - q.approach)
+              : drive(w, Key{words, CARRY_DRIVE, c, q.approach}, comp.pick, approach, carry_scene);
   if (!d.found)
     return fail(
         "InstallComponent",

@@ -41,6 +41,7 @@ EdgeCost MotionEdgeEvaluator::evaluate(const EdgeQuery& query)
     std::unique_ptr<Worker> w = impl_->acquire();
     bool sampled = false;
     EdgeCost e = impl_->compute(query, *w, sampled);
+    w->world->setScene(WorldScene{});  // back at the placement, for the cached evaluations
     impl_->release(std::move(w));
     std::lock_guard<std::mutex> lock(impl_->cache_mutex);
     ++impl_->evaluations;
@@ -107,15 +108,17 @@ double MotionEdgeEvaluator::retrieveLowerBoundFromPose(const Pose2D& pose, int c
 }
 
 EdgeCost MotionEdgeEvaluator::evaluateDrive(const Word* state, const Pose2D& from, const Pose2D& to,
-                                            int carried)
+                                            int carried, const StructureOffset& structure)
 {
   std::shared_lock<std::shared_mutex> world_lock(impl_->world_mutex);
   std::unique_ptr<Worker> w = impl_->acquire();
   const std::vector<Word> words(state, state + wordsFor(impl_->model));
   WorldScene scene{words.data(), carried, {}};
+  scene.structure = structure;
   if (carried >= 0)
     scene.carried = CarriedComponent{carried, MotionWorld::carriedYaw(impl_->model, carried, 0)};
   const DriveResult d = impl_->poseDrive(*w, from, to, scene, -100, carried >= 0);
+  w->world->setScene(WorldScene{});  // back at the goal's placement, for the edge evaluations
   impl_->release(std::move(w));
   EdgeCost e;
   e.feasible = d.found;
@@ -176,7 +179,7 @@ std::string MotionEdgeEvaluator::installUnreachable(const Word* state)
 
 EdgeCost MotionEdgeEvaluator::evaluateRetrace(const Word* state, const Pose2D& from,
                                               const std::vector<Pose2D>& drive, int carried,
-                                              int approach)
+                                              int approach, const StructureOffset& structure)
 {
   EdgeCost e;
   e.feasible = false;
@@ -200,11 +203,13 @@ EdgeCost MotionEdgeEvaluator::evaluateRetrace(const Word* state, const Pose2D& f
   WorldScene scene{words.data(), carried, {}};
   scene.carried =
       CarriedComponent{carried, MotionWorld::carriedYaw(impl_->model, carried, approach)};
+  scene.structure = structure;
   w->world->setScene(scene);
   // The robot stopped against what it touched: the way back out starts in collision.
   const std::size_t bad = w->planner->firstCollision(path);
   const double clearance =
       bad ? 0.0 : w->planner->pathClearance(path, impl_->options.drive.clearance_cap);
+  w->world->setScene(WorldScene{});
   impl_->release(std::move(w));
   if (bad)
   {

@@ -325,9 +325,28 @@ int MotionWorld::addObstacle(const ObstacleSpec& o)
   return static_cast<int>(objects_.size()) - 1;
 }
 
+void MotionWorld::moveStructure(const StructureOffset& offset)
+{
+  for (std::size_t i = 0; i < objects_.size(); ++i)
+  {
+    WorldObject& o = objects_[i];
+    if (o.kind != WorldObjectKind::INSTALLED)
+      continue;
+    o.box = installedBox(o.component);
+    o.box.x += offset.dx;
+    o.box.y += offset.dy;
+    impl_->objects[i]->setTransform(transformOf(o.box));
+    impl_->objects[i]->computeAABB();
+  }
+  structure_ = offset;
+  impl_->registered.clear();  // the broad phase holds the old boxes: rebuilt by syncBroadphase()
+}
+
 void MotionWorld::setScene(const WorldScene& scene)
 {
   scene_ = scene;
+  if (scene.structure != structure_)
+    moveStructure(scene.structure);
   const std::vector<int> none;
   const std::vector<int>& touching =
       scene.carried.component >= 0 ? model_.neighbours(scene.carried.component) : none;

@@ -148,6 +148,7 @@ bool PlannerNode::onRepair(asm_msgs::RepairStep::Request& req, asm_msgs::RepairS
         report.has_robot_pose = f.robot_pose_known;
         report.carrying = f.carrying;
         report.progress = f.progress;
+        report.structure_offset = StructureOffset{f.structure_offset.x, f.structure_offset.y};
         std::string why;
         if (f.robot_pose_known && !fromPoseMsg(f.robot_pose, report.robot_pose, why))
           return invalid("failure.robot_pose: " + why);
@@ -210,6 +211,7 @@ bool PlannerNode::onReplan(asm_msgs::Replan::Request& req, asm_msgs::Replan::Res
           r.retrace.push_back(p);
         }
         r.retrace_approach = req.retrace_approach;
+        r.structure_offset = StructureOffset{req.structure_offset.x, req.structure_offset.y};
         r.setup_only = req.setup_only;
         SearchOptions options = parent ? parent->options : searchOptions(s->goal, "", "");
         options.time_limit = req.time_limit;

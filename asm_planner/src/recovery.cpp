@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <sstream>
 
 #include "asm_planner/plan_validator.h"
 #include "drive_internal.h"
@@ -101,6 +102,19 @@ RecoveryPlanner::RecoveryPlanner(const AssemblyGraph& graph, EdgeCostModel& cost
 {
 }
 
+Outcome RecoveryPlanner::checkStructureOffset(const StructureOffset& offset) const
+{
+  const double most = graph_.model().goal().crane.max_reposition;
+  if (std::isfinite(offset.dx) && std::isfinite(offset.dy) &&
+      std::hypot(offset.dx, offset.dy) <= most + 1e-9)
+    return Outcome::success();
+  std::ostringstream s;
+  s << "structure_offset (" << offset.dx << ", " << offset.dy
+    << ") must be finite and at most the crane's max_reposition (" << most
+    << " m) from the goal's placement";
+  return Outcome::failure(StatusCode::INVALID_REQUEST, s.str());
+}
+
 Outcome RecoveryPlanner::checkObstacles(const std::vector<ObstacleSpec>& obstacles) const
 {
   for (const ObstacleSpec& o : obstacles)
@@ -142,6 +156,9 @@ RepairResult RecoveryPlanner::repair(const Plan& plan, const FailureReport& fail
     return done(Outcome::failure(StatusCode::INVALID_REQUEST, "robot pose must be finite"));
   if (!(failure.progress >= 0.0 && failure.progress <= 1.0))
     return done(Outcome::failure(StatusCode::INVALID_REQUEST, "progress must lie in [0, 1]"));
+  const Outcome offset_ok = checkStructureOffset(failure.structure_offset);
+  if (!offset_ok.ok())
+    return done(offset_ok);
   const Outcome obstacles_ok = checkObstacles(failure.obstacles);
   if (!obstacles_ok.ok())
     return done(obstacles_ok);
@@ -180,6 +197,7 @@ RepairResult RecoveryPlanner::repair(const Plan& plan, const FailureReport& fail
     EdgeQuery q{source.data(), failed.component, a, failed.from_position};
     q.from_pose = &from;
     q.carrying = carrying;
+    q.structure = failure.structure_offset;
     const EdgeCost e = costs_.evaluate(q);
     if (!e.feasible)
     {
@@ -293,6 +311,9 @@ ReplanResult RecoveryPlanner::replanOn(EdgeCostModel& costs, EdgeCostModel* opti
         StatusCode::INVALID_REQUEST,
         "retrace: needs a carried component and one of its approaches (got approach " +
             std::to_string(request.retrace_approach) + ")"));
+  const Outcome offset_ok = checkStructureOffset(request.structure_offset);
+  if (!offset_ok.ok())
+    return done(offset_ok);
   const Outcome obstacles_ok = checkObstacles(request.obstacles);
   if (!obstacles_ok.ok())
     return done(obstacles_ok);
@@ -304,16 +325,17 @@ ReplanResult RecoveryPlanner::replanOn(EdgeCostModel& costs, EdgeCostModel* opti
   if (request.carried >= 0)
   {
     const Component& c = model.component(request.carried);
-    EdgeCost drive = costs.evaluateDrive(s.data(), robot, c.pick, request.carried);
+    const StructureOffset& at = request.structure_offset;
+    EdgeCost drive = costs.evaluateDrive(s.data(), robot, c.pick, request.carried, at);
     if (!drive.feasible && !request.retrace.empty())
     {
       EdgeCost back = costs.evaluateRetrace(s.data(), robot, request.retrace, request.carried,
-                                            request.retrace_approach);
+                                            request.retrace_approach, at);
       const Pose2D end = back.feasible ? back.retrieve_path.back() : c.pick;
       if (back.feasible && distance(end, c.pick) > 1e-3)
       {
         // The drive began elsewhere than at the slot (a repaired step's): on from its start.
-        const EdgeCost rest = costs.evaluateDrive(s.data(), end, c.pick, request.carried);
+        const EdgeCost rest = costs.evaluateDrive(s.data(), end, c.pick, request.carried, at);
         back.feasible = rest.feasible;
         back.reason = "then from " + drive_detail::formatPose(end) + ": " + rest.reason;
         if (rest.feasible && !rest.retrieve_path.empty())
@@ -383,6 +405,7 @@ ReplanResult RecoveryPlanner::replanOn(EdgeCostModel& costs, EdgeCostModel* opti
                             request.impassable.end());
   options.use_start_pose = true;
   options.start_pose = robot;
+  options.start_structure = request.structure_offset;
   AssemblyPlanner planner(graph_, costs, optimistic);
   planner.setup(options);
   PlanResult searched = planner.solve(s.data(), START_POSITION);

@@ -1,9 +1,10 @@
 // rosrun asm_planner repair GOAL.yaml PLAN.yaml --step K [--obstacle "x y sx sy"] [--robot "x y
 // yaw"]
-//          [--subtask S] [--behaviour B] [--progress P] [--carrying] [--json] [--out FILE]
+//          [--subtask S] [--behaviour B] [--progress P] [--carrying] [--structure-offset "dx dy"]
+//          [--json] [--out FILE]
 // rosrun asm_planner replan GOAL.yaml PLAN.yaml --step K [--carrying] [--braced]
-//          [--installed ID,ID,...] [--robot "x y yaw"] [--obstacle "x y sx sy"] [--json]
-//          [--out FILE]
+//          [--installed ID,ID,...] [--robot "x y yaw"] [--obstacle "x y sx sy"]
+//          [--structure-offset "dx dy"] [--setup-only] [--json] [--out FILE]
 // One source for both tools: ASM_RECOVERY_TOOL is "repair" or "replan".
 #include <algorithm>
 #include <iostream>
@@ -24,6 +25,18 @@ namespace
 {
 const bool REPAIR = std::string(ASM_RECOVERY_TOOL) == "repair";
 
+/// "ReturnComponent n2_1 along (x, y, yaw) (x, y, yaw) ...".
+std::string setupText(const SetupTask& t)
+{
+  std::ostringstream s;
+  s << t.type << " " << t.component_id;
+  if (!t.path.empty())
+    s << " along";
+  for (const Pose2D& p : t.path)
+    s << " (" << p.x << ", " << p.y << ", " << p.yaw << ")";
+  return s.str();
+}
+
 std::string usage()
 {
   std::string u =
@@ -38,7 +51,10 @@ std::string usage()
        "                         (default 0; repeatable)\n"
        "  --robot \"x y yaw\"      where the robot stopped (default: where the step started;\n"
        "                         with --carrying, the middle of the step's carrying drive)\n"
-       "  --carrying             the robot holds the step's component\n";
+       "  --carrying             the robot holds the step's component\n"
+       "  --structure-offset \"dx dy\"  where the structure stands: moved by (dx, dy) from the\n"
+       "                         goal's placement by the last RepositionStructure (default 0 0);\n"
+       "                         the drives from where the robot stands are planned round it\n";
   if (REPAIR)
     u += "  --subtask S            RetrieveComponent, BraceStructure, RepositionStructure or\n"
          "                         InstallComponent (default RetrieveComponent, or "
@@ -50,6 +66,9 @@ std::string usage()
     u += "  --braced               the crane braces the structure (the step's brace)\n"
          "  --installed ID,ID,...  the structure as it stands (default: the state before step K;\n"
          "                         step K's component, not installed, is the impassable edge's)\n"
+         "  --setup-only           only the setup tasks to a safe state, no search (as the\n"
+         "                         executive asks once no re-plan is left)\n"
+
          "  --lattice-fallback N   motion, without --lattice: a re-plan that finds no plan\n"
          "                         tries again with the skid-steer lattice on, at most N states\n"
          "                         past observed obstacles only (as planner_node's\n"
@@ -77,6 +96,9 @@ int main(int argc, char** argv)
 {
   std::string goal_path, plan_path, out_path;
   bool json = false, carrying = false, braced = false, have_robot = false;
+  StructureOffset structure_offset;
+  bool setup_only = false;
+  std::vector<SetupTask> safe_setup;
   long step = 0;
   double progress = 0.0;
   std::string subtask, behaviour = "Goto";
@@ -116,6 +138,14 @@ int main(int argc, char** argv)
       if (!value(installed_ids))
         return cli::invalidRequest(json, "--installed takes a comma-separated list of ids");
       have_installed = true;
+    }
+    else if (arg == "--setup-only" && !REPAIR)
+      setup_only = true;
+    else if (arg == "--structure-offset")
+    {
+      if (!value(v) || !parseNumbers(v, 2, nums))
+        return cli::invalidRequest(json, "--structure-offset takes \"dx dy\" (m)");
+      structure_offset = StructureOffset{nums[0], nums[1]};
     }
     else if (arg == "--lattice-anywhere" && !REPAIR)
       lattice_anywhere = true;
@@ -276,6 +306,7 @@ int main(int argc, char** argv)
     f.carrying = carrying;
     f.progress = progress;
     f.obstacles = obstacles;
+    f.structure_offset = structure_offset;
     const RepairResult r = recovery.repair(plan, f);
     outcome = r.outcome;
     result_plan = r.plan;
@@ -296,7 +327,10 @@ int main(int argc, char** argv)
     req.braced = braced && failed.brace.needed ? failed.brace.component : -1;
     req.impassable.push_back(ImpassableEdge{installed, failed.component, -1});
     req.obstacles = obstacles;
+    req.structure_offset = structure_offset;
+    req.setup_only = setup_only;
     const ReplanResult r = recovery.replan(req);
+    safe_setup = r.safe_setup;
     outcome = r.outcome;
     result_plan = r.plan;
     stats = r.stats;
@@ -308,7 +342,7 @@ int main(int argc, char** argv)
   {
     std::cout << outcome.message << "\n";
     for (const SetupTask& t : result_plan.setup)
-      std::cout << "  setup: " << t.type << " " << t.component_id << "\n";
+      std::cout << "  setup: " << setupText(t) << "\n";
     std::cout << planToText(result_plan, model);
     std::string error;
     if (!out_path.empty() && !writeFileWhole(out_path, planToYaml(result_plan, model), error))
@@ -317,6 +351,8 @@ int main(int argc, char** argv)
   else
   {
     std::cerr << statusName(outcome.code) << ": " << outcome.message << "\n";
+    for (const SetupTask& t : safe_setup)
+      std::cout << "  safe setup: " << setupText(t) << "\n";
     exit_code = outcome.code == StatusCode::INVALID_REQUEST ? cli::EXIT_INVALID : cli::EXIT_NO_PLAN;
   }
   if (json)

@@ -110,7 +110,10 @@ EdgeQuery AssemblyPlanner::query(const Word* source, int component, int approach
 {
   EdgeQuery q{source, component, approach, position};
   if (position == START_POSITION && options_.use_start_pose)
+  {
     q.from_pose = &options_.start_pose;
+    q.structure = options_.start_structure;
+  }
   return q;
 }
 

@@ -205,6 +205,46 @@ TEST(MotionWorld, WallsObstaclesStorageAndStructure)
   EXPECT_EQ(world.objects()[seen].name, "observed obstacle seen");
 }
 
+TEST(MotionWorld, TheStructureOffsetMovesTheInstalledComponentsOnly)
+{
+  GoalSpec g = lattice(1, 1);
+  const AssemblyModel m(g);
+  MotionWorld world(m);
+  const Component& n = m.component(m.indexOf("n0_0"));
+  const std::vector<Word> s = state(m, {"n0_0"});
+  // The robot's base just east of the node, 1 cm clear of it.
+  const double gap = 0.01;
+  const Pose2D beside{n.center[0] + 0.5 * n.size[0] + 0.5 * g.manipulator.footprint[0] + gap,
+                      n.center[1], 0.0};
+  WorldScene scene{s.data(), -1, {}};
+  world.setScene(scene);
+  ASSERT_TRUE(world.robotFree(beside));
+
+  // Where a reposition left the structure 2 cm east, the node stands in the way.
+  scene.structure = StructureOffset{0.02, 0.0};
+  world.setScene(scene);
+  const int hit = world.robotCollision(beside);
+  ASSERT_GE(hit, 0);
+  EXPECT_EQ(world.objects()[hit].name, "structure component n0_0");
+  EXPECT_NEAR(world.objects()[hit].box.x, n.center[0] + 0.02, 1e-12);
+  // 2 cm west, it is further off; walls, obstacles and storage never move.
+  scene.structure = StructureOffset{-0.02, 0.0};
+  world.setScene(scene);
+  EXPECT_TRUE(world.robotFree(beside));
+  EXPECT_NEAR(world.clearance(beside, 1.0), gap + 0.02, 1e-6);
+  for (const WorldObject& o : world.objects())
+  {
+    if (o.kind != WorldObjectKind::STORED)
+      continue;
+    EXPECT_EQ(o.box.x, m.component(o.component).storage.x) << o.name;
+  }
+
+  // Back at the placement (the default scene), as before.
+  world.setScene({s.data(), -1, {}});
+  EXPECT_TRUE(world.robotFree(beside));
+  EXPECT_NEAR(world.clearance(beside, 1.0), gap, 1e-6);
+}
+
 TEST(MotionWorld, WideFixedOnlyKeepsTheMarginFromWallsAndObstaclesOnly)
 {
   GoalSpec g = lattice(1, 1);

@@ -91,6 +91,13 @@ TEST_F(PlannerNodeTest, BadRequestsGetTypedOutcomesAndTheNodeStaysUp)
   EXPECT_EQ(repair.response.outcome.code, OutcomeMsg::INVALID_REQUEST)
       << repair.response.outcome.message;
   repair.request.failure.robot_pose_known = false;
+  repair.request.failure.structure_offset.x = 2.0;  // past the crane's max_reposition
+  ASSERT_TRUE(repair_.call(repair));
+  EXPECT_EQ(repair.response.outcome.code, OutcomeMsg::INVALID_REQUEST)
+      << repair.response.outcome.message;
+  EXPECT_NE(repair.response.outcome.message.find("structure_offset"), std::string::npos)
+      << repair.response.outcome.message;
+  repair.request.failure.structure_offset.x = 0.0;
   repair.request.failure.subtask = asm_msgs::FailureReport::BRACE_STRUCTURE;
   ASSERT_TRUE(repair_.call(repair));
   EXPECT_EQ(repair.response.outcome.code, OutcomeMsg::NO_REPAIR) << repair.response.outcome.message;
@@ -131,6 +138,13 @@ TEST_F(PlannerNodeTest, BadRequestsGetTypedOutcomesAndTheNodeStaysUp)
   ASSERT_TRUE(replan_.call(replan));
   EXPECT_EQ(replan.response.outcome.code, OutcomeMsg::INVALID_REQUEST) << "negative obstacle size";
   replan.request.obstacles.clear();
+  replan.request.structure_offset.y = std::numeric_limits<double>::quiet_NaN();
+  ASSERT_TRUE(replan_.call(replan));
+  EXPECT_EQ(replan.response.outcome.code, OutcomeMsg::INVALID_REQUEST)
+      << "structure offset not a number";
+  EXPECT_NE(replan.response.outcome.message.find("structure_offset"), std::string::npos)
+      << replan.response.outcome.message;
+  replan.request.structure_offset.y = 0.01;  // within reach: planned round the moved structure
   ASSERT_TRUE(replan_.call(replan));
   EXPECT_EQ(replan.response.outcome.code, OutcomeMsg::SUCCESS) << replan.response.outcome.message;
   expectAlive("every bad request");

@@ -361,7 +361,8 @@ class NoOneOffDrives : public GeometricProxyCost
 {
  public:
   using GeometricProxyCost::GeometricProxyCost;
-  EdgeCost evaluateDrive(const Word*, const Pose2D&, const Pose2D&, int) override
+  EdgeCost evaluateDrive(const Word*, const Pose2D&, const Pose2D&, int,
+                         const StructureOffset&) override
   {
     EdgeCost e;
     e.feasible = false;
@@ -423,7 +424,7 @@ TEST(Retrace, MotionEvaluatorChecksTheWayBack)
   const std::vector<Word> state = stateWords(f.graph, step->source);
   const Pose2D from = step->install_path.back();
   const EdgeCost back = f.motion.evaluateRetrace(state.data(), from, step->install_path,
-                                                 step->component, step->approach);
+                                                 step->component, step->approach, {});
   ASSERT_TRUE(back.feasible) << back.reason;
   EXPECT_NEAR(back.retrieve_path.back().x, step->install_path.front().x, 1e-9);
   EXPECT_NEAR(back.retrieve_path.back().y, step->install_path.front().y, 1e-9);
@@ -433,7 +434,7 @@ TEST(Retrace, MotionEvaluatorChecksTheWayBack)
   const Pose2D mid = back.retrieve_path[back.retrieve_path.size() / 2];
   f.motion.addObstacle(ObstacleSpec{"box", {{mid.x, mid.y}}, {{0.3, 0.3}}, 0.0, 1.0});
   const EdgeCost blocked = f.motion.evaluateRetrace(state.data(), from, step->install_path,
-                                                    step->component, step->approach);
+                                                    step->component, step->approach, {});
   EXPECT_FALSE(blocked.feasible);
   EXPECT_NE(blocked.reason.find("collides"), std::string::npos) << blocked.reason;
 }
@@ -519,7 +520,7 @@ TEST(Replan, AReturnNoSeedFindsIsLookedForOnTheLattice)
     o.drive.return_lattice_states = lattice ? 2000000 : 0;
     MotionEdgeEvaluator motion(model, o);
     motion.addObstacle(box);
-    drive[lattice] = motion.evaluateDrive(state.data(), from, to, carried);
+    drive[lattice] = motion.evaluateDrive(state.data(), from, to, carried, {});
   }
   ASSERT_FALSE(drive[0].feasible);
   EXPECT_NE(drive[0].reason.find("RRTConnect"), std::string::npos) << drive[0].reason;
@@ -536,4 +537,68 @@ TEST(Replan, AReturnNoSeedFindsIsLookedForOnTheLattice)
   DrivePlanner check(world);
   for (std::size_t i = 1; i < path.size(); ++i)
     EXPECT_TRUE(check.motionFree(path[i - 1], path[i])) << "motion " << i;
+}
+
+TEST(Replan, TheReturnDriveIsPlannedRoundTheStructureWhereARepositionLeftIt)
+{
+  // Campaign run 11 (seed 1, session 24): n2_1's step repositioned the structure 1.7 cm east,
+  // and its carrying drive stopped in the final turn with n2_1 against n2_2. Planned with the
+  // structure at its placement, the ReturnComponent turned the same way again, into n2_2 where
+  // it stands; planned where it stands, it turns the other way.
+  const GoalSpec goal = test::scenarioGoal("four_square_lattice.yaml");
+  const AssemblyModel model(goal);
+  const AssemblyGraph graph(model);
+  std::vector<int> installed;
+  for (const char* id :
+       {"bx0_0", "bx0_1", "bx0_2", "bx1_0", "bx1_1", "bx1_2", "by0_0", "by0_1", "by1_0", "by1_1",
+        "by2_0", "n0_0", "n0_1", "n0_2", "n1_0", "n1_1", "n1_2", "n2_0", "n2_2"})
+    installed.push_back(model.indexOf(id));
+  const std::vector<Word> state = stateWords(graph, installed);
+  const int carried = model.indexOf("n2_1");
+  const Pose2D from{7.2633, 16.1455, 2.3342};
+  const Pose2D to = model.component(carried).pick;
+  const StructureOffset moved{0.017, 0.0};
+  MotionCostOptions o = motionCostOptions(goal);
+  o.drive.drive_margin = true;
+  MotionEdgeEvaluator motion(model, o);
+  const EdgeCost at_placement = motion.evaluateDrive(state.data(), from, to, carried, {});
+  const EdgeCost where_it_stands = motion.evaluateDrive(state.data(), from, to, carried, moved);
+  ASSERT_TRUE(at_placement.feasible) << at_placement.reason;
+  ASSERT_TRUE(where_it_stands.feasible) << where_it_stands.reason;
+
+  MotionWorld world(model);
+  WorldScene scene{state.data(), carried, {carried, MotionWorld::carriedYaw(model, carried, 0)}};
+  scene.structure = moved;
+  world.setScene(scene);
+  DrivePlanner check(world);
+  ASSERT_TRUE(check.poseFree(from));
+  EXPECT_EQ(check.firstCollision(at_placement.retrieve_path), 1u)
+      << "the first motion of the drive planned at the placement hits the moved structure";
+  EXPECT_EQ(check.firstCollision(where_it_stands.retrieve_path), 0u);
+  const std::vector<Pose2D>& path = where_it_stands.retrieve_path;
+  EXPECT_NEAR(path.front().x, from.x, 1e-9);
+  EXPECT_NEAR(distance(path.back(), to), 0.0, 1e-6);
+
+  // The evaluator's worlds are back at the placement afterwards: the same drive as before.
+  const EdgeCost again = motion.evaluateDrive(state.data(), from, to, carried, {});
+  ASSERT_EQ(again.retrieve_path.size(), at_placement.retrieve_path.size());
+  for (std::size_t i = 0; i < again.retrieve_path.size(); ++i)
+    EXPECT_EQ(again.retrieve_path[i].x, at_placement.retrieve_path[i].x);
+}
+
+TEST(Replan, AStructureOffsetBeyondTheCranesReachIsRefused)
+{
+  Fixture f("single_square.yaml");
+  RecoveryPlanner recovery(f.graph, f.motion, &f.proxy, f.options);
+  ReplanRequest req;
+  req.installed = f.result.plan.steps[2].source;
+  req.setup_only = true;
+  req.structure_offset = StructureOffset{f.goal.crane.max_reposition + 0.01, 0.0};
+  const ReplanResult far = recovery.replan(req);
+  EXPECT_EQ(far.outcome.code, StatusCode::INVALID_REQUEST);
+  EXPECT_NE(far.outcome.message.find("structure_offset"), std::string::npos) << far.outcome.message;
+  req.structure_offset = StructureOffset{std::nan(""), 0.0};
+  EXPECT_EQ(recovery.replan(req).outcome.code, StatusCode::INVALID_REQUEST);
+  req.structure_offset = StructureOffset{0.0, f.goal.crane.max_reposition};
+  EXPECT_EQ(recovery.replan(req).outcome.code, StatusCode::SUCCESS);
 }

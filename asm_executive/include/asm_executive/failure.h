@@ -63,10 +63,13 @@ struct Failure
   int step = -1;  ///< 0-based index into the current plan's steps (-1: not in a step)
   std::string component_id;
   bool has_robot_pose = false;
-  Pose2D robot_pose;                 ///< where the robot stopped (world)
-  double progress = 0.0;             ///< fraction of the failed *behaviour* done, 0 .. 1
-  double subtask_progress = 0.0;     ///< fraction of the sub-task done, 0 .. 1
-  bool carrying = false;             ///< the robot held the step's component when it failed
+  Pose2D robot_pose;              ///< where the robot stopped (world)
+  double progress = 0.0;          ///< fraction of the failed *behaviour* done, 0 .. 1
+  double subtask_progress = 0.0;  ///< fraction of the sub-task done, 0 .. 1
+  bool carrying = false;          ///< the robot held the step's component when it failed
+  /// Where the structure stood (WorldState::structure_dx, structure_dy).
+  double structure_dx = 0.0;
+  double structure_dy = 0.0;
   std::optional<Obstacle> obstacle;  ///< an observed obstacle, when the behaviour saw one
   bool operator_only = false;        ///< set by an EscalateHandler: skip repair and re-plan
   std::vector<std::string> history;  ///< what the recovery levels tried, oldest first

@@ -19,6 +19,8 @@ struct Progress
   int braced = -1;
   bool has_robot_pose = false;
   Pose2D robot_pose;
+  double structure_dx = 0.0;  ///< WorldState::structure_dx
+  double structure_dy = 0.0;
   RecoveryCounters recoveries;
   InFlight in_flight;             ///< the gripper operation sent and not answered (if any)
   std::vector<StepParams> steps;  ///< the current plan

@@ -55,6 +55,11 @@ struct WorldState
   int braced = -1;          ///< component the crane braces, or -1
   bool has_robot_pose = false;
   Pose2D robot_pose;  ///< last pose a behaviour reported (world)
+  /// Where the structure stands: moved by (structure_dx, structure_dy) from the goal's
+  /// placement by the last RepositionStructure that succeeded (m, world; the crane holds it
+  /// shifted by the closing joint's misalignment, and it stays there).
+  double structure_dx = 0.0;
+  double structure_dy = 0.0;
   RecoveryCounters recoveries;
   InFlight in_flight;  ///< the gripper operation sent and not answered yet
 

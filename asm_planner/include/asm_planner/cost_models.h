@@ -30,6 +30,11 @@ struct EdgeQuery
   /// Repair: the robot already carries the component from `from_pose`; RetrieveComponent is
   /// done and only the carrying drive and the installation remain.
   bool carrying = false;
+  /// With `from_pose`: where the structure stands now (the last RepositionStructure's offset).
+  /// The drives are planned round it there, the carrying drive round where the step's own
+  /// RepositionStructure (if any) will put it. Without `from_pose` (the cached evaluations of
+  /// a search) ignored: the structure stands at the goal's placement.
+  StructureOffset structure{};
 };
 
 /// The evaluation of an edge: feasible with a cost, its parts and the parameters the executive
@@ -80,19 +85,21 @@ class EdgeCostModel
   /// cached evaluations it invalidated. The default ignores it (models without geometry).
   virtual std::size_t addObstacle(const ObstacleSpec& /*obstacle*/) { return 0; }
   /// Plans one drive of the robot (carrying component `carried` unless -1) from `from` to `to`
-  /// with the partial structure `state` as obstacle, for setup tasks. The path goes into
-  /// `retrieve_path`, its length into `drive_to_storage`; infeasible with a reason when there
-  /// is none. The default drives straight.
+  /// with the partial structure `state` as obstacle, standing where `structure` says, for
+  /// setup tasks. The path goes into `retrieve_path`, its length into `drive_to_storage`;
+  /// infeasible with a reason when there is none. The default drives straight.
   virtual EdgeCost evaluateDrive(const Word* state, const Pose2D& from, const Pose2D& to,
-                                 int carried);
+                                 int carried, const StructureOffset& structure);
   /// The way back along `drive` (a carrying drive the robot was on, from its start; see
   /// retracePath in drive_planner.h) from `from`, checked with the partial structure `state`
-  /// and component `carried` held as for approach `approach`, for a ReturnComponent that finds
-  /// no path of its own (the way in is a way out). The path goes into `retrieve_path`, its
-  /// length into `drive_to_storage`; infeasible with a reason naming the motion that collides.
-  /// The default accepts it unchecked.
+  /// and component `carried` held as for approach `approach`, the structure standing where
+  /// `structure` says, for a ReturnComponent that finds no path of its own (the way in is a
+  /// way out). The path goes into `retrieve_path`, its length into `drive_to_storage`;
+  /// infeasible with a reason naming the motion that collides. The default accepts it
+  /// unchecked.
   virtual EdgeCost evaluateRetrace(const Word* state, const Pose2D& from,
-                                   const std::vector<Pose2D>& drive, int carried, int approach);
+                                   const std::vector<Pose2D>& drive, int carried, int approach,
+                                   const StructureOffset& structure);
   /// A necessary condition for any edge that installs `component` from now on: the robot's
   /// base can reach its pick pose from `from` with the partial structure `state`, whatever is
   /// stored (installing only adds obstacles and emptying the storage is ignored, so false is a

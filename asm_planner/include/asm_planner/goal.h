@@ -17,6 +17,18 @@ struct Pose2D
   double yaw = 0.0;
 };
 
+/// A translation of the structure in `world` (m) from the goal's placement: where a
+/// RepositionStructure left it (the crane holds it shifted by the closing joint's misalignment,
+/// and it stays there).
+struct StructureOffset
+{
+  double dx = 0.0;
+  double dy = 0.0;
+
+  bool operator==(const StructureOffset& o) const { return dx == o.dx && dy == o.dy; }
+  bool operator!=(const StructureOffset& o) const { return !(*this == o); }
+};
+
 /// An axis-aligned rectangle in the world frame.
 struct Rect
 {

@@ -79,12 +79,12 @@ class MotionEdgeEvaluator : public EdgeCostModel
   /// A drive between two poses (setup tasks), not cached; see EdgeCostModel::evaluateDrive.
   /// Carrying a component it is planned with DrivePlanner::planReturn (the lattice when no
   /// seed finds it: DriveOptions::return_lattice_states).
-  EdgeCost evaluateDrive(const Word* state, const Pose2D& from, const Pose2D& to,
-                         int carried) override;
+  EdgeCost evaluateDrive(const Word* state, const Pose2D& from, const Pose2D& to, int carried,
+                         const StructureOffset& structure) override;
   /// Checks the retraced path with the drive planner's motion model at true size (no margin:
   /// the robot drove it, and drifted off it); see EdgeCostModel::evaluateRetrace.
   EdgeCost evaluateRetrace(const Word* state, const Pose2D& from, const std::vector<Pose2D>& drive,
-                           int carried, int approach) override;
+                           int carried, int approach, const StructureOffset& structure) override;
   /// The drive planner's grid corridor check (DrivePlanner::connected) for the base's inscribed
   /// disc, in the scene of `state` without stored components; see EdgeCostModel::pickReachable.
   bool pickReachable(const Word* state, const Pose2D& from, int component) override;

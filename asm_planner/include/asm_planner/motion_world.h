@@ -76,6 +76,9 @@ struct WorldScene
   /// Per component (size model().size()), or nullptr: nonzero when it has left its slot (its
   /// stored box does not count); must outlive use.
   const std::vector<char>* left_slot = nullptr;
+  /// Where the structure stands: the installed components' boxes are moved by it (the goal's
+  /// placement by default; edge evaluations always assume it).
+  StructureOffset structure{};
 };
 
 /// FCL world of one goal. Threading rule: a MotionWorld holds one FCL manager and the robot's
@@ -98,7 +101,8 @@ class MotionWorld
   /// Returns its object index.
   int addObstacle(const ObstacleSpec& obstacle);
 
-  /// Selects the structure state, the handled component and the carried component.
+  /// Selects the structure state, the handled component, the carried component and where the
+  /// structure stands (moving the installed boxes when that changed).
   void setScene(const WorldScene& scene);
   const WorldScene& scene() const { return scene_; }
 
@@ -144,7 +148,7 @@ class MotionWorld
   WorldBox robotBox(const Pose2D& pose) const;
   /// The carried component's box (unshrunk) when the robot stands at `pose`.
   WorldBox carriedBox(const Pose2D& pose, const CarriedComponent& carried) const;
-  /// A component's box where it is installed (world).
+  /// A component's box where it is installed (world), the structure at the goal's placement.
   WorldBox installedBox(int component) const;
   /// Largest distance of a point of the robot's footprint (with the scene's carried component)
   /// from the base centre: how far a unit of yaw moves the footprint.
@@ -171,6 +175,8 @@ class MotionWorld
   /// (its base, or the carried component) collides with at `pose`, or -1.
   int robotHitWith(const Pose2D& pose, bool carried, Shape shape, const char* mask) const;
   void addObject(const WorldObject& object);
+  /// Moves the installed components' boxes to the structure shifted by `offset`.
+  void moveStructure(const StructureOffset& offset);
   void syncBroadphase();
   /// footprintRadius() computed (setScene() keeps it).
   double computeFootprintRadius() const;
@@ -184,6 +190,7 @@ class MotionWorld
   bool wide_ = false;
   bool wide_fixed_only_ = false;
   double fixed_clearance_ = 0.0;
+  StructureOffset structure_;  ///< where the installed boxes stand now
   std::unique_ptr<Impl> impl_;
 };
 

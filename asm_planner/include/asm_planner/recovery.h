@@ -24,6 +24,9 @@ struct FailureReport
   bool carrying = false;                ///< the robot holds the step's component
   double progress = 0.0;                ///< fraction of the sub-task done when it failed, 0 .. 1
   std::vector<ObstacleSpec> obstacles;  ///< observed obstacles (new knowledge)
+  /// Where the structure stands (the last RepositionStructure's offset): the repaired drives
+  /// are planned round it there (EdgeQuery::structure). At most the crane's max_reposition.
+  StructureOffset structure_offset;
 };
 
 /// Evaluator work done by a recovery call.
@@ -60,6 +63,11 @@ struct ReplanRequest
   /// turn in can always back out the way it came.
   std::vector<Pose2D> retrace;
   int retrace_approach = 0;
+  /// Where the structure stands (the last RepositionStructure's offset): the setup tasks'
+  /// drives, and the first step's from where the robot stands, are planned round it there
+  /// (EdgeQuery::structure). The later steps assume the goal's placement, as every plan does.
+  /// At most the crane's max_reposition from it.
+  StructureOffset structure_offset;
   /// Only the setup tasks, no search: SUCCESS with ReplanResult::safe_setup (and the plan's
   /// setup) and no steps, INFEASIBLE when the carried component cannot be returned. What an
   /// executive that may not re-plan any more runs before it asks the operator.
@@ -117,6 +125,8 @@ class RecoveryPlanner
 
  private:
   Outcome checkObstacles(const std::vector<ObstacleSpec>& obstacles) const;
+  /// INVALID_REQUEST unless finite and within the crane's max_reposition.
+  Outcome checkStructureOffset(const StructureOffset& offset) const;
   ReplanResult replanOn(EdgeCostModel& costs, EdgeCostModel* optimistic, double time_limit,
                         uint64_t max_evaluations, const ReplanRequest& request);
 

@@ -65,6 +65,9 @@ struct SearchOptions
   /// Re-plan: the robot starts at `start_pose` instead of the goal's start pose.
   bool use_start_pose = false;
   Pose2D start_pose;
+  /// Re-plan, with use_start_pose: where the structure stands when the robot sets off from
+  /// `start_pose` (EdgeQuery::structure of the first steps' evaluations).
+  StructureOffset start_structure;
   /// Weighted A*: f = g + weight * h. 1 is optimal; w > 1 returns a plan costing at most w times
   /// the optimum (bounded suboptimal). Must be finite and in [1, MAX_WEIGHT].
   double weight = 1.0;
