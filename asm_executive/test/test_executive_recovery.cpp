@@ -236,17 +236,6 @@ TEST_F(RecoveryTest, AReplanKnowsWhereTheRepositionLeftTheStructure)
   EXPECT_DOUBLE_EQ(ex->world().structure_dx, plan_.steps[2].reposition.dx);
 }
 
-TEST_F(RecoveryTest, BeforeAnyRepositionTheStructureStandsAtItsPlacement)
-{
-  auto ex = make();
-  factory_.add(INSTALL_GOTO_C1, Script::fail(FailureType::BLOCKED), 3);
-  replanToGoal();
-  EXPECT_EQ(run(*ex), NodeStatus::SUCCEEDED);
-  ASSERT_EQ(planner_.replan_calls, 1);
-  EXPECT_EQ(planner_.replan_queries[0].structure_dx, 0.0);
-  EXPECT_EQ(planner_.replan_queries[0].structure_dy, 0.0);
-}
-
 TEST_F(RecoveryTest, NoRepairReplansWithSetupTasksFirst)
 {
   auto ex = make();
@@ -262,6 +251,9 @@ TEST_F(RecoveryTest, NoRepairReplansWithSetupTasksFirst)
   ASSERT_EQ(planner_.replan_queries[0].retrace.size(), failed.install_path.size());
   EXPECT_EQ(planner_.replan_queries[0].retrace.back().x, failed.install_path.back().x);
   EXPECT_EQ(planner_.replan_queries[0].retrace_approach, failed.approach);
+  // No reposition yet (step 3 has the plan's only one): the structure at its placement.
+  EXPECT_EQ(planner_.replan_queries[0].structure_dx, 0.0);
+  EXPECT_EQ(planner_.replan_queries[0].structure_dy, 0.0);
   EXPECT_TRUE(operator_.requests.empty());
 
   // Tree: step 1 (done), ReturnComponent, ReleaseBrace, the new steps for c1 and c2.
