@@ -579,7 +579,7 @@ TEST(Replan, TheReturnDriveIsPlannedRoundTheStructureWhereARepositionLeftIt)
   EXPECT_NEAR(path.front().x, from.x, 1e-9);
   EXPECT_NEAR(distance(path.back(), to), 0.0, 1e-6);
 
-  // The evaluator's worlds are back at the placement afterwards: the same drive as before.
+  // Moved back, the evaluator's (reused) worlds stand exactly as before: the same drive.
   const EdgeCost again = motion.evaluateDrive(state.data(), from, to, carried, {});
   ASSERT_EQ(again.retrieve_path.size(), at_placement.retrieve_path.size());
   for (std::size_t i = 0; i < again.retrieve_path.size(); ++i)

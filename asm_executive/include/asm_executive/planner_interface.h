@@ -43,8 +43,8 @@ struct ReplanQuery
   /// carried for: a ReturnComponent with no path of its own backs out along it.
   std::vector<Pose2D> retrace;
   int retrace_approach = 0;
-  /// Where the structure stands (WorldState::structure_dx, dy): the setup tasks' drives are
-  /// planned round it there.
+  /// Where the structure stands (WorldState::structure_dx, dy): the setup tasks' drives, and
+  /// the first step's from where the robot stands, are planned round it there.
   double structure_dx = 0.0;
   double structure_dy = 0.0;
   /// Only the setup tasks that bring the robot to a safe state (ReplanAnswer::safe_setup), no
