@@ -46,6 +46,9 @@ std::unique_ptr<Worker> MotionEdgeEvaluator::Impl::acquire()
 
 void MotionEdgeEvaluator::Impl::release(std::unique_ptr<Worker> w)
 {
+  // Back at the goal's placement, where the cached evaluations assume the structure.
+  if (w->world->scene().structure != StructureOffset{})
+    w->world->setScene(WorldScene{});
   std::lock_guard<std::mutex> lock(pool_mutex);
   idle.push_back(std::move(w));
 }

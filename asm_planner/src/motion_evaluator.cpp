@@ -41,7 +41,6 @@ EdgeCost MotionEdgeEvaluator::evaluate(const EdgeQuery& query)
     std::unique_ptr<Worker> w = impl_->acquire();
     bool sampled = false;
     EdgeCost e = impl_->compute(query, *w, sampled);
-    w->world->setScene(WorldScene{});  // back at the placement, for the cached evaluations
     impl_->release(std::move(w));
     std::lock_guard<std::mutex> lock(impl_->cache_mutex);
     ++impl_->evaluations;
@@ -118,7 +117,6 @@ EdgeCost MotionEdgeEvaluator::evaluateDrive(const Word* state, const Pose2D& fro
   if (carried >= 0)
     scene.carried = CarriedComponent{carried, MotionWorld::carriedYaw(impl_->model, carried, 0)};
   const DriveResult d = impl_->poseDrive(*w, from, to, scene, -100, carried >= 0);
-  w->world->setScene(WorldScene{});  // back at the goal's placement, for the edge evaluations
   impl_->release(std::move(w));
   EdgeCost e;
   e.feasible = d.found;
@@ -209,7 +207,6 @@ EdgeCost MotionEdgeEvaluator::evaluateRetrace(const Word* state, const Pose2D& f
   const std::size_t bad = w->planner->firstCollision(path);
   const double clearance =
       bad ? 0.0 : w->planner->pathClearance(path, impl_->options.drive.clearance_cap);
-  w->world->setScene(WorldScene{});
   impl_->release(std::move(w));
   if (bad)
   {
