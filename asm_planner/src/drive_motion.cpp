@@ -150,16 +150,19 @@ int DrivePlanner::steps(const Pose2D& a, const Pose2D& b, double step) const
   return steps(prepare(a, b), step);
 }
 
-int DrivePlanner::steps(const PreparedMotion& p, double step) const
+double DrivePlanner::displacement(const PreparedMotion& p) const
 {
   // Translation plus radius times rotation bounds every footprint point's displacement.
   const double radius = p.radius;
-  double d;
   if (options_.skid_steer)
-    d = p.motion.length + radius * (std::fabs(p.motion.turn_start) + std::fabs(p.motion.turn_end));
-  else
-    d = std::hypot(p.b.x - p.a.x, p.b.y - p.a.y) + radius * std::fabs(p.yaw_change);
-  return std::max(1, static_cast<int>(std::ceil(d / step - EPS)));
+    return p.motion.length +
+           radius * (std::fabs(p.motion.turn_start) + std::fabs(p.motion.turn_end));
+  return std::hypot(p.b.x - p.a.x, p.b.y - p.a.y) + radius * std::fabs(p.yaw_change);
+}
+
+int DrivePlanner::steps(const PreparedMotion& p, double step) const
+{
+  return std::max(1, static_cast<int>(std::ceil(displacement(p) / step - EPS)));
 }
 
 bool DrivePlanner::canonicalYaws(std::vector<Pose2D>& path, std::string& why, bool wide_core) const

@@ -222,6 +222,8 @@ std::string MotionEdgeEvaluator::evaluationsFingerprint() const
     << d.escape_distance << " escape_overlap " << d.escape_overlap;
   if (d.fixed_clearance > 0.0)  // off: the fingerprint of the files written before it existed
     s << " fixed_clearance " << d.fixed_clearance;
+  if (d.sweep_tolerance > 0.0)  // off: the fingerprint of the files written before it existed
+    s << " sweep_tolerance " << d.sweep_tolerance;
   if (d.lattice_states > 0)  // off: the fingerprint of the files written before it existed
     s << " lattice_states " << d.lattice_states;
   if (d.lattice_states > 0 && d.lattice_observed_only)

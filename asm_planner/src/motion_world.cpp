@@ -76,6 +76,39 @@ std::unique_ptr<Object> queryObject(const std::shared_ptr<fcl::Boxd>& shape)
   return std::make_unique<Object>(shape);
 }
 
+/// A robot query shape, grown on demand by MotionWorld::inflation() (its box is resized only
+/// when the inflation asked for changes).
+class QueryBox
+{
+ public:
+  explicit QueryBox(const std::shared_ptr<fcl::Boxd>& shape)
+      : object_(queryObject(shape)),
+        box_(shape.get()),
+        length_(shape->side[0]),
+        width_(shape->side[1])
+  {
+  }
+
+  /// The query object with its box grown by `inflation` on each side in the plane.
+  Object& at(double inflation)
+  {
+    if (inflation != grown_)
+    {
+      box_->side[0] = std::max(MIN_EXTENT, length_ + 2.0 * inflation);
+      box_->side[1] = std::max(MIN_EXTENT, width_ + 2.0 * inflation);
+      box_->computeLocalAABB();
+      grown_ = inflation;
+    }
+    return *object_;
+  }
+
+ private:
+  std::unique_ptr<Object> object_;
+  fcl::Boxd* box_;
+  double length_, width_;  // at zero inflation
+  double grown_ = 0.0;
+};
+
 // A query object's FCL AABB is never read (flatBoxOf() replaces it), so it is not computed.
 void place(Object& o, const WorldBox& b)
 {
@@ -240,14 +273,14 @@ struct MotionWorld::Impl
   Trig robot_trig;                               // the base's yaw
   Trig carried_trig;                             // the carried component's yaw
   std::vector<std::unique_ptr<Object>> objects;  // parallel to MotionWorld::objects_
-  std::unique_ptr<Object> robot;
+  std::unique_ptr<QueryBox> robot;
   std::shared_ptr<fcl::Boxd> probe_shape;  // the robot box grown by a clearance cap
   std::unique_ptr<Object> probe;
-  std::vector<std::unique_ptr<Object>> carried;  // per component, shrunk by CARRY_MARGIN
-  std::unique_ptr<Object> robot_wide;            // robot and carried grown by DRIVE_MARGIN
-  std::vector<std::unique_ptr<Object>> carried_wide;
-  std::unique_ptr<Object> robot_near;  // grown by the fixed clearance (setFixedClearance)
-  std::vector<std::unique_ptr<Object>> carried_near;
+  std::vector<QueryBox> carried;         // per component, shrunk by CARRY_MARGIN
+  std::unique_ptr<QueryBox> robot_wide;  // robot and carried grown by DRIVE_MARGIN
+  std::vector<QueryBox> carried_wide;
+  std::unique_ptr<QueryBox> robot_near;  // grown by the fixed clearance (setFixedClearance)
+  std::vector<QueryBox> carried_near;
   std::vector<char> registered;   // per object: in `counted`
   double footprint_radius = 0.0;  // footprintRadius() of the scene
 };
@@ -288,15 +321,15 @@ MotionWorld::MotionWorld(const AssemblyModel& model) : model_(model), impl_(new 
 
   const ManipulatorSpec& m = goal.manipulator;
   const WorldBox robot{0.0, 0.0, 0.0, m.footprint[0], m.footprint[1], ROBOT_HEIGHT};
-  impl_->robot = queryObject(shapeOf(robot));
-  impl_->robot_wide = queryObject(shapeOf(robot, -DRIVE_MARGIN));
+  impl_->robot = std::make_unique<QueryBox>(shapeOf(robot));
+  impl_->robot_wide = std::make_unique<QueryBox>(shapeOf(robot, -DRIVE_MARGIN));
   impl_->probe_shape = shapeOf(robot);
   impl_->probe = queryObject(impl_->probe_shape);
   for (const Component& c : model.components())
   {
     const WorldBox b{0.0, 0.0, 0.0, c.size[0], c.size[1], topOf(c)};
-    impl_->carried.push_back(queryObject(shapeOf(b, CARRY_MARGIN)));
-    impl_->carried_wide.push_back(queryObject(shapeOf(b, -DRIVE_MARGIN)));
+    impl_->carried.emplace_back(shapeOf(b, CARRY_MARGIN));
+    impl_->carried_wide.emplace_back(shapeOf(b, -DRIVE_MARGIN));
   }
   setScene(WorldScene{});
 }
@@ -416,11 +449,11 @@ void MotionWorld::setFixedClearance(double clearance)
     return;
   const ManipulatorSpec& m = model_.goal().manipulator;
   const WorldBox robot{0.0, 0.0, 0.0, m.footprint[0], m.footprint[1], ROBOT_HEIGHT};
-  impl_->robot_near = queryObject(shapeOf(robot, -clearance));
+  impl_->robot_near = std::make_unique<QueryBox>(shapeOf(robot, -clearance));
   for (const Component& c : model_.components())
   {
     const WorldBox b{0.0, 0.0, 0.0, c.size[0], c.size[1], topOf(c)};
-    impl_->carried_near.push_back(queryObject(shapeOf(b, -clearance)));
+    impl_->carried_near.emplace_back(shapeOf(b, -clearance));
   }
 }
 
@@ -446,16 +479,18 @@ int MotionWorld::robotHitWith(const Pose2D& pose, bool carried, Shape shape, con
 {
   if (!carried)
   {
-    Object& r = shape == Shape::WIDE   ? *impl_->robot_wide
-                : shape == Shape::NEAR ? *impl_->robot_near
-                                       : *impl_->robot;
+    QueryBox& q = shape == Shape::WIDE   ? *impl_->robot_wide
+                  : shape == Shape::NEAR ? *impl_->robot_near
+                                         : *impl_->robot;
+    Object& r = q.at(inflation_);
     place(r, robotBox(pose), impl_->robot_trig);
     return impl_->broadphase.collide(impl_->objects, r, mask);
   }
   const int c = scene_.carried.component;
-  Object& o = shape == Shape::WIDE   ? *impl_->carried_wide[c]
-              : shape == Shape::NEAR ? *impl_->carried_near[c]
-                                     : *impl_->carried[c];
+  QueryBox& q = shape == Shape::WIDE   ? impl_->carried_wide[c]
+                : shape == Shape::NEAR ? impl_->carried_near[c]
+                                       : impl_->carried[c];
+  Object& o = q.at(inflation_);
   impl_->robot_trig.of(pose.yaw);
   place(o, carriedBoxAt(model_, pose, scene_.carried, impl_->robot_trig.c, impl_->robot_trig.s),
         impl_->carried_trig);
@@ -504,8 +539,9 @@ double MotionWorld::clearance(const Pose2D& pose, double cap) const
   place(*impl_->probe, robot);
   if (impl_->broadphase.collide(impl_->objects, *impl_->probe, active_.data()) < 0)
     return cap;
-  place(*impl_->robot, robot);
-  const FlatBox box = flatBoxOf(*impl_->robot);
+  Object& base = impl_->robot->at(0.0);
+  place(base, robot);
+  const FlatBox box = flatBoxOf(base);
   double best = cap;
   const Broadphase& bp = impl_->broadphase;
   for (std::size_t k = 0; k < bp.counted.size(); ++k)
@@ -516,7 +552,7 @@ double MotionWorld::clearance(const Pose2D& pose, double cap) const
       continue;
     fcl::DistanceRequestd request;
     fcl::DistanceResultd result;
-    best = std::min(best, std::max(0.0, fcl::distance(&o, impl_->robot.get(), request, result)));
+    best = std::min(best, std::max(0.0, fcl::distance(&o, &base, request, result)));
     if (best <= 0.0)
       break;
   }

@@ -62,8 +62,11 @@ TEST(Replan, TheReturnDriveIsPlannedRoundTheStructureWhereARepositionLeftIt)
 {
   // Campaign run 11 (seed 1, session 24): n2_1's step repositioned the structure 1.7 cm east,
   // and its carrying drive stopped in the final turn with n2_1 against n2_2. Planned with the
-  // structure at its placement, the ReturnComponent turned the same way again, into n2_2 where
-  // it stands; planned where it stands, it turns the other way.
+  // structure at its placement and the motions checked at their samples only (as then), the
+  // ReturnComponent turned the same way again, into n2_2 where it stands; planned where it
+  // stands, it turns the other way. That turn also clipped n2_2 between two samples at the
+  // placement: with the sweep check (DriveOptions::sweep_tolerance) the drives planned at the
+  // placement and where the structure stands are both free where it stands.
   const GoalSpec goal = test::scenarioGoal("four_square_lattice.yaml");
   const AssemblyModel model(goal);
   const std::vector<Word> state = test::state(
@@ -73,32 +76,51 @@ TEST(Replan, TheReturnDriveIsPlannedRoundTheStructureWhereARepositionLeftIt)
   const Pose2D from{7.2633, 16.1455, 2.3342};
   const Pose2D to = model.component(carried).pick;
   const StructureOffset moved{0.017, 0.0};
-  MotionCostOptions o = motionCostOptions(goal);
-  o.drive.drive_margin = true;
-  MotionEdgeEvaluator motion(model, o);
-  const EdgeCost at_placement = motion.evaluateDrive(state.data(), from, to, carried, {});
-  const EdgeCost where_it_stands = motion.evaluateDrive(state.data(), from, to, carried, moved);
-  ASSERT_TRUE(at_placement.feasible) << at_placement.reason;
-  ASSERT_TRUE(where_it_stands.feasible) << where_it_stands.reason;
-
   MotionWorld world(model);
   WorldScene scene{state.data(), carried, {carried, MotionWorld::carriedYaw(model, carried, 0)}};
   scene.structure = moved;
   world.setScene(scene);
   DrivePlanner check(world);
+  DriveOptions samples_only_options;
+  samples_only_options.sweep_tolerance = 0.0;
+  DrivePlanner samples_only(world, samples_only_options);
   ASSERT_TRUE(check.poseFree(from));
-  EXPECT_EQ(check.firstCollision(at_placement.retrieve_path), 1u)
-      << "the first motion of the drive planned at the placement hits the moved structure";
-  EXPECT_EQ(check.firstCollision(where_it_stands.retrieve_path), 0u);
-  EXPECT_TRUE(test::pathFreeDense(world, where_it_stands.retrieve_path))
-      << "free at every 5 mm of footprint motion too";
-  const std::vector<Pose2D>& path = where_it_stands.retrieve_path;
-  EXPECT_NEAR(path.front().x, from.x, 1e-9);
-  EXPECT_NEAR(distance(path.back(), to), 0.0, 1e-6);
+  for (const double tolerance : {0.0, DriveOptions().sweep_tolerance})
+  {
+    SCOPED_TRACE(tolerance > 0.0 ? "sweep check" : "samples only");
+    MotionCostOptions o = motionCostOptions(goal);
+    o.drive.drive_margin = true;
+    o.drive.sweep_tolerance = tolerance;
+    MotionEdgeEvaluator motion(model, o);
+    const EdgeCost at_placement = motion.evaluateDrive(state.data(), from, to, carried, {});
+    const EdgeCost where_it_stands = motion.evaluateDrive(state.data(), from, to, carried, moved);
+    ASSERT_TRUE(at_placement.feasible) << at_placement.reason;
+    ASSERT_TRUE(where_it_stands.feasible) << where_it_stands.reason;
+    if (tolerance > 0.0)
+    {
+      EXPECT_EQ(check.firstCollision(at_placement.retrieve_path), 0u);
+    }
+    else
+    {
+      EXPECT_EQ(samples_only.firstCollision(at_placement.retrieve_path), 1u)
+          << "the first motion of the drive planned at the placement hits the moved structure";
+      EXPECT_EQ(samples_only.firstCollision(where_it_stands.retrieve_path), 0u);
+      world.setScene({state.data(), carried, scene.carried});
+      EXPECT_EQ(check.firstCollision(at_placement.retrieve_path), 1u)
+          << "between two samples it clips n2_2 at the placement too";
+      world.setScene(scene);
+    }
+    EXPECT_EQ(check.firstCollision(where_it_stands.retrieve_path), 0u);
+    EXPECT_TRUE(test::pathFreeDense(world, where_it_stands.retrieve_path))
+        << "free at every 5 mm of footprint motion too";
+    const std::vector<Pose2D>& path = where_it_stands.retrieve_path;
+    EXPECT_NEAR(path.front().x, from.x, 1e-9);
+    EXPECT_NEAR(distance(path.back(), to), 0.0, 1e-6);
 
-  // Moved back, the evaluator's (reused) worlds stand exactly as before: the same drive.
-  const EdgeCost again = motion.evaluateDrive(state.data(), from, to, carried, {});
-  ASSERT_EQ(again.retrieve_path.size(), at_placement.retrieve_path.size());
-  for (std::size_t i = 0; i < again.retrieve_path.size(); ++i)
-    EXPECT_EQ(again.retrieve_path[i].x, at_placement.retrieve_path[i].x);
+    // Moved back, the evaluator's (reused) worlds stand exactly as before: the same drive.
+    const EdgeCost again = motion.evaluateDrive(state.data(), from, to, carried, {});
+    ASSERT_EQ(again.retrieve_path.size(), at_placement.retrieve_path.size());
+    for (std::size_t i = 0; i < again.retrieve_path.size(); ++i)
+      EXPECT_EQ(again.retrieve_path[i].x, at_placement.retrieve_path[i].x);
+  }
 }

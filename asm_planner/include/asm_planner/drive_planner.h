@@ -18,7 +18,15 @@ namespace asm_planner
 /// Options of the drive planner.
 struct DriveOptions
 {
-  double resolution = 0.04;        ///< max displacement of any footprint point between checks (m)
+  double resolution = 0.04;  ///< max displacement of any footprint point between checks (m)
+  /// Motions are proven free between their checks, not only at them (motionFree()): every pose
+  /// of a motion is free, or overlaps what it touches by at most this much (m). A pose checked
+  /// with the robot grown by g (MotionWorld::setInflation) covers every pose within g of
+  /// footprint travel of it; an interval whose ends do not cover it is halved until they do or
+  /// until g is this small. Checking the samples alone let a drive turn a beam's corner 1.5 mm
+  /// into a box lying between two of them (campaign run 31: the simulator refused the drive,
+  /// three times). 0: the samples alone.
+  double sweep_tolerance = 0.001;
   unsigned max_iterations = 4000;  ///< RRTConnect iteration budget (the deterministic limit)
   double time_limit = 0.2;         ///< RRTConnect wall-clock guard (s); only hit when overloaded
   double clearance_step = 0.1;     ///< spacing of the clearance samples along a path (m)
@@ -207,8 +215,15 @@ class DrivePlanner
 
   /// True when `pose` keeps the robot's centre in the room and collides with nothing.
   bool poseFree(const Pose2D& pose) const;
-  /// True when the interpolated motion a -> b is free (a itself is not checked).
+  /// True when the interpolated motion a -> b is free (a itself is not checked): its poses every
+  /// DriveOptions::resolution of footprint travel are free, and so is every pose between them
+  /// to within DriveOptions::sweep_tolerance (see there).
   bool motionFree(const Pose2D& a, const Pose2D& b) const;
+  /// The sweep check of motionFree() (DriveOptions::sweep_tolerance) for the motion `m` whose
+  /// poses at the fractions i / n (i = 1..n) are known free: true when every pose between them
+  /// is free too (the first interval only when m.a is free). False sets `last_valid` (when
+  /// given) to the fraction where the first interval not proven free begins.
+  bool sweepFree(const PreparedMotion& m, int n, double* last_valid = nullptr) const;
   /// The first motion path[i-1] -> path[i] of `path` that collides, as i; 0 when none does. A
   /// start in collision (a robot stopped against what it touched) may be left as an escape
   /// leaves it (DriveOptions::escape_distance): the motions until the first free pose go no
@@ -229,6 +244,10 @@ class DrivePlanner
   Pose2D interpolate(const PreparedMotion& m, double t) const;
   /// steps(m.a, m.b, step), bit for bit.
   int steps(const PreparedMotion& m, double step) const;
+  /// The longest distance any footprint point moves along the motion `m` (m; translation plus
+  /// the footprint radius times the rotation). Every point moves at most displacement(m) times
+  /// dt between the fractions t and t + dt of interpolate().
+  double displacement(const PreparedMotion& m) const;
   /// Necessary condition for any path a -> b in the current scene: the centres of the base's
   /// inscribed disc connect them on a grid of DriveOptions::grid_resolution that
   /// over-approximates the free space (false is a proof that no path exists).
@@ -274,6 +293,21 @@ class DrivePlanner
 
   /// True when the margin does not apply at `pose` (drive_margin: near the ends of the drive).
   bool marginExempt(const Pose2D& pose) const;
+  /// sweepFree() between the free fractions t0 and t1, along which a footprint point moves at
+  /// most `d`: grown by d / 2, the poses at both ends cover every pose between them; else
+  /// splitFree(), until d / 2 is within the tolerance.
+  bool intervalFree(const PreparedMotion& m, double t0, double t1, double d) const;
+  /// intervalFree() halved: the pose in the middle is free and so are both halves.
+  bool splitFree(const PreparedMotion& m, double t0, double t1, double d) const;
+  /// The footprint travel between the samples of `m` at the fractions i / n when the sweep
+  /// check applies to them (more than twice DriveOptions::sweep_tolerance), else 0.
+  double sweepStep(const PreparedMotion& m, int n) const;
+  /// Marks in near_ whether m.b and m.a, grown by d / 2, are not free; returns whether m.a is
+  /// free at true size (the first interval is swept only then, see motionFree()).
+  bool markEnds(const PreparedMotion& m, int n, double d) const;
+  /// The sweep check of the intervals between the samples near_ marks (sweepFree()).
+  bool sweptIntervals(const PreparedMotion& m, int n, double d, bool start_free,
+                      double* last_valid) const;
 
   MotionWorld& world_;
   DriveOptions options_;
@@ -281,6 +315,8 @@ class DrivePlanner
   std::vector<Pose2D> exempt_;
   /// sampledPath() may fall back on latticePath() (the first attempt of planFrom()).
   bool lattice_allowed_ = false;
+  /// sweepFree()'s scratch: per sample, its grown check failed.
+  mutable std::vector<char> near_;
   std::unique_ptr<Impl> impl_;
 };
 

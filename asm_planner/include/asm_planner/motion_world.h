@@ -122,6 +122,13 @@ class MotionWorld
   /// the world (DriveOptions::fixed_clearance).
   void setFixedClearance(double clearance);
   double fixedClearance() const { return fixed_clearance_; }
+  /// Grows every robot query shape (the base and the carried component, at true size, wide or
+  /// near) by `inflation` more on each side in the plane (m; 0, the default: as they are). A
+  /// pose free so grown proves free every pose whose footprint points are all within
+  /// `inflation` of where they are at that pose (DrivePlanner::motionFree's sweep check).
+  /// Negative: shrunk (no side below 1 cm), how tests measure how deep a pose overlaps.
+  void setInflation(double inflation) { inflation_ = inflation; }
+  double inflation() const { return inflation_; }
 
   /// True when object `i` counts as an obstacle for the robot base in the current scene.
   bool counts(int i) const { return active_[i] != 0; }
@@ -190,6 +197,7 @@ class MotionWorld
   bool wide_ = false;
   bool wide_fixed_only_ = false;
   double fixed_clearance_ = 0.0;
+  double inflation_ = 0.0;
   StructureOffset structure_;  ///< where the installed boxes stand now
   std::unique_ptr<Impl> impl_;
 };
