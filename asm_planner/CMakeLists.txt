@@ -50,6 +50,7 @@ add_library(asm_planner_core
   src/motion_world.cpp
   src/drive_planner.cpp
   src/drive_candidates.cpp
+  src/drive_check.cpp
   src/drive_motion.cpp
   src/drive_escape.cpp
   src/drive_lattice.cpp
