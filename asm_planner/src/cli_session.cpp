@@ -40,7 +40,10 @@ const char* SESSION_FLAGS_HELP =
     "                           the goal's planner.weights.clearance_weight)\n"
     "  --lattice N              motion: a drive RRTConnect does not find is looked for by the\n"
     "                           skid-steer lattice search, at most N states (600000 is about\n"
-    "                           0.3 s; DriveOptions::lattice_states; default 0: off)\n";
+    "                           0.3 s; DriveOptions::lattice_states; default 0: off)\n"
+    "  --sweep-tolerance M      motion: motions are proven free between their samples to\n"
+    "                           within M metres (DriveOptions::sweep_tolerance; default 0.001;\n"
+    "                           0: the samples alone; planner_node uses the default)\n";
 
 int parseSessionFlag(int argc, char** argv, int& i, SessionFlags& flags, std::string& error)
 {
@@ -143,6 +146,16 @@ int parseSessionFlag(int argc, char** argv, int& i, SessionFlags& flags, std::st
     }
     return 1;
   }
+  if (arg == "--sweep-tolerance")
+  {
+    if (!value(v) || !parseDouble(v, flags.sweep_tolerance) || !(flags.sweep_tolerance >= 0) ||
+        flags.sweep_tolerance > 0.01)
+    {
+      error = "--sweep-tolerance takes a number of metres between 0 and 0.01";
+      return -1;
+    }
+    return 1;
+  }
   if (arg == "--lattice")
   {
     if (!value(v) || !parseLatticeStates(v, flags.lattice_states))
@@ -230,6 +243,7 @@ bool openSession(const std::string& goal_path, const SessionFlags& flags, bool j
     mo.drive.drive_margin = flags.drive_margin;
     mo.drive.fixed_clearance = flags.fixed_clearance;
     mo.drive.lattice_states = flags.lattice_states;
+    mo.drive.sweep_tolerance = flags.sweep_tolerance;
     if (flags.clearance_weight >= 0)
       mo.clearance_weight = flags.clearance_weight;
     session.motion = std::make_unique<MotionEdgeEvaluator>(*session.model, mo);

@@ -36,6 +36,7 @@ struct SessionFlags
   bool drive_margin = false;     ///< motion: drives keep DRIVE_MARGIN where they can (as the loop)
   double fixed_clearance = 0.0;  ///< motion, with drive_margin: DriveOptions::fixed_clearance
   uint64_t lattice_states = 0;   ///< motion: DriveOptions::lattice_states
+  double sweep_tolerance = DriveOptions().sweep_tolerance;  ///< DriveOptions::sweep_tolerance
   double clearance_weight = -1.0;  ///< motion: cost weight of low clearance; < 0: the goal's
 };
 

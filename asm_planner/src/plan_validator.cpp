@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <functional>
 #include <set>
 
 #include "geometry2d.h"
@@ -10,6 +12,12 @@ namespace asm_planner
 {
 namespace
 {
+/// validatePlanPaths(): a pose may overlap what it passes by this much (m), what the drive
+/// planner's sweep check lets through (DriveOptions::sweep_tolerance).
+constexpr double PATH_TOLERANCE = 0.001;
+/// validatePlanPaths(): between its samples, every pose is checked to within this (m).
+constexpr double PATH_FLOOR = 0.0005;
+
 Outcome bad(std::size_t step, const std::string& what)
 {
   return Outcome::failure(StatusCode::INVALID_REQUEST,
@@ -125,12 +133,63 @@ Outcome validatePlanPaths(const AssemblyModel& model, const Plan& plan, double r
       if (comp.index != carried && comp.index != returned &&
           std::find(installed.begin(), installed.end(), comp.index) == installed.end())
         stored.push_back(comp.index);
+    const double sd = goal.manipulator.approach_standoff;
+    // How far a unit of yaw moves the footprint: the base's corners, or the held component's.
+    double radius = std::hypot(half.x, half.y);
+    if (carried >= 0)
+    {
+      const Component& cc = model.component(carried);
+      radius = std::max(radius, sd + std::hypot(cc.size[0] / 2, cc.size[1] / 2));
+    }
+    // What the robot grown by g on each side (shrunk: negative) hits at p; empty when nothing.
+    auto hit = [&](const Pose2D& p, double g) -> std::string
+    {
+      const OrientedBox robot{{p.x, p.y}, {half.x + g, half.y + g}, p.yaw};
+      if (!geometry::inside(robot, goal.environment.bounds))
+        return " leaves the room";
+      for (const auto& [name, box] : fixed)
+        if (geometry::overlap(robot, box))
+          return " hits " + name;
+      for (int c : installed)
+        if (geometry::overlap(robot, box_of(c)))
+          return " hits installed " + model.component(c).id;
+      for (int c : stored)
+        if (geometry::overlap(robot, stored_box(c)))
+          return " hits stored " + model.component(c).id;
+      if (carried < 0)
+        return {};
+      const Component& cc = model.component(carried);
+      const double rel = cc.yaw - cc.approaches[approach].yaw;
+      const OrientedBox held{
+          {p.x + sd * std::cos(p.yaw), p.y + sd * std::sin(p.yaw)},
+          {std::max(cc.size[0] / 2 - 0.01 + g, 0.0), std::max(cc.size[1] / 2 - 0.01 + g, 0.0)},
+          p.yaw + rel};
+      if (!geometry::inside(held, goal.environment.bounds))
+        return ": the carried " + cc.id + " leaves the room";
+      for (std::size_t f = 0; f < fixed.size(); ++f)
+        if (!under(fixed_top[f]) && geometry::overlap(held, fixed[f].second))
+          return ": the carried " + cc.id + " hits " + fixed[f].first;
+      const std::vector<int>& joins = model.neighbours(carried);
+      for (int c : installed)
+        if (std::find(joins.begin(), joins.end(), c) == joins.end() && !under(installed_top(c)) &&
+            geometry::overlap(held, box_of(c)))
+          return ": the carried " + cc.id + " hits installed " + model.component(c).id;
+      for (int c : stored)
+        if (!under(model.component(c).size[2]) && geometry::overlap(held, stored_box(c)))
+          return ": the carried " + cc.id + " hits stored " + model.component(c).id;
+      return {};
+    };
+    auto failure = [&](const Pose2D& p, const std::string& why)
+    {
+      char buf[96];
+      std::snprintf(buf, sizeof(buf), " at (%.2f, %.2f)", p.x, p.y);
+      return Outcome::failure(StatusCode::INVALID_REQUEST, what + buf + why);
+    };
     for (std::size_t i = 0; i + 1 < path.size() || (i == 0 && path.size() == 1); ++i)
     {
       const Pose2D& a = path[i];
       const Pose2D& b = path.size() == 1 ? path[i] : path[i + 1];
       // The motion as phases: (start pose, turn, drive) pieces, each sampled densely.
-      const double radius = std::hypot(half.x, half.y) + goal.manipulator.approach_standoff;
       std::vector<std::pair<Pose2D, Pose2D>> phases;
       const double dist = std::hypot(b.x - a.x, b.y - a.y);
       if (!skid_steer || dist < 1e-9)
@@ -152,61 +211,44 @@ Outcome validatePlanPaths(const AssemblyModel& model, const Plan& plan, double r
         const double turn = std::remainder(to.yaw - from.yaw, 2.0 * M_PI);
         const double len = std::hypot(to.x - from.x, to.y - from.y) + std::abs(turn) * radius;
         const int steps = std::max(1, static_cast<int>(std::ceil(len / resolution)));
+        auto at = [&](double t) {
+          return Pose2D{from.x + t * (to.x - from.x), from.y + t * (to.y - from.y),
+                        from.yaw + t * turn};
+        };
+        // Every pose of the phase, not only the samples: a pose grown by g covers the poses
+        // within g of footprint travel, and an interval its ends do not cover is halved.
+        // Overlaps of at most PATH_TOLERANCE are allowed (the drive planner's sweep check lets
+        // through that much, DriveOptions::sweep_tolerance); the intervals are refined until the
+        // growth is PATH_FLOOR.
         for (int k = 0; k <= steps; ++k)
         {
-          const double t = static_cast<double>(k) / steps;
-          const Pose2D p{from.x + t * (to.x - from.x), from.y + t * (to.y - from.y),
-                         from.yaw + t * turn};
-          const OrientedBox robot{{p.x, p.y}, half, p.yaw};
-          auto where = [&]()
-          {
-            char buf[96];
-            std::snprintf(buf, sizeof(buf), " at (%.2f, %.2f)", p.x, p.y);
-            return what + buf;
-          };
-          if (!geometry::inside(robot, goal.environment.bounds))
-            return Outcome::failure(StatusCode::INVALID_REQUEST, where() + " leaves the room");
-          for (const auto& [name, box] : fixed)
-            if (geometry::overlap(robot, box))
-              return Outcome::failure(StatusCode::INVALID_REQUEST, where() + " hits " + name);
-          for (int c : installed)
-            if (geometry::overlap(robot, box_of(c)))
-              return Outcome::failure(StatusCode::INVALID_REQUEST,
-                                      where() + " hits installed " + model.component(c).id);
-          for (int c : stored)
-            if (geometry::overlap(robot, stored_box(c)))
-              return Outcome::failure(StatusCode::INVALID_REQUEST,
-                                      where() + " hits stored " + model.component(c).id);
-          if (carried < 0)
-            continue;
-          const Component& cc = model.component(carried);
-          const double sd = goal.manipulator.approach_standoff;
-          const double rel = cc.yaw - cc.approaches[approach].yaw;
-          const OrientedBox held{
-              {p.x + sd * std::cos(p.yaw), p.y + sd * std::sin(p.yaw)},
-              {std::max(cc.size[0] / 2 - 0.01, 0.0), std::max(cc.size[1] / 2 - 0.01, 0.0)},
-              p.yaw + rel};
-          if (!geometry::inside(held, goal.environment.bounds))
-            return Outcome::failure(StatusCode::INVALID_REQUEST,
-                                    where() + ": the carried " + cc.id + " leaves the room");
-          for (std::size_t f = 0; f < fixed.size(); ++f)
-            if (!under(fixed_top[f]) && geometry::overlap(held, fixed[f].second))
-              return Outcome::failure(
-                  StatusCode::INVALID_REQUEST,
-                  where() + ": the carried " + cc.id + " hits " + fixed[f].first);
-          const std::vector<int>& joins = model.neighbours(carried);
-          for (int c : installed)
-            if (std::find(joins.begin(), joins.end(), c) == joins.end() &&
-                !under(installed_top(c)) && geometry::overlap(held, box_of(c)))
-              return Outcome::failure(
-                  StatusCode::INVALID_REQUEST,
-                  where() + ": the carried " + cc.id + " hits installed " + model.component(c).id);
-          for (int c : stored)
-            if (!under(model.component(c).size[2]) && geometry::overlap(held, stored_box(c)))
-              return Outcome::failure(
-                  StatusCode::INVALID_REQUEST,
-                  where() + ": the carried " + cc.id + " hits stored " + model.component(c).id);
+          const Pose2D p = at(static_cast<double>(k) / steps);
+          const std::string why = hit(p, -PATH_TOLERANCE);
+          if (!why.empty())
+            return failure(p, why);
         }
+        const double d = len / steps;
+        std::string why;
+        Pose2D where;
+        std::function<bool(double, double, double)> covered = [&](double t0, double t1, double dd)
+        {
+          if (0.5 * dd <= PATH_FLOOR)
+            return true;
+          const double g = 0.5 * dd - PATH_TOLERANCE;
+          if (hit(at(t0), g).empty() && hit(at(t1), g).empty())
+            return true;
+          const double mid = 0.5 * (t0 + t1);
+          why = hit(at(mid), -PATH_TOLERANCE);
+          if (!why.empty())
+          {
+            where = at(mid);
+            return false;
+          }
+          return covered(t0, mid, 0.5 * dd) && covered(mid, t1, 0.5 * dd);
+        };
+        for (int k = 0; k < steps; ++k)
+          if (!covered(static_cast<double>(k) / steps, static_cast<double>(k + 1) / steps, d))
+            return failure(where, why);
       }
     }
     return Outcome::success();

@@ -104,6 +104,14 @@ TEST(MotionCache, AFileForOtherOptionsOrCorruptIsRefusedNamingIt)
   EXPECT_NE(o.message.find("evaluations file " + file), std::string::npos) << o.message;
   EXPECT_NE(o.message.find("drive_margin 1"), std::string::npos) << o.message;
   EXPECT_EQ(other.cacheSize(), 0u);
+  // Evaluations made checking the motions' samples alone are not the sweep-checked ones.
+  MotionCostOptions samples_only = motion.options();
+  samples_only.drive.sweep_tolerance = 0.0;
+  MotionEdgeEvaluator unswept(m, samples_only);
+  o = unswept.loadEvaluations(file);
+  EXPECT_EQ(o.code, StatusCode::INVALID_REQUEST);
+  EXPECT_NE(o.message.find("sweep_tolerance 0.001"), std::string::npos) << o.message;
+  EXPECT_EQ(unswept.cacheSize(), 0u);
   GoalSpec moved = g;
   moved.environment.obstacles.push_back(box("crate", 1.0, 1.0, 0.2, 0.2));
   const AssemblyModel mm(moved);

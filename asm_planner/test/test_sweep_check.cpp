@@ -1,5 +1,6 @@
 // The drive planner's sweep check (DriveOptions::sweep_tolerance): MotionWorld's inflated query
-// shapes, a turn whose corner clips a box between two samples, and, over many random motions
+// shapes, a turn whose corner clips a box between two samples (and the path validator on it),
+// and, over many random motions
 // past random boxes, that what motionFree() accepts overlaps nothing by more than the tolerance
 // and that it accepts every motion that is free all along.
 #include <gtest/gtest.h>
@@ -12,6 +13,7 @@
 
 #include "asm_planner/drive_planner.h"
 #include "asm_planner/motion_world.h"
+#include "asm_planner/plan_validator.h"
 #include "motion_test_util.h"
 
 using namespace asm_planner;
@@ -87,25 +89,32 @@ TEST(SweepCheck, InflationGrowsTheBaseAndTheCarriedComponent)
   world.setInflation(0.0);
 }
 
-TEST(SweepCheck, ATurnClippingABoxBetweenSamplesIsNotFree)
+namespace
 {
-  // The base turns in place by 90 degrees; a 2 cm box stands near the arc of its front-left
-  // corner. Looking along the arc for a place where the box is clear of every 4 cm sample but
-  // more than a millimetre into a pose between two of them: the samples alone accept the turn
-  // (the check the planner had), the sweep check refuses it.
-  GoalSpec g = lattice(1, 1);
+/// A turn in place of the base (a -> b, 90 degrees) past a 2 cm post that the turn's samples
+/// miss and some pose between two of them overlaps by more than `depth_beyond`.
+struct ClippedTurn
+{
+  GoalSpec goal;
+  Pose2D a, b;
+  double phi = 0.0, depth = 0.0;
+};
+
+/// Looks along the arc of the base's front-left corner for such a post: a box whose inner
+/// corner points at the base centre, `depth` inside the corner's arc. false when none is found.
+bool findClippedTurn(double depth_beyond, ClippedTurn& out)
+{
+  const GoalSpec g = lattice(1, 1);
   const Rect room = g.environment.bounds;
   const Pose2D a{0.5 * (room.min[0] + room.max[0]), room.min[1] + 2.0, 0.0};
   const Pose2D b{a.x, a.y, M_PI_2};
   const double radius = 0.5 * std::hypot(g.manipulator.footprint[0], g.manipulator.footprint[1]);
   const double corner = std::atan2(g.manipulator.footprint[1], g.manipulator.footprint[0]);
-  bool found = false;
-  for (int k = 0; k < 400 && !found; ++k)
+  for (int k = 0; k < 400; ++k)
   {
     const double phi = corner + 0.2 + 0.001 * k;  // the corner's direction part way round
     for (double depth : {0.003, 0.004, 0.006})
     {
-      // A box whose inner corner points at the base centre, `depth` inside the corner's arc.
       const double r = radius - depth + 0.01 * M_SQRT2;
       GoalSpec gg = g;
       ObstacleSpec o = box("post", a.x + r * std::cos(phi), a.y + r * std::sin(phi), 0.02, 0.02);
@@ -119,18 +128,52 @@ TEST(SweepCheck, ATurnClippingABoxBetweenSamplesIsNotFree)
       const DrivePlanner old_check(world, samples_only);
       if (!world.robotFree(a) || !world.robotFree(b) || !old_check.motionFree(a, b))
         continue;
-      if (denseFree(world, old_check, a, b, -0.0012))
-        continue;  // no pose overlaps the box by more than 1.2 mm
-      const DrivePlanner planner(world);
-      EXPECT_FALSE(planner.motionFree(a, b)) << "phi " << phi << " depth " << depth;
-      found = true;
-      RecordProperty("phi", std::to_string(phi));
-      RecordProperty("depth", std::to_string(depth));
-      std::printf("clipped: phi %.3f depth %.3f (k %d)\n", phi, depth, k);
-      break;
+      if (denseFree(world, old_check, a, b, -depth_beyond))
+        continue;
+      out = {gg, a, b, phi, depth};
+      return true;
     }
   }
-  EXPECT_TRUE(found) << "no box placement clipped between samples";
+  return false;
+}
+}  // namespace
+
+TEST(SweepCheck, ATurnClippingABoxBetweenSamplesIsNotFree)
+{
+  // Clear of every 4 cm sample but more than 1.2 mm into a pose between two of them: the
+  // samples alone accept the turn (the check the planner had), the sweep check refuses it.
+  ClippedTurn turn;
+  ASSERT_TRUE(findClippedTurn(0.0012, turn)) << "no box placement clipped between samples";
+  RecordProperty("phi", std::to_string(turn.phi));
+  RecordProperty("depth", std::to_string(turn.depth));
+  const AssemblyModel m(turn.goal);
+  MotionWorld world(m);
+  world.setScene({nullptr, -1, {}});
+  const DrivePlanner planner(world);
+  EXPECT_FALSE(planner.motionFree(turn.a, turn.b)) << "phi " << turn.phi << " depth " << turn.depth;
+}
+
+TEST(SweepCheck, ThePathValidatorRefusesATurnClippingABoxBetweenItsSamples)
+{
+  // The independent path check (validatePlanPaths, planar boxes) applies the same principle
+  // with its own geometry: the clipped turn as a setup drive is refused naming the post; the
+  // same turn with the post 5 mm further out passes.
+  ClippedTurn turn;
+  ASSERT_TRUE(findClippedTurn(0.002, turn));
+  Plan plan;
+  SetupTask drive;
+  drive.type = "ReturnComponent";
+  drive.path = {turn.a, turn.b};
+  plan.setup = {drive};
+  const Outcome refused = validatePlanPaths(AssemblyModel(turn.goal), plan);
+  EXPECT_FALSE(refused.ok());
+  EXPECT_NE(refused.message.find("hits obstacle post"), std::string::npos) << refused.message;
+  GoalSpec clear = turn.goal;
+  ObstacleSpec& post = clear.environment.obstacles.front();
+  post.center[0] += (turn.depth + 0.005) * std::cos(turn.phi);
+  post.center[1] += (turn.depth + 0.005) * std::sin(turn.phi);
+  const Outcome passed = validatePlanPaths(AssemblyModel(clear), plan);
+  EXPECT_TRUE(passed.ok()) << passed.message;
 }
 
 TEST(SweepCheck, AcceptedMotionsOverlapNothingBeyondTheTolerance)

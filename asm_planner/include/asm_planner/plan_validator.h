@@ -17,8 +17,12 @@ Outcome validatePlan(const AssemblyGraph& graph, const Plan& plan);
 
 /// Checks every Goto path of the plan (retrieve and install drives, setup tasks) with planar
 /// boxes, independently of the motion planner's FCL world: the robot footprint (with the carried
-/// component on install drives), at poses every `resolution` metres of motion, must stay inside
-/// the room and off every obstacle and every component installed in the step's source state.
+/// component on install drives) must stay inside the room and off every obstacle and every
+/// component installed in the step's source state, at every pose of the motion: the poses
+/// every `resolution` metres of footprint travel, and between them (a pose checked grown by g
+/// covers every pose within g of footprint travel; an interval its ends do not cover is halved
+/// down to 0.5 mm). A pose may overlap by 1 mm, what the drive planner's sweep check allows
+/// (DriveOptions::sweep_tolerance).
 /// Skid-steer (the Goto contract, see SegmentMotion in drive_planner.h): along each segment the
 /// base turns in place onto the segment (backwards when both waypoint yaws face away from it and
 /// it is at most `max_reverse` long), drives straight, and turns in place to the next waypoint's

@@ -68,6 +68,9 @@ rosrun asm_planner plan "$scen/single_square.yaml" --graph sideways >/dev/null 2
 rosrun asm_planner plan "$scen/single_square.yaml" --base-fallback-after 1.5 >/dev/null 2>"$tmp/err"; rc=$?
 [ $rc -eq 2 ] && grep -q -- "--base-fallback-after takes a number" "$tmp/err" \
   && pass "bad --base-fallback-after exits 2" || fail "bad --base-fallback-after" "rc=$rc"
+rosrun asm_planner plan "$scen/single_square.yaml" --cost motion --sweep-tolerance -1 >/dev/null 2>"$tmp/err"; rc=$?
+[ $rc -eq 2 ] && grep -q -- "--sweep-tolerance takes a number of metres" "$tmp/err" \
+  && pass "bad --sweep-tolerance exits 2" || fail "bad --sweep-tolerance" "rc=$rc"
 # A fallback that is not needed changes nothing: the same plan as without it.
 rosrun asm_planner plan "$scen/two_squares.yaml" --seed 3 --base-fallback-after 0.5 --out "$tmp/c.yaml" >/dev/null 2>&1
 cmp -s "$tmp/a.yaml" "$tmp/c.yaml" && pass "--base-fallback-after unneeded: same plan" \
