@@ -34,16 +34,23 @@ bool everyPose(const DrivePlanner& planner, const Pose2D& a, const Pose2D& b, do
   return true;
 }
 
+/// True when the robot grown by `inflation` (negative: shrunk) is free at `p`; the world is
+/// left at true size.
+bool freeGrown(MotionWorld& world, const Pose2D& p, double inflation)
+{
+  world.setInflation(inflation);
+  const bool free = world.robotFree(p);
+  world.setInflation(0.0);
+  return free;
+}
+
 /// True when the robot grown by `inflation` (negative: shrunk) is free at every pose of a -> b
 /// every 0.2 mm of footprint travel.
 bool denseFree(MotionWorld& world, const DrivePlanner& planner, const Pose2D& a, const Pose2D& b,
                double inflation)
 {
-  world.setInflation(inflation);
-  const bool free =
-      everyPose(planner, a, b, 2e-4, [&](const Pose2D& p) { return world.robotFree(p); });
-  world.setInflation(0.0);
-  return free;
+  return everyPose(planner, a, b, 2e-4,
+                   [&](const Pose2D& p) { return freeGrown(world, p, inflation); });
 }
 }  // namespace
 
@@ -57,21 +64,15 @@ TEST(SweepCheck, InflationGrowsTheBaseAndTheCarriedComponent)
   // The base facing east, its front 2 cm from the east wall.
   const double half = 0.5 * g.manipulator.footprint[0];
   const Pose2D p{room.max[0] - half - 0.02, 0.5 * (room.min[1] + room.max[1]), 0.0};
-  EXPECT_TRUE(world.robotFree(p));
-  world.setInflation(0.019);
-  EXPECT_TRUE(world.robotFree(p));
-  world.setInflation(0.021);
-  EXPECT_FALSE(world.robotFree(p));
-  world.setInflation(0.0);
-  EXPECT_TRUE(world.robotFree(p));
+  EXPECT_TRUE(freeGrown(world, p, 0.0));
+  EXPECT_TRUE(freeGrown(world, p, 0.019));
+  EXPECT_FALSE(freeGrown(world, p, 0.021));
+  EXPECT_TRUE(world.robotFree(p)) << "back at true size";
   // 5 mm into the wall: free only shrunk by more than that.
   const Pose2D in{p.x + 0.025, p.y, 0.0};
-  EXPECT_FALSE(world.robotFree(in));
-  world.setInflation(-0.004);
-  EXPECT_FALSE(world.robotFree(in));
-  world.setInflation(-0.006);
-  EXPECT_TRUE(world.robotFree(in));
-  world.setInflation(0.0);
+  EXPECT_FALSE(freeGrown(world, in, 0.0));
+  EXPECT_FALSE(freeGrown(world, in, -0.004));
+  EXPECT_TRUE(freeGrown(world, in, -0.006));
 
   // Carrying a component: its box grows too. Facing south, the base far from the walls, the
   // component's far side 2 cm from the south wall (3 cm for its query box, shrunk by
@@ -81,12 +82,9 @@ TEST(SweepCheck, InflationGrowsTheBaseAndTheCarriedComponent)
   world.setScene({nullptr, c, {c, 0.0}, false});  // storage rows line the walls
   const double reach = box.x + 0.5 * box.length;  // ahead of the base centre, at yaw 0
   const Pose2D south{0.5 * (room.min[0] + room.max[0]), room.min[1] + reach + 0.02, -M_PI_2};
-  ASSERT_TRUE(world.robotFree(south));
-  world.setInflation(0.025);
-  EXPECT_TRUE(world.robotFree(south));
-  world.setInflation(0.035);
-  EXPECT_FALSE(world.robotFree(south));
-  world.setInflation(0.0);
+  ASSERT_TRUE(freeGrown(world, south, 0.0));
+  EXPECT_TRUE(freeGrown(world, south, 0.025));
+  EXPECT_FALSE(freeGrown(world, south, 0.035));
 }
 
 namespace
