@@ -21,4 +21,6 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   # The run driver's own cleanup (no stack).
   add_rostest(test/runner_cleanup.test)
+  # The campaign's reading of run records (no stack).
+  add_rostest(test/records.test)
 endif()

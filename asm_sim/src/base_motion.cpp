@@ -133,12 +133,19 @@ const BehaviourState& SimWorld::startGoto(const GotoRequest& request)
   // base's own pose, its first segment then an approach to the path that no planner made.
   Pose2D start_place = first > 0 ? w[first - 1] : odom_;
   bool at_start = true, merged = first > 0;
+  // A turn in place (every waypoint at one place) within turn_rejoin is turned where the base
+  // stands, its goal included.
+  bool one_place = first == 0;
+  for (const Pose2D& p : w)
+    one_place = one_place && std::hypot(p.x - w[0].x, p.y - w[0].y) <= 1e-6;
+  const double start_reach = one_place ? std::max(request.position_tolerance, config_.turn_rejoin)
+                                       : request.position_tolerance;
   for (std::size_t i = first; i < w.size(); ++i)
   {
     const Pose2D& last = g.path.back();
     const bool same = g.path.size() > 1 && std::hypot(w[i].x - last.x, w[i].y - last.y) <= 1e-6;
-    at_start = at_start && i + 1 < w.size() &&
-               std::hypot(w[i].x - odom_.x, w[i].y - odom_.y) <= request.position_tolerance;
+    at_start = at_start && (i + 1 < w.size() || one_place) &&
+               std::hypot(w[i].x - odom_.x, w[i].y - odom_.y) <= start_reach;
     if (same || at_start)
     {
       yaws.back().push_back(w[i].yaw);

@@ -107,6 +107,7 @@ bool setConfigValue(SimConfig& config, const std::string& name, double value, st
       {"heading_gain", &SimConfig::heading_gain},
       {"stop_margin", &SimConfig::stop_margin},
       {"rejoin_distance", &SimConfig::rejoin_distance},
+      {"turn_rejoin", &SimConfig::turn_rejoin},
       {"max_backup", &SimConfig::max_backup},
       {"blocked_wait", &SimConfig::blocked_wait},
       {"stall_time", &SimConfig::stall_time},

@@ -191,6 +191,53 @@ TEST(SimMotion, TurnsInPlaceThroughTheWaypointYawsTheWayThePlannerTurned)
   EXPECT_NEAR(unwrappedTurn(drive(round_sim, req)), 6.2, 0.1);
 }
 
+TEST(SimMotion, ATurnInPlaceAFewCentimetresOffIsTurnedWhereTheBaseStands)
+{
+  // A Goto that only turns in place (every waypoint at one place, counter-clockwise from east
+  // to 3.0 rad), the place 3 cm behind and 5 cm left of the base: past the 5 cm position
+  // tolerance, as the Align after the previous Goto had found the base (campaign run 43).
+  // Driving to the place first meant backing up to it, facing away from it: a clockwise turn
+  // of a radian that swung the carried beam into the node beside it, where the planner had only
+  // turned counter-clockwise. Within turn_rejoin the base turns where it stands, the planner's
+  // way only; farther off it drives to the place first. With the loop's settings
+  // (launch_scripts/config/sim_default.yaml).
+  SimConfig cfg = test::idealConfig();
+  cfg.rejoin_distance = 0.0;
+  cfg.corner_angle = 0.2;
+  cfg.stop_margin = 0.03;
+  auto turn = [&](double dx, double dy)
+  {
+    SimWorld sim(loadScenario("single_square"), cfg, 1);
+    GotoRequest req;
+    req.waypoints = {fromStart(sim, dx, dy, 0.05), fromStart(sim, dx, dy, 1.19),
+                     fromStart(sim, dx, dy, 3.0)};
+    const auto trace = drive(sim, req);
+    EXPECT_EQ(sim.behaviour().status, BehaviourStatus::SUCCEEDED) << sim.behaviour().message;
+    EXPECT_NEAR(std::remainder(sim.truePose().yaw - 3.0, 2 * M_PI), 0.0, 0.06);
+    return trace;
+  };
+  const double off = std::hypot(0.03, 0.05);
+  ASSERT_LT(GotoRequest().position_tolerance, off);
+  ASSERT_LT(off, cfg.turn_rejoin);
+  const auto trace = turn(-0.03, 0.05);
+  double clockwise = 0.0, moved = 0.0;
+  for (const auto& p : trace)
+  {
+    clockwise = std::min(clockwise, std::remainder(p.yaw - trace.front().yaw, 2 * M_PI));
+    moved = std::max(moved, std::hypot(p.x - trace.front().x, p.y - trace.front().y));
+  }
+  EXPECT_GT(clockwise, -0.02);
+  EXPECT_NEAR(unwrappedTurn(trace), 3.0, 0.1);
+  EXPECT_LT(moved, 0.02);
+  // Past turn_rejoin the base goes to the place first.
+  const double k = 1.5 * cfg.turn_rejoin / off;
+  const auto far = turn(-0.03 * k, 0.05 * k);
+  double far_moved = 0.0;
+  for (const auto& p : far)
+    far_moved = std::max(far_moved, std::hypot(p.x - far.front().x, p.y - far.front().y));
+  EXPECT_GT(far_moved, 1.5 * cfg.turn_rejoin - GotoRequest().position_tolerance - 0.01);
+}
+
 TEST(SimMotion, BacksOffAPlaceWithTheYawThePlannerLeavesItWith)
 {
   // Driven east to P, turned round at P (to -135 degrees, then to 180), then 30 cm north-east
