@@ -159,6 +159,12 @@ const BehaviourState& SimWorld::startGoto(const GotoRequest& request)
     g.path.push_back(w[i]);
     yaws.push_back({w[i].yaw});
   }
+  // A turn in place merged whole: the polyline (two vertices at least) ends where it starts.
+  if (g.path.size() == 1)
+  {
+    g.path.push_back(odom_);
+    yaws.push_back({w.back().yaw});
+  }
   g.path.back().yaw = request.waypoints.back().yaw;
   const std::size_t n = g.path.size();
   g.cumulative.push_back(0.0);
