@@ -210,6 +210,8 @@ NodeStatus BehaviourTask::onTick()
       on_success_(world_, r);
     return NodeStatus::SUCCEEDED;
   }
+  if (on_failure_)
+    on_failure_(world_, r);
   Failure f = r.failure;
   f.behaviour = name();
   f.progress = progress_;

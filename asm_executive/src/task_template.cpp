@@ -1,5 +1,6 @@
 /// @file task_template.cpp
 /// Instantiation of the structure-assembly template from plan steps.
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -163,12 +164,23 @@ std::unique_ptr<Task> TaskTemplate::buildSubTask(const StepParams& step, int ind
       BehaviourParams move = base;
       move.kind = BehaviourKind::REPOSITION;
       move.crane = crane;
-      t->addChild(buildBehaviour(move,
+      auto task = buildBehaviour(move,
                                  [crane](WorldState& w, const BehaviourResult&)
                                  {
                                    w.structure_dx = crane.dx;
                                    w.structure_dy = crane.dy;
-                                 }));
+                                 });
+      // Stopped part-way (the structure would hit the robot, an estop, a timeout), the crane
+      // has moved the structure that fraction of the way from where it stood: repairs,
+      // re-plans and the retry are planned round it there.
+      task->setOnFailure(
+          [crane](WorldState& w, const BehaviourResult& r)
+          {
+            const double f = std::clamp(r.progress, 0.0, 1.0);
+            w.structure_dx += f * (crane.dx - w.structure_dx);
+            w.structure_dy += f * (crane.dy - w.structure_dy);
+          });
+      t->addChild(std::move(task));
       break;
     }
     case SubTaskKind::INSTALL_COMPONENT:
@@ -447,10 +459,10 @@ std::unique_ptr<Task> TaskTemplate::buildSetupTask(const SetupTaskParams& setup)
   return buildBehaviour(p, [](WorldState& w, const BehaviourResult&) { w.braced = -1; });
 }
 
-std::unique_ptr<Task> TaskTemplate::buildBehaviour(const BehaviourParams& params,
-                                                   BehaviourTask::Effect on_success,
-                                                   std::unique_ptr<FailureHandler> first,
-                                                   std::unique_ptr<Task> blind_prepare)
+std::unique_ptr<BehaviourTask> TaskTemplate::buildBehaviour(const BehaviourParams& params,
+                                                            BehaviourTask::Effect on_success,
+                                                            std::unique_ptr<FailureHandler> first,
+                                                            std::unique_ptr<Task> blind_prepare)
 {
   const ExecutiveConfig& cfg = *context_.config;
   auto t = behaviourTask(params, std::move(on_success));

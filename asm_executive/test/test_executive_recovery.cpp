@@ -4,6 +4,7 @@
 /// contingencies alone are in test_executive_contingency.cpp, the safe state before the
 /// operator in test_executive_safe_state.cpp.
 #include <algorithm>
+#include <cmath>
 
 #include <gtest/gtest.h>
 
@@ -234,6 +235,36 @@ TEST_F(RecoveryTest, AReplanKnowsWhereTheRepositionLeftTheStructure)
   EXPECT_DOUBLE_EQ(planner_.replan_queries[0].structure_dx, plan_.steps[2].reposition.dx);
   EXPECT_DOUBLE_EQ(planner_.replan_queries[0].structure_dy, plan_.steps[2].reposition.dy);
   EXPECT_DOUBLE_EQ(ex->world().structure_dx, plan_.steps[2].reposition.dx);
+}
+
+TEST_F(RecoveryTest, ARepositionStoppedPartWayLeavesTheStructurePartWay)
+{
+  // Step 3's RepositionStructure stops half-way at every start (the moving structure would
+  // hit the robot): each start moved the structure half of what was left to move, and the
+  // repair is asked with the structure where the crane left it, not at its placement.
+  auto ex = make();
+  const std::string key = "RepositionStructure/Reposition/c2";
+  factory_.add(key, Script::fail(FailureType::COLLISION_STOP, 1, 0.5), 20);
+  int starts_at_repair = -1;
+  planner_.on_repair = [&](int, const Failure&)
+  {
+    if (starts_at_repair < 0)
+      starts_at_repair = factory_.count(key);
+    RepairAnswer a;
+    a.code = OutcomeCode::NO_REPAIR;
+    return a;
+  };
+  replanToGoal();
+  run(*ex);
+  ASSERT_GE(planner_.repair_calls, 1);
+  ASSERT_GT(starts_at_repair, 0);
+  const double left = std::pow(0.5, starts_at_repair);
+  const CraneParams& move = plan_.steps[2].reposition;
+  ASSERT_NE(move.dx, 0.0);
+  EXPECT_NEAR(planner_.repair_failures[0].structure_dx, move.dx * (1.0 - left), 1e-12);
+  EXPECT_NEAR(planner_.repair_failures[0].structure_dy, move.dy * (1.0 - left), 1e-12);
+  ASSERT_GE(planner_.replan_calls, 1);
+  EXPECT_NEAR(planner_.replan_queries[0].structure_dx, move.dx * (1.0 - left), 1e-12);
 }
 
 TEST_F(RecoveryTest, NoRepairReplansWithSetupTasksFirst)

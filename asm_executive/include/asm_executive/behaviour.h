@@ -133,6 +133,9 @@ class BehaviourTask : public Task
   using Bind = std::function<void(BehaviourParams&, const WorldState&)>;
   /// Sets the Bind run at each start, before the goal goes out.
   void setBind(Bind bind) { bind_ = std::move(bind); }
+  /// Sets what a failed run still changed in the world (a reposition stopped part-way moved
+  /// the structure part of the way), applied before the failure goes to the handlers.
+  void setOnFailure(Effect on_failure) { on_failure_ = std::move(on_failure); }
 
   /// The parameters it runs with (as bound at the last start).
   const BehaviourParams& params() const { return params_; }
@@ -154,6 +157,7 @@ class BehaviourTask : public Task
   const Clock& clock_;
   double timeout_;
   Effect on_success_;
+  Effect on_failure_;
   Bind bind_;
   const std::function<void()>* journal_;
   std::unique_ptr<Behaviour> behaviour_;

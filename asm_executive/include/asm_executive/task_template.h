@@ -88,10 +88,10 @@ class TaskTemplate
   /// Goto's retries with ExecutiveConfig::relocalise_on_retry Align on landmarks() first; an
   /// Align's retries after MARKERS_NOT_VISIBLE run `blind_prepare` first when given, else
   /// that relocalising Align).
-  std::unique_ptr<Task> buildBehaviour(const BehaviourParams& params,
-                                       BehaviourTask::Effect on_success = {},
-                                       std::unique_ptr<FailureHandler> first = nullptr,
-                                       std::unique_ptr<Task> blind_prepare = nullptr);
+  std::unique_ptr<BehaviourTask> buildBehaviour(const BehaviourParams& params,
+                                                BehaviourTask::Effect on_success = {},
+                                                std::unique_ptr<FailureHandler> first = nullptr,
+                                                std::unique_ptr<Task> blind_prepare = nullptr);
 
   /// The context.
   const ExecutiveContext& context() const { return context_; }
