@@ -133,8 +133,8 @@ const BehaviourState& SimWorld::startGoto(const GotoRequest& request)
   // base's own pose, its first segment then an approach to the path that no planner made.
   Pose2D start_place = first > 0 ? w[first - 1] : odom_;
   bool at_start = true, merged = first > 0;
-  // A turn in place (every waypoint at one place) within turn_rejoin is turned where the base
-  // stands, its goal included.
+  // A turn in place (every waypoint at one place; a single waypoint too, as a Redock for its
+  // yaw) within turn_rejoin is turned where the base stands, its goal included.
   bool one_place = first == 0;
   for (const Pose2D& p : w)
     one_place = one_place && std::hypot(p.x - w[0].x, p.y - w[0].y) <= 1e-6;

@@ -229,6 +229,16 @@ TEST(SimMotion, ATurnInPlaceAFewCentimetresOffIsTurnedWhereTheBaseStands)
   EXPECT_GT(clockwise, -0.02);
   EXPECT_NEAR(unwrappedTurn(trace), 3.0, 0.1);
   EXPECT_LT(moved, 0.02);
+  // A single waypoint there is the same turn (a Redock for its yaw).
+  {
+    SimWorld sim(loadScenario("single_square"), cfg, 1);
+    GotoRequest req;
+    req.waypoints = {fromStart(sim, -0.03, 0.05, 1.0)};
+    const auto one = drive(sim, req);
+    EXPECT_EQ(sim.behaviour().status, BehaviourStatus::SUCCEEDED) << sim.behaviour().message;
+    EXPECT_NEAR(unwrappedTurn(one), 1.0, 0.06);
+    EXPECT_LT(std::hypot(one.back().x - one.front().x, one.back().y - one.front().y), 0.02);
+  }
   // Past turn_rejoin the base goes to the place first.
   const double k = 1.5 * cfg.turn_rejoin / off;
   const auto far = turn(-0.03 * k, 0.05 * k);
