@@ -261,12 +261,18 @@ class RunMonitor(object):
         return fb.installed_count if fb is not None else 0
 
     def settle(self, timeout=3.0):
-        """Waits until /sim/state reports no running behaviour (or timeout)."""
+        """Waits until /sim/state reports no running behaviour and the task tree's root is no
+        longer RUNNING (or timeout). The executive publishes its last tree before it sends the
+        result, but on another connection: the result can arrive first, and the tree then still
+        showed the last Manipulate running (a nominal four-square rostest)."""
         deadline = time.monotonic() + timeout
         while time.monotonic() < deadline:
             with self.lock:
-                if self.state is not None and self.state.behaviour_status != 'RUNNING':
-                    return True
+                sim_idle = self.state is not None and self.state.behaviour_status != 'RUNNING'
+                root = self.tree.nodes[0] if self.tree is not None and self.tree.nodes else None
+                tree_done = root is None or root.state_name != 'RUNNING'
+            if sim_idle and tree_done:
+                return True
             time.sleep(0.05)
         return False
 
