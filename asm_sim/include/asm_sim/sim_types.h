@@ -165,10 +165,11 @@ struct SimConfig
   double heading_gain = 2.0;     ///< turn-in-place and final-yaw gain (1/s)
   double stop_margin = 0.1;      ///< extra distance of the collision look-ahead (m)
   double rejoin_distance = 0.5;  ///< Goto: follow from the nearest waypoint segment this close (m)
-  /// Goto that only turns in place (every waypoint at one place): the base turns where it
-  /// stands when the place is within this distance (m, and at least within the request's
-  /// position tolerance), rather than first driving there, which from a few centimetres to
-  /// the side means turning towards the place, through yaws the planner never checked.
+  /// Goto that only turns in place (every waypoint at one place, or a single waypoint, as the
+  /// executive's Redock for its yaw): the base turns where it stands when the place is within
+  /// this distance (m, and at least within the request's position tolerance), rather than
+  /// first driving there, which from a few centimetres to the side means turning towards the
+  /// place, through yaws the planner never checked.
   double turn_rejoin = 0.1;
   double max_backup = 0.5;       ///< a blocked Goto may back up this far to get clear (m)
   double blocked_wait = 1.0;     ///< stands this long before reporting BLOCKED (s)
