@@ -120,10 +120,21 @@ int main(int argc, char** argv)
   PlanResult result = planner.solve();
   if (result.outcome.ok())
   {
+    // The path check allows the overlap the drive planner's sweep check allowed.
     Outcome valid = validatePlan(graph, result.plan);
+    bool paths_failed = false;
     if (valid.ok())
-      valid = validatePlanPaths(model, result.plan);
-    if (!valid.ok())  // a planner bug, never a user error: refuse to print a bad plan
+    {
+      valid = validatePlanPaths(model, result.plan, 0.05, true, 1.5, flags.sweep_tolerance);
+      paths_failed = !valid.ok();
+    }
+    if (paths_failed && flags.sweep_tolerance == 0.0)  // the samples alone: not proven between
+      result.outcome = Outcome::failure(
+          StatusCode::INFEASIBLE,
+          "--sweep-tolerance 0 checked the drives at their samples alone, and the path check "
+          "(at its own samples) refuses the plan: " +
+              valid.message);
+    else if (!valid.ok())  // a planner bug, never a user error: refuse to print a bad plan
       result.outcome = Outcome::failure(
           StatusCode::INFEASIBLE, "internal error: the plan failed validation: " + valid.message);
   }

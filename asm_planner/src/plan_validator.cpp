@@ -12,9 +12,6 @@ namespace asm_planner
 {
 namespace
 {
-/// validatePlanPaths(): a pose may overlap what it passes by this much (m), what the drive
-/// planner's sweep check lets through (DriveOptions::sweep_tolerance).
-constexpr double PATH_TOLERANCE = 0.001;
 /// validatePlanPaths(): between its samples, every pose is checked to within this (m).
 constexpr double PATH_FLOOR = 0.0005;
 
@@ -89,7 +86,7 @@ Outcome validatePlan(const AssemblyGraph& graph, const Plan& plan)
 }
 
 Outcome validatePlanPaths(const AssemblyModel& model, const Plan& plan, double resolution,
-                          bool skid_steer, double max_reverse)
+                          bool skid_steer, double max_reverse, double tolerance)
 {
   using geometry::OrientedBox;
   const GoalSpec& goal = model.goal();
@@ -217,28 +214,37 @@ Outcome validatePlanPaths(const AssemblyModel& model, const Plan& plan, double r
         };
         // Every pose of the phase, not only the samples: a pose grown by g covers the poses
         // within g of footprint travel, and an interval its ends do not cover is halved.
-        // Overlaps of at most PATH_TOLERANCE are allowed (the drive planner's sweep check lets
-        // through that much, DriveOptions::sweep_tolerance); the intervals are refined until the
-        // growth is PATH_FLOOR.
+        // Overlaps of at most `tolerance` are allowed (what the drive planner's sweep check lets
+        // through); the intervals are refined until the growth is PATH_FLOOR. Each sample is
+        // checked once grown by the first level's g; only one that is not free so is checked
+        // at its true size.
+        const double d = len / steps;
+        const bool between = tolerance > 0.0 && 0.5 * d > PATH_FLOOR;
+        const double g0 = 0.5 * d - tolerance;
+        std::vector<char> grown_free(steps + 1, 0);
         for (int k = 0; k <= steps; ++k)
         {
           const Pose2D p = at(static_cast<double>(k) / steps);
-          const std::string why = hit(p, -PATH_TOLERANCE);
+          grown_free[k] = between && hit(p, g0).empty();
+          if (grown_free[k])
+            continue;
+          const std::string why = hit(p, -tolerance);
           if (!why.empty())
             return failure(p, why);
         }
-        const double d = len / steps;
+        if (!between)
+          continue;
         std::string why;
         Pose2D where;
         std::function<bool(double, double, double)> covered = [&](double t0, double t1, double dd)
         {
           if (0.5 * dd <= PATH_FLOOR)
             return true;
-          const double g = 0.5 * dd - PATH_TOLERANCE;
+          const double g = 0.5 * dd - tolerance;
           if (hit(at(t0), g).empty() && hit(at(t1), g).empty())
             return true;
           const double mid = 0.5 * (t0 + t1);
-          why = hit(at(mid), -PATH_TOLERANCE);
+          why = hit(at(mid), -tolerance);
           if (!why.empty())
           {
             where = at(mid);
@@ -247,7 +253,8 @@ Outcome validatePlanPaths(const AssemblyModel& model, const Plan& plan, double r
           return covered(t0, mid, 0.5 * dd) && covered(mid, t1, 0.5 * dd);
         };
         for (int k = 0; k < steps; ++k)
-          if (!covered(static_cast<double>(k) / steps, static_cast<double>(k + 1) / steps, d))
+          if (!(grown_free[k] && grown_free[k + 1]) &&
+              !covered(static_cast<double>(k) / steps, static_cast<double>(k + 1) / steps, d))
             return failure(where, why);
       }
     }

@@ -4,7 +4,7 @@
 //          [--json] [--out FILE]
 // rosrun asm_planner replan GOAL.yaml PLAN.yaml --step K [--carrying] [--braced]
 //          [--installed ID,ID,...] [--robot "x y yaw"] [--obstacle "x y sx sy"]
-//          [--structure-offset "dx dy"] [--setup-only] [--json] [--out FILE]
+//          [--structure-offset "dx dy"] [--allow-failed] [--setup-only] [--json] [--out FILE]
 // One source for both tools: ASM_RECOVERY_TOOL is "repair" or "replan".
 #include <algorithm>
 #include <iostream>
@@ -66,6 +66,8 @@ std::string usage()
     u += "  --braced               the crane braces the structure (the step's brace)\n"
          "  --installed ID,ID,...  the structure as it stands (default: the state before step K;\n"
          "                         step K's component, not installed, is the impassable edge's)\n"
+         "  --allow-failed         step K's edge is not marked impassable: the executive's second\n"
+         "                         try when every other way on is INFEASIBLE\n"
          "  --setup-only           only the setup tasks to a safe state, no search (as the\n"
          "                         executive asks once no re-plan is left)\n"
 
@@ -98,6 +100,7 @@ int main(int argc, char** argv)
   bool json = false, carrying = false, braced = false, have_robot = false;
   StructureOffset structure_offset;
   bool setup_only = false;
+  bool allow_failed = false;
   std::vector<SetupTask> safe_setup;
   long step = 0;
   double progress = 0.0;
@@ -139,6 +142,8 @@ int main(int argc, char** argv)
         return cli::invalidRequest(json, "--installed takes a comma-separated list of ids");
       have_installed = true;
     }
+    else if (arg == "--allow-failed" && !REPAIR)
+      allow_failed = true;
     else if (arg == "--setup-only" && !REPAIR)
       setup_only = true;
     else if (arg == "--structure-offset")
@@ -325,7 +330,8 @@ int main(int argc, char** argv)
       req.retrace_approach = failed.approach;
     }
     req.braced = braced && failed.brace.needed ? failed.brace.component : -1;
-    req.impassable.push_back(ImpassableEdge{installed, failed.component, -1});
+    if (!allow_failed)
+      req.impassable.push_back(ImpassableEdge{installed, failed.component, -1});
     req.obstacles = obstacles;
     req.structure_offset = structure_offset;
     req.setup_only = setup_only;

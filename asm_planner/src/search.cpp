@@ -9,6 +9,8 @@
 #include <thread>
 #include <unordered_map>
 
+#include "search_internal.h"
+
 namespace asm_planner
 {
 namespace
@@ -215,6 +217,8 @@ PlanResult AssemblyPlanner::searchWeighted(const Word* initial, int start_positi
 
   std::vector<int> addable;
   std::string last_reason;
+  // The impassable edges' components: which ones cut the search off (the INFEASIBLE message).
+  std::vector<int> impassable_by_component(graph_.model().size(), 0);
   while (!open.empty())
   {
     const QueueItem item = open.top();
@@ -282,6 +286,7 @@ PlanResult AssemblyPlanner::searchWeighted(const Word* initial, int start_positi
         if (!e.feasible)
         {
           ++stats.edges_impassable;
+          ++impassable_by_component[child.component];
           last_reason = e.reason;
           continue;
         }
@@ -340,7 +345,10 @@ PlanResult AssemblyPlanner::searchWeighted(const Word* initial, int start_positi
         if (!e.feasible)
         {
           if (!lazy)
+          {
             ++stats.edges_impassable;
+            ++impassable_by_component[c];
+          }
           last_reason = e.reason;
         }
         else if (extended || edges.empty())
@@ -375,6 +383,9 @@ PlanResult AssemblyPlanner::searchWeighted(const Word* initial, int start_positi
   stats.seconds = since(t0);
   std::string msg = "no feasible assembly sequence: " + std::to_string(stats.edges_impassable) +
                     " of " + std::to_string(stats.edges_evaluated) + " evaluated edges impassable";
+  const std::string tally = impassableTally(graph_.model(), impassable_by_component);
+  if (!tally.empty())
+    msg += " (" + tally + ")";
   if (!last_reason.empty())
     msg += " (last: " + last_reason + ")";
   result.outcome = Outcome::failure(StatusCode::INFEASIBLE, msg);

@@ -6,6 +6,8 @@
 #include <limits>
 #include <sstream>
 
+#include "search_internal.h"
+
 namespace asm_planner
 {
 namespace
@@ -161,6 +163,7 @@ PlanResult AssemblyPlanner::solveBase(const Word* initial, int start_position, c
   SearchStats total;
   total.iterations = 0;
   std::string last_failure;
+  std::vector<int> impassable_by_component(graph_.model().size(), 0);
   while (total.iterations < options_.max_iterations)
   {
     ++total.iterations;
@@ -174,8 +177,19 @@ PlanResult AssemblyPlanner::solveBase(const Word* initial, int start_position, c
     {
       candidate.stats = total;
       candidate.stats.seconds = since(t0);
-      if (candidate.outcome.code == StatusCode::INFEASIBLE && !last_failure.empty())
-        candidate.outcome.message += "; last instantiation failure: " + last_failure;
+      // Said of the method: the last candidate search found no sequence the failed
+      // instantiations left open; the edges were evaluated instantiating the candidates.
+      if (candidate.outcome.code == StatusCode::INFEASIBLE && total.iterations > 1)
+      {
+        const std::string tally = impassableTally(graph_.model(), impassable_by_component);
+        candidate.outcome.message =
+            "no feasible assembly sequence: no candidate sequence left after " +
+            std::to_string(total.iterations - 1) + " candidate sequences (" +
+            std::to_string(total.edges_impassable) + " of " +
+            std::to_string(total.edges_evaluated) + " evaluated edges impassable" +
+            (tally.empty() ? "" : " (" + tally + ")") + ")" +
+            (last_failure.empty() ? "" : " (last: " + last_failure + ")");
+      }
       // Said of the method, not of the candidate search that met the end of its time (that
       // one had only what the earlier candidates left).
       if (candidate.outcome.code == StatusCode::TIMEOUT)
@@ -207,6 +221,7 @@ PlanResult AssemblyPlanner::solveBase(const Word* initial, int start_position, c
         if (!e.feasible)
         {
           ++total.edges_impassable;
+          ++impassable_by_component[step.component];
           last_failure = e.reason;
           continue;
         }

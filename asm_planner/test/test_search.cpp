@@ -4,6 +4,8 @@
 #include <cmath>
 #include <map>
 #include <queue>
+#include <regex>
+#include <sstream>
 
 #include "asm_planner/goal_parser.h"
 #include "asm_planner/lattice.h"
@@ -230,6 +232,40 @@ TEST(Search, InfeasibleWhenEveryApproachIsBlocked)
   EXPECT_EQ(r.outcome.code, StatusCode::INFEASIBLE);
   EXPECT_NE(r.outcome.message.find("InstallComponent"), std::string::npos) << r.outcome.message;
   EXPECT_NE(r.outcome.message.find("outside the room"), std::string::npos) << r.outcome.message;
+}
+
+TEST(Search, InfeasibleTalliesTheImpassableEdgesByComponent)
+{
+  GoalSpec goal = lattice(1, 1);
+  goal.manipulator.approach_standoff = 100.0;
+  AssemblyModel m(goal);
+  AssemblyGraph g(m);
+  GeometricProxyCost costs(m);
+  for (const GraphKind kind : {GraphKind::EXTENDED, GraphKind::BASE})
+  {
+    const PlanResult r = plan(g, costs, kind);
+    ASSERT_EQ(r.outcome.code, StatusCode::INFEASIBLE);
+    // "... N of M evaluated edges impassable (id k, id k, ...)" (the base-graph method: after
+    // "no candidate sequence left after K"): the tally names components of the goal and adds
+    // up to N, every impassable edge the method evaluated.
+    const std::string& msg = r.outcome.message;
+    std::smatch found;
+    ASSERT_TRUE(std::regex_search(
+        msg, found, std::regex("([0-9]+) of [0-9]+ evaluated edges impassable \\(([^)]*)\\)")))
+        << msg;
+    const uint64_t n = std::stoull(found[1].str());
+    EXPECT_EQ(n, r.stats.edges_impassable) << msg;
+    ASSERT_GT(n, 0u) << msg;
+    std::istringstream tally(found[2].str());
+    uint64_t sum = 0;
+    std::string id, count;
+    while (tally >> id >> count)
+    {
+      EXPECT_GE(m.indexOf(id), 0) << id << " in " << msg;
+      sum += std::stoull(count);  // "3," parses as 3
+    }
+    EXPECT_EQ(sum, n) << msg;
+  }
 }
 
 class ValidatorTest : public ::testing::Test

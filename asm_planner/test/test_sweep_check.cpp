@@ -166,6 +166,11 @@ TEST(SweepCheck, ThePathValidatorRefusesATurnClippingABoxBetweenItsSamples)
   const Outcome refused = validatePlanPaths(AssemblyModel(turn.goal), plan);
   EXPECT_FALSE(refused.ok());
   EXPECT_NE(refused.message.find("hits obstacle post"), std::string::npos) << refused.message;
+  // The overlap it allows is the planner's (plan --sweep-tolerance): the post's corner is
+  // turn.depth inside the arc, so allowing 1 mm more than that lets the turn through.
+  const Outcome allowed =
+      validatePlanPaths(AssemblyModel(turn.goal), plan, 0.05, true, 1.5, turn.depth + 0.001);
+  EXPECT_TRUE(allowed.ok()) << allowed.message;
   GoalSpec clear = turn.goal;
   ObstacleSpec& post = clear.environment.obstacles.front();
   post.center[0] += (turn.depth + 0.005) * std::cos(turn.phi);

@@ -21,14 +21,16 @@ Outcome validatePlan(const AssemblyGraph& graph, const Plan& plan);
 /// component installed in the step's source state, at every pose of the motion: the poses
 /// every `resolution` metres of footprint travel, and between them (a pose checked grown by g
 /// covers every pose within g of footprint travel; an interval its ends do not cover is halved
-/// down to 0.5 mm). A pose may overlap by 1 mm, what the drive planner's sweep check allows
-/// (DriveOptions::sweep_tolerance).
+/// down to 0.5 mm). A pose may overlap by `tolerance`, what the drive planner's sweep check
+/// allows (pass the planner's DriveOptions::sweep_tolerance); 0, as that option's "the samples
+/// alone", checks the samples alone, at true size.
 /// Skid-steer (the Goto contract, see SegmentMotion in drive_planner.h): along each segment the
 /// base turns in place onto the segment (backwards when both waypoint yaws face away from it and
 /// it is at most `max_reverse` long), drives straight, and turns in place to the next waypoint's
 /// yaw; holonomic: position and yaw interpolated together. INVALID_REQUEST naming the step, the
 /// drive and the point otherwise.
 Outcome validatePlanPaths(const AssemblyModel& model, const Plan& plan, double resolution = 0.05,
-                          bool skid_steer = true, double max_reverse = 1.5);
+                          bool skid_steer = true, double max_reverse = 1.5,
+                          double tolerance = 0.001);
 
 }  // namespace asm_planner

@@ -53,6 +53,18 @@ else
   fail "replan carrying" "rc=$rc $(tail -n 1 <<<"$out") $(cat "$tmp/err")"
 fi
 
+# The last step's edge is the only way on: impassable, the re-plan is INFEASIBLE; allowed again
+# (--allow-failed, the executive's second try), it plans that one step.
+last=$(/usr/bin/python3 -c 'import yaml,sys; print(len(yaml.safe_load(open(sys.argv[1]))["steps"]))' "$tmp/plan.yaml")
+out=$(rosrun asm_planner replan "$goal" "$tmp/plan.yaml" --step "$last" --cost motion --json 2>"$tmp/err"); rc=$?
+out2=$(rosrun asm_planner replan "$goal" "$tmp/plan.yaml" --step "$last" --allow-failed --cost motion --json 2>"$tmp/err2"); rc2=$?
+if [ $rc -eq 1 ] && [ "$(echo "$out" | json_field status)" = INFEASIBLE ] &&
+   [ $rc2 -eq 0 ] && [ "$(echo "$out2" | json_field status)" = SUCCESS ] && [ "$(echo "$out2" | json_field plan_steps)" = 1 ]; then
+  pass "replan of the last step: INFEASIBLE with its edge impassable, 1 step with --allow-failed"
+else
+  fail "replan --allow-failed" "rc=$rc $(tail -n 1 <<<"$out") rc2=$rc2 $(tail -n 1 <<<"$out2") $(cat "$tmp/err2")"
+fi
+
 # The plan file with its search's evaluations: the re-plan's warm-up search evaluates nothing and
 # the answer is the same; a plan naming evaluations of another option set is refused.
 if rosrun asm_planner plan "$goal" --cost motion --out "$tmp/with.yaml" --evaluations-out "$tmp/with.evaluations" >/dev/null 2>"$tmp/err" &&
