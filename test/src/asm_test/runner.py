@@ -2,6 +2,7 @@
 request, then record. Used by `rosrun asm_test run_assembly` (which also starts the stack) and by
 the rostests (where rostest starts it)."""
 import os
+import shutil
 import signal
 import socket
 import subprocess
@@ -180,6 +181,22 @@ def launch_stack(launch_file, port, args, log_path=None):
     proc = subprocess.Popen(cmd, env=env, stdout=out, stderr=subprocess.STDOUT,
                             start_new_session=True)
     return proc, uri
+
+
+def copy_node_logs(ros_log_dir, dest):
+    """Copies the *.log files of a run's ROS log folder (each node's output, roslaunch's own)
+    into `dest`, created if needed. Returns how many; 0 when the folder is missing (the run's
+    master never started one)."""
+    if not os.path.isdir(ros_log_dir):
+        return 0
+    os.makedirs(dest, exist_ok=True)
+    n = 0
+    for name in sorted(os.listdir(ros_log_dir)):
+        src = os.path.join(ros_log_dir, name)
+        if name.endswith('.log') and os.path.isfile(src):
+            shutil.copyfile(src, os.path.join(dest, name))
+            n += 1
+    return n
 
 
 def group_members(pgid):
