@@ -249,12 +249,16 @@ void SimWorld::stepGoto(double h)
     }
   }
   g.s = best_s;
-  // Within reach of a corner where the base must stop and turn: that corner is reached.
+  // Within reach of a corner where the base must stop and turn: that corner is reached, and
+  // the base turns in place onto the next segment (to within rotate_exit), as the planner
+  // checked it. Pursuing the next segment from the corner would round it on an arc whenever
+  // the turn is below rotate_threshold: 8 cm off a lattice drive past the pillar.
   for (size_t i = segmentAt(g.cumulative, g.s); i + 1 < g.path.size(); ++i)
   {
     if (g.cumulative[i] - g.s >= config_.corner_reach || !stopCorner(g, i, config_.corner_angle))
       break;
     g.s = g.cumulative[i];
+    g.turning = true;
   }
   // Not past a vertex whose via yaws are still to be turned through.
   const std::size_t n = g.path.size();

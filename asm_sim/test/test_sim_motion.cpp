@@ -420,3 +420,28 @@ TEST(SimMotion, PreemptStopsTheBase)
   sim.step(1.0);
   EXPECT_DOUBLE_EQ(sim.truePose().x, x);
 }
+
+TEST(SimMotion, TurnsInPlaceAtTheCornersOfATightDrive)
+{
+  // A lattice drive of campaign run 43 (anywhere re-plan) past the four squares' pillar: short
+  // segments whose corners turn by 0.3-0.9 rad, which the planner checked as turns in place.
+  // The loop's corner_angle (0.2) stops the base at each of them; it used to pursue the next
+  // segment from there, and below rotate_threshold (0.6) that rounded the corner on an arc:
+  // 8 cm off the path, which swung the carried beam into the pillar. Without slip the base now
+  // stays within 1 cm of it.
+  SimConfig cfg = test::idealConfig();
+  cfg.rejoin_distance = 0.0;
+  cfg.corner_angle = 0.2;
+  cfg.stop_margin = 0.03;
+  ASSERT_GT(cfg.rotate_threshold, 0.4);
+  SimWorld sim(loadScenario("four_square_lattice"), cfg, 1);
+  GotoRequest req;
+  req.waypoints = {{6.02, 11.65, -0.7854}, {5.97, 11.7, -0.997}, {5.97, 11.7, -0.4636},
+                   {6.02, 11.9, -0.4636},  {6.02, 11.9, 0.4636}, {6.22, 12.0, 0.4636},
+                   {6.22, 12.0, 0.7854},   {6.82, 12.6, 1.4289}, {6.92, 13.3, 2.3562},
+                   {6.72, 13.5, 2.6779},   {5.72, 14.0, 3.0828}};
+  sim.resetRobot(req.waypoints.front());
+  const auto trace = drive(sim, req);
+  EXPECT_EQ(sim.behaviour().status, BehaviourStatus::SUCCEEDED) << sim.behaviour().message;
+  EXPECT_LT(test::maxDeviation(trace, req.waypoints), 0.01);
+}
