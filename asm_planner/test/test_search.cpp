@@ -228,23 +228,12 @@ TEST(Search, InfeasibleWhenEveryApproachIsBlocked)
   AssemblyModel m(goal);
   AssemblyGraph g(m);
   GeometricProxyCost costs(m);
-  const PlanResult r = plan(g, costs, GraphKind::EXTENDED);
-  EXPECT_EQ(r.outcome.code, StatusCode::INFEASIBLE);
-  EXPECT_NE(r.outcome.message.find("InstallComponent"), std::string::npos) << r.outcome.message;
-  EXPECT_NE(r.outcome.message.find("outside the room"), std::string::npos) << r.outcome.message;
-}
-
-TEST(Search, InfeasibleTalliesTheImpassableEdgesByComponent)
-{
-  GoalSpec goal = lattice(1, 1);
-  goal.manipulator.approach_standoff = 100.0;
-  AssemblyModel m(goal);
-  AssemblyGraph g(m);
-  GeometricProxyCost costs(m);
   for (const GraphKind kind : {GraphKind::EXTENDED, GraphKind::BASE})
   {
     const PlanResult r = plan(g, costs, kind);
     ASSERT_EQ(r.outcome.code, StatusCode::INFEASIBLE);
+    EXPECT_NE(r.outcome.message.find("InstallComponent"), std::string::npos) << r.outcome.message;
+    EXPECT_NE(r.outcome.message.find("outside the room"), std::string::npos) << r.outcome.message;
     // "... N of M evaluated edges impassable (id k, id k, ...)" (the base-graph method: after
     // "no candidate sequence left after K"): the tally names components of the goal and adds
     // up to N, every impassable edge the method evaluated.
