@@ -120,15 +120,15 @@ int main(int argc, char** argv)
   PlanResult result = planner.solve();
   if (result.outcome.ok())
   {
-    // The path check allows the overlap the drive planner's sweep check allowed.
     Outcome valid = validatePlan(graph, result.plan);
-    bool paths_failed = false;
+    bool samples_alone = false;  // a path check failing after --sweep-tolerance 0
     if (valid.ok())
     {
+      // The path check allows the overlap the drive planner's sweep check allowed.
       valid = validatePlanPaths(model, result.plan, 0.05, true, 1.5, flags.sweep_tolerance);
-      paths_failed = !valid.ok();
+      samples_alone = !valid.ok() && flags.sweep_tolerance == 0.0;
     }
-    if (paths_failed && flags.sweep_tolerance == 0.0)  // the samples alone: not proven between
+    if (samples_alone)  // the drives were not proven free between their samples
       result.outcome = Outcome::failure(
           StatusCode::INFEASIBLE,
           "--sweep-tolerance 0 checked the drives at their samples alone, and the path check "

@@ -381,11 +381,9 @@ PlanResult AssemblyPlanner::searchWeighted(const Word* initial, int start_positi
     }
   }
   stats.seconds = since(t0);
-  std::string msg = "no feasible assembly sequence: " + std::to_string(stats.edges_impassable) +
-                    " of " + std::to_string(stats.edges_evaluated) + " evaluated edges impassable";
-  const std::string tally = impassableTally(graph_.model(), impassable_by_component);
-  if (!tally.empty())
-    msg += " (" + tally + ")";
+  std::string msg = "no feasible assembly sequence: " +
+                    impassableSummary(graph_.model(), stats.edges_impassable, stats.edges_evaluated,
+                                      impassable_by_component);
   if (!last_reason.empty())
     msg += " (last: " + last_reason + ")";
   result.outcome = Outcome::failure(StatusCode::INFEASIBLE, msg);

@@ -181,14 +181,12 @@ PlanResult AssemblyPlanner::solveBase(const Word* initial, int start_position, c
       // instantiations left open; the edges were evaluated instantiating the candidates.
       if (candidate.outcome.code == StatusCode::INFEASIBLE && total.iterations > 1)
       {
-        const std::string tally = impassableTally(graph_.model(), impassable_by_component);
         candidate.outcome.message =
             "no feasible assembly sequence: no candidate sequence left after " +
             std::to_string(total.iterations - 1) + " candidate sequences (" +
-            std::to_string(total.edges_impassable) + " of " +
-            std::to_string(total.edges_evaluated) + " evaluated edges impassable" +
-            (tally.empty() ? "" : " (" + tally + ")") + ")" +
-            (last_failure.empty() ? "" : " (last: " + last_failure + ")");
+            impassableSummary(graph_.model(), total.edges_impassable, total.edges_evaluated,
+                              impassable_by_component) +
+            ")" + (last_failure.empty() ? "" : " (last: " + last_failure + ")");
       }
       // Said of the method, not of the candidate search that met the end of its time (that
       // one had only what the earlier candidates left).
