@@ -61,6 +61,10 @@ bool stopCorner(const SimWorld::Goto& g, size_t i, double corner_angle)
          !g.via[i].empty();
 }
 
+/// A turn in place within this of half a turn (rad) is turned the planner's way round, not the
+/// shorter way from where the base stands.
+constexpr double AMBIGUOUS_TURN = 0.5;
+
 /// The planner's turns in place at a path vertex go the long way round: the signed sum of the
 /// shorter-way turns between consecutive `yaws` (arrival heading, waypoint yaws, departure
 /// heading) is not the shorter way from the first to the last. A turn straight from the first
@@ -169,6 +173,7 @@ const BehaviourState& SimWorld::startGoto(const GotoRequest& request)
   const std::size_t n = g.path.size();
   g.cumulative.push_back(0.0);
   std::vector<double> heading(n, 0.0);  // per segment (index of its first vertex)
+  std::vector<double> depart(n, 0.0);   // the planner's turn onto it, from its start's yaw
   std::vector<char> driven(n, 0);
   for (size_t i = 1; i < n; ++i)
   {
@@ -185,6 +190,7 @@ const BehaviourState& SimWorld::startGoto(const GotoRequest& request)
         from, {g.path[i].x, g.path[i].y, yaws[i].front()}, config_.max_reverse);
     driven[i - 1] = std::hypot(dx, dy) > 1e-6;
     heading[i - 1] = m.heading;
+    depart[i - 1] = m.turn_start;
     g.reverse.push_back(driven[i - 1] && m.reverse);
   }
   // The turns at each place (vertices i..j joined by segments of no length): arrival heading,
@@ -205,15 +211,30 @@ const BehaviourState& SimWorld::startGoto(const GotoRequest& request)
     turns.insert(turns.end(), here.begin(), here.end());
     if (j + 1 < n)
       turns.push_back(heading[j]);
-    if (!turnsTheLongWay(turns))
+    // A turn of nearly half a turn has no shorter way for the base, which comes to it some
+    // hundredths of a radian off the planner's heading: its way is the planner's too (run 43's
+    // base turned the unchecked way round at the end of a drive and swung by0_0 into bx0_0).
+    auto ambiguous = [&](std::size_t k)
+    { return std::fabs(wrapAngle(turns[k] - turns[k - 1])) > M_PI - AMBIGUOUS_TURN; };
+    bool any_ambiguous = false;
+    for (std::size_t k = 1; k < turns.size(); ++k)
+      any_ambiguous = any_ambiguous || ambiguous(k);
+    if (!turnsTheLongWay(turns) && !any_ambiguous)
       continue;
     // Without an arrival heading the sequence starts at here[0]: at the start the base's yaw;
     // after its own approach a yaw it comes to the shorter way, so that the first via yaw is
-    // turned to the shorter way too.
-    const std::size_t count = arrival ? here.size() : here.size() - 1;
+    // turned to the shorter way too. The departure heading is turned to by the path following,
+    // the shorter way, unless that turn is nearly half a turn.
+    std::size_t count = arrival ? here.size() : here.size() - 1;
+    if (j + 1 < n && ambiguous(turns.size() - 1))
+      ++count;
     for (std::size_t k = 1; k <= count; ++k)
     {
-      const int way = wrapAngle(turns[k] - turns[k - 1]) >= 0.0 ? 1 : -1;
+      // Onto the departure heading the planner's way from the yaw it left the place with
+      // (rejoining at the start, the base's yaw is not that).
+      const double turn =
+          j + 1 < n && k + 1 == turns.size() ? depart[j] : wrapAngle(turns[k] - turns[k - 1]);
+      const int way = turn >= 0.0 ? 1 : -1;
       g.via[j].push_back({turns[k], i == 1 && !arrival && k == 1 ? 0 : way});
     }
   }

@@ -191,6 +191,38 @@ TEST(SimMotion, TurnsInPlaceThroughTheWaypointYawsTheWayThePlannerTurned)
   EXPECT_NEAR(unwrappedTurn(drive(round_sim, req)), 6.2, 0.1);
 }
 
+TEST(SimMotion, TurnsNearlyHalfATurnThePlannersWayRound)
+{
+  // Campaign run 43 (anywhere re-plan): a drive west that ends facing east, the planner's turn
+  // 3.137 rad clockwise from the drive's heading, 5 mrad short of half a turn. The base came to
+  // the end a little off that heading, turned counter-clockwise, the shorter way from there,
+  // and swung the carried by0_0 into bx0_0. Here the planner's way is counter-clockwise, 0.03
+  // rad short of half a turn; the base starts 4 cm south of the first waypoint (within the
+  // position tolerance) and drives the metre to the end 0.04 rad off the planner's heading,
+  // from where the shorter way is clockwise.
+  SimWorld sim(loadScenario("single_square"), test::idealConfig(), 1);
+  GotoRequest req;
+  req.waypoints = {fromStart(sim, 1.0, 0.0, M_PI), fromStart(sim, 0.0, 0.0, -0.03)};
+  Pose2D start = req.waypoints.front();
+  start.y -= 0.04;
+  sim.resetRobot(start);
+  const auto trace = drive(sim, req);
+  ASSERT_EQ(sim.behaviour().status, BehaviourStatus::SUCCEEDED) << sim.behaviour().message;
+  EXPECT_NEAR(std::remainder(sim.truePose().yaw + 0.03, 2 * M_PI), 0.0, 0.06);
+  EXPECT_NEAR(unwrappedTurn(trace), M_PI - 0.03, 0.1);
+  // The turn onto the drive's heading at its start, the planner's way from the first waypoint's
+  // yaw clockwise, 0.03 rad short of half a turn, and the base 0.08 rad off that yaw.
+  SimWorld leave_sim(loadScenario("single_square"), test::idealConfig(), 1);
+  req.waypoints = {fromStart(leave_sim, 0.0, 0.0, -0.03), fromStart(leave_sim, -1.0, 0.0, M_PI)};
+  Pose2D leave = req.waypoints.front();
+  leave.yaw = 0.05;
+  leave_sim.resetRobot(leave);
+  const auto leave_trace = drive(leave_sim, req);
+  ASSERT_EQ(leave_sim.behaviour().status, BehaviourStatus::SUCCEEDED)
+      << leave_sim.behaviour().message;
+  EXPECT_NEAR(unwrappedTurn(leave_trace), -M_PI - 0.05, 0.1);
+}
+
 TEST(SimMotion, ATurnInPlaceAFewCentimetresOffIsTurnedWhereTheBaseStands)
 {
   // A Goto that only turns in place (every waypoint at one place, counter-clockwise from east
