@@ -315,7 +315,8 @@ void SimWorld::stepGoto(double h)
   const double remaining = g.length - g.s;
   const double dist_goal = std::hypot(end.x - odom_.x, end.y - odom_.y);
   const double tol = g.request.position_tolerance;
-  if (!g.turning_final && dist_goal < tol && remaining < config_.lookahead && g.via_vertex + 1 >= n)
+  if (!g.turning_final && dist_goal < tol &&
+      std::min(dist_goal, remaining) < std::min(config_.goal_reach, tol) && g.via_vertex + 1 >= n)
   {
     g.turning_final = true;
     g.best_remaining = std::fabs(wrapAngle(end.yaw - odom_.yaw));

@@ -104,6 +104,7 @@ bool setConfigValue(SimConfig& config, const std::string& name, double value, st
       {"max_reverse", &SimConfig::max_reverse},
       {"corner_angle", &SimConfig::corner_angle},
       {"corner_reach", &SimConfig::corner_reach},
+      {"goal_reach", &SimConfig::goal_reach},
       {"heading_gain", &SimConfig::heading_gain},
       {"stop_margin", &SimConfig::stop_margin},
       {"rejoin_distance", &SimConfig::rejoin_distance},

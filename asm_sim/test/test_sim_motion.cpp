@@ -57,6 +57,32 @@ TEST(SimMotion, DrivesToWaypointAndCutsTheCorner)
   EXPECT_NEAR(sim.odomPose().x, sim.truePose().x, 1e-9);
 }
 
+TEST(SimMotion, DrivesToTheGoalNotOnlyIntoItsTolerance)
+{
+  // Campaign run 43: a drive ended with a turn in place and 5 cm backed towards a docking start;
+  // the base stopped as soon as it was within the 5 cm position tolerance, backed almost none
+  // of it, and the next drive docked from there, skewed, and swung its beam into the
+  // structure. The base drives on to within goal_reach (1 cm).
+  SimWorld sim(loadScenario("single_square"), test::idealConfig(), 1);
+  GotoRequest req;
+  req.waypoints = {fromStart(sim, 0.6, 0.0, 0.0), fromStart(sim, 0.6, 0.0, M_PI / 2),
+                   fromStart(sim, 0.6, -0.06, M_PI / 2 + 0.06)};
+  ASSERT_GT(0.06, req.position_tolerance);
+  drive(sim, req);
+  ASSERT_EQ(sim.behaviour().status, BehaviourStatus::SUCCEEDED) << sim.behaviour().message;
+  const Pose2D& goal = req.waypoints.back();
+  EXPECT_LT(std::hypot(sim.truePose().x - goal.x, sim.truePose().y - goal.y), 0.012);
+  EXPECT_NEAR(std::remainder(sim.truePose().yaw - goal.yaw, 2 * M_PI), 0.0, 0.05);
+  // A plain drive too, not stopped while braking into the tolerance.
+  SimWorld plain(loadScenario("single_square"), test::idealConfig(), 1);
+  req.waypoints = {fromStart(plain, 1.5, 0.0, 0.0)};
+  drive(plain, req);
+  ASSERT_EQ(plain.behaviour().status, BehaviourStatus::SUCCEEDED) << plain.behaviour().message;
+  EXPECT_LT(
+      std::hypot(plain.truePose().x - req.waypoints[0].x, plain.truePose().y - req.waypoints[0].y),
+      0.012);
+}
+
 TEST(SimMotion, StopsAndTurnsAtSharpCorners)
 {
   SimWorld sim(loadScenario("single_square"), test::idealConfig(), 1);

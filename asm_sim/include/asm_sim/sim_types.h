@@ -162,6 +162,10 @@ struct SimConfig
   double corner_angle = 1.0;      ///< sharper path corners are driven to, then turned on (rad)
   /// ... to within this distance along the path (m): the planner checked the turn at the corner.
   double corner_reach = 0.02;
+  /// The base drives on until it is this close to the goal, or past it along the path (m); the
+  /// request's position tolerance then decides success. (Stopping as soon as it was within the
+  /// tolerance left the base up to 5 cm short, the next drive's docking segment then skewed.)
+  double goal_reach = 0.01;
   double heading_gain = 2.0;     ///< turn-in-place and final-yaw gain (1/s)
   double stop_margin = 0.1;      ///< extra distance of the collision look-ahead (m)
   double rejoin_distance = 0.5;  ///< Goto: follow from the nearest waypoint segment this close (m)
