@@ -384,6 +384,8 @@ void SimWorld::stepGoto(double h)
     if (g.turning)
     {
       w = clamp(config_.heading_gain * alpha, -config_.max_omega, config_.max_omega);
+      if (std::fabs(w) < 0.1)
+        w = alpha > 0 ? 0.1 : -0.1;
       turn_left = std::fabs(alpha);
     }
     else
@@ -559,15 +561,27 @@ void SimWorld::driveBase(double v_target, double w_target, double h)
   };
   integrate(truth_, v_actual_, w_actual_);
   integrate(odom_, v_meas, w_meas);
+  const double moved = (std::fabs(v_meas) + std::fabs(w_meas) * track / 2) * h;
+  belief_travel_ += moved;
   if (config_.localise_every > 0.0)
   {
-    travelled_ += (std::fabs(v_meas) + std::fabs(w_meas) * track / 2) * h;
+    travelled_ += moved;
     if (travelled_ >= config_.localise_every)
     {
       travelled_ = 0.0;
-      odom_.x = truth_.x + rng_.normal(config_.localise_std);
-      odom_.y = truth_.y + rng_.normal(config_.localise_std);
-      odom_.yaw = wrapAngle(truth_.yaw + rng_.normal(config_.localise_std / 5));
+      const Pose2D fix{truth_.x + rng_.normal(config_.localise_std),
+                       truth_.y + rng_.normal(config_.localise_std),
+                       wrapAngle(truth_.yaw + rng_.normal(config_.localise_std / 5))};
+      // The Kalman gain of the fix against the belief (the same for the yaw: both variances
+      // scale by 1/25 there).
+      const double belief = belief_std_ + config_.drift_per_m * belief_travel_;
+      const double p = belief * belief, r = config_.localise_std * config_.localise_std;
+      const double gain = p + r > 0.0 ? p / (p + r) : 1.0;
+      odom_.x += gain * (fix.x - odom_.x);
+      odom_.y += gain * (fix.y - odom_.y);
+      odom_.yaw = wrapAngle(odom_.yaw + gain * wrapAngle(fix.yaw - odom_.yaw));
+      belief_std_ = std::sqrt((1.0 - gain) * p);
+      belief_travel_ = 0.0;
     }
   }
   if (!robotContacts(truth_).empty() && robotContacts(before).empty())

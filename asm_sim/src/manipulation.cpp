@@ -287,6 +287,8 @@ void SimWorld::completeAlign()
   odom_.x = truth_.x + rng_.normal(config_.align_residual);
   odom_.y = truth_.y + rng_.normal(config_.align_residual);
   odom_.yaw = wrapAngle(truth_.yaw + rng_.normal(config_.align_residual / 5));
+  belief_std_ = config_.align_residual;
+  belief_travel_ = 0.0;
   finish(ResultCode::SUCCESS, "odometry corrected with markers" + ids.str());
 }
 

@@ -119,6 +119,7 @@ bool setConfigValue(SimConfig& config, const std::string& name, double value, st
       {"turn_slip", &SimConfig::turn_slip},
       {"localise_every", &SimConfig::localise_every},
       {"localise_std", &SimConfig::localise_std},
+      {"drift_per_m", &SimConfig::drift_per_m},
       {"pick_tolerance", &SimConfig::pick_tolerance},
       {"pick_yaw_tolerance", &SimConfig::pick_yaw_tolerance},
       {"install_tolerance", &SimConfig::install_tolerance},

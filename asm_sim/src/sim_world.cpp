@@ -167,6 +167,7 @@ void SimWorld::resetRobot(const Pose2D& pose)
 {
   truth_ = pose;
   odom_ = pose;
+  belief_std_ = belief_travel_ = 0.0;
   v_cmd_ = w_cmd_ = v_actual_ = w_actual_ = 0.0;
   BodyPose p = collision_->pose(robot_body_);
   collision_->setPose(robot_body_, {pose.x, pose.y, p.z, pose.yaw});

@@ -137,6 +137,31 @@ TEST(SimMotion, TheLocaliserBoundsTheDrift)
   EXPECT_LT(drift[1], 0.05);
 }
 
+TEST(SimMotion, TheLocalisersFixIsWeighedAgainstTheBelief)
+{
+  // Campaign run 43: an Align left the belief within millimetres, and the localiser's fix 0.4 m
+  // later replaced it with one 2.6 cm off; the turn next to the structure then swung the carried
+  // beam into it. The fix is weighed against the belief by their errors: without slip the belief
+  // is exact, and fixes of 10 cm noise every 0.3 m move it by millimetres (the belief's error
+  // as the filter models it grows by drift_per_m, so later fixes count for a little more).
+  SimConfig cfg = test::idealConfig();
+  cfg.localise_every = 0.3;
+  cfg.localise_std = 0.1;
+  SimWorld sim(loadScenario("single_square"), cfg, 5);
+  GotoRequest req;
+  req.waypoints = {fromStart(sim, 1.85, 0.0, 0.0)};
+  sim.startGoto(req);
+  double worst = 0.0;
+  while (sim.behaviour().running() && sim.time() < 60.0)
+  {
+    sim.step(0.05);
+    worst = std::max(worst, std::hypot(sim.odomPose().x - sim.truePose().x,
+                                       sim.odomPose().y - sim.truePose().y));
+  }
+  ASSERT_EQ(sim.behaviour().status, BehaviourStatus::SUCCEEDED) << sim.behaviour().message;
+  EXPECT_LT(worst, 0.01);
+}
+
 TEST(SimMotion, ReversesOnBackOutSegments)
 {
   const SimConfig cfg = test::idealConfig();

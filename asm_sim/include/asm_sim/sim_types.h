@@ -157,9 +157,12 @@ struct SimConfig
   double max_alpha = 2.0;         ///< rad/s^2
   double lookahead = 0.5;         ///< pure-pursuit lookahead distance (m)
   double rotate_threshold = 0.6;  ///< |heading error| above which the base turns in place (rad)
-  double rotate_exit = 0.1;       ///< ... until the error is below this (rad)
-  double max_reverse = 1.5;       ///< longest segment driven backwards (longer: turn round) (m)
-  double corner_angle = 1.0;      ///< sharper path corners are driven to, then turned on (rad)
+  /// ... until the error is below this (rad). (0.1 until session 29: the base drove off its
+  /// corners up to 0.1 rad off the planner's heading, a carried 2 m beam's ends swinging
+  /// centimetres past where the planner checked them.)
+  double rotate_exit = 0.03;
+  double max_reverse = 1.5;   ///< longest segment driven backwards (longer: turn round) (m)
+  double corner_angle = 1.0;  ///< sharper path corners are driven to, then turned on (rad)
   /// ... to within this distance along the path (m): the planner checked the turn at the corner.
   double corner_reach = 0.02;
   /// The base drives on until it is this close to the goal, or past it along the path (m); the
@@ -185,11 +188,16 @@ struct SimConfig
   double slip_noise_std = 0.02;  ///< per-substep wheel slip noise (fraction)
   double turn_slip = 0.005;      ///< skid-steer yaw-rate loss while turning (fraction)
   // localiser (a map-based one, such as AMCL on the room's walls)
-  /// The believed pose is replaced by a fix (the true pose with localise_std of noise) every
-  /// this many metres travelled (turns counted at half the track per radian); 0: odometry
-  /// only, corrected by Align alone. Odometry alone drifts a metre over a 40 m drive.
+  /// A fix (the true pose with localise_std of noise) every this many metres travelled (turns
+  /// counted at half the track per radian); 0: odometry only, corrected by Align alone.
+  /// Odometry alone drifts a metre over a 40 m drive. The fix is weighed against the believed
+  /// pose by their errors, as a Kalman filter does (robot_localization's EKF fusing AMCL with
+  /// odometry): shortly after an Align the belief is the better of the two.
   double localise_every = 0.0;
   double localise_std = 0.02;  ///< std of a fix's position error (m; /5 in rad)
+  /// Growth of the believed pose's position error with travel (m per m, /5 in rad): what the
+  /// localiser's fix is weighed against.
+  double drift_per_m = 0.01;
   // manipulator
   double pick_tolerance = 0.3;          ///< base distance from the pick pose to grasp (m)
   double pick_yaw_tolerance = 0.35;     ///< rad

@@ -201,6 +201,10 @@ class SimWorld
   double v_actual_ = 0.0, w_actual_ = 0.0;
   std::array<double, 2> slip_bias_{{0.0, 0.0}};
   double travelled_ = 0.0;  ///< since the localiser's last fix (SimConfig::localise_every)
+  /// The believed pose's position error (std, m) at its last correction (Align, localiser fix)
+  /// and the travel since then: it grows by SimConfig::drift_per_m along the way.
+  double belief_std_ = 0.0;
+  double belief_travel_ = 0.0;
   int robot_body_ = -1;
   // components, crane
   std::vector<ComponentState> components_;
