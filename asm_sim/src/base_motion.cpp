@@ -324,6 +324,12 @@ void SimWorld::stepGoto(double h)
   }
   double v = 0.0, w = 0.0, metric = 0.0;
   double turn_left = M_PI;  // of a turn in place (rad): its look-ahead stops there
+  // The yaw rate of a turn in place onto a yaw `err` away: proportional, at 0.1 rad/s at least.
+  auto turnRate = [&](double err)
+  {
+    const double rate = clamp(config_.heading_gain * err, -config_.max_omega, config_.max_omega);
+    return std::fabs(rate) < 0.1 ? (err > 0 ? 0.1 : -0.1) : rate;
+  };
   if (via_turn && !g.turning_final)
   {
     // Turn in place through the planner's yaws at this vertex, the way it turned.
@@ -331,9 +337,7 @@ void SimWorld::stepGoto(double h)
     g.turning = true;
     metric = remaining + 0.3 * std::fabs(err);
     turn_left = std::fabs(err);
-    w = clamp(config_.heading_gain * err, -config_.max_omega, config_.max_omega);
-    if (std::fabs(w) < 0.1)
-      w = err > 0 ? 0.1 : -0.1;
+    w = turnRate(err);
   }
   else if (g.turning_final)
   {
@@ -349,9 +353,7 @@ void SimWorld::stepGoto(double h)
       finish(ResultCode::SUCCESS, msg.str());
       return;
     }
-    w = clamp(config_.heading_gain * err, -config_.max_omega, config_.max_omega);
-    if (std::fabs(w) < 0.1)
-      w = err > 0 ? 0.1 : -0.1;
+    w = turnRate(err);
     state_.progress = 0.99;
   }
   else
@@ -383,9 +385,7 @@ void SimWorld::stepGoto(double h)
       g.turning = false;
     if (g.turning)
     {
-      w = clamp(config_.heading_gain * alpha, -config_.max_omega, config_.max_omega);
-      if (std::fabs(w) < 0.1)
-        w = alpha > 0 ? 0.1 : -0.1;
+      w = turnRate(alpha);
       turn_left = std::fabs(alpha);
     }
     else
