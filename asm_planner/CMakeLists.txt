@@ -39,6 +39,7 @@ add_library(asm_planner_core
   src/graph_counter.cpp
   src/cost_models.cpp
   src/assignment.cpp
+  src/dead_ends.cpp
   src/search.cpp
   src/search_modes.cpp
   src/search_heuristic.cpp
@@ -108,6 +109,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_search test/test_search.cpp)
   target_link_libraries(test_search asm_planner_core ${GTEST_MAIN_LIBRARIES})
   target_compile_definitions(test_search PRIVATE ${ASM_TEST_DEFS})
+  catkin_add_gtest(test_dead_ends test/test_dead_ends.cpp)
+  target_link_libraries(test_dead_ends asm_planner_core ${GTEST_MAIN_LIBRARIES})
   catkin_add_gtest(test_scale test/test_scale.cpp)
   target_link_libraries(test_scale asm_planner_core ${GTEST_MAIN_LIBRARIES})
   catkin_add_gtest(test_motion test/test_motion.cpp)

@@ -23,6 +23,9 @@ const char* SESSION_FLAGS_HELP =
     "  --weight W               weighted A*: a plan at most W times the optimum (default 1:\n"
     "                           optimal); the JSON reports the proven lower bound cost_bound\n"
     "  --anytime                repeat with smaller weights down to 1 while time is left\n"
+    "  --dead-ends              extended graph: drop states in which a missing component's\n"
+    "                           every approach was found impassable for good (re-plans always\n"
+    "                           do; default: off for plans)\n"
     "  --escalate-after F       a weighted run without a plan after this fraction (0-1) of\n"
     "                           the time left restarts with twice the weight (as\n"
     "                           planner_node's re-plans; default 0: off)\n"
@@ -83,6 +86,11 @@ int parseSessionFlag(int argc, char** argv, int& i, SessionFlags& flags, std::st
       error = "--seed takes a non-negative integer";
       return -1;
     }
+    return 1;
+  }
+  if (arg == "--dead-ends")
+  {
+    flags.dead_ends = true;
     return 1;
   }
   if (arg == "--anytime")
@@ -257,6 +265,7 @@ bool openSession(const std::string& goal_path, const SessionFlags& flags, bool j
   o.max_evaluations = flags.max_evaluations;
   o.weight = flags.weight;
   o.anytime = flags.anytime;
+  o.dead_ends = flags.dead_ends;
   o.escalate_after = flags.escalate_after;
   o.base_fallback_after = flags.base_fallback_after;
   o.threads = flags.threads;

@@ -30,6 +30,7 @@ struct SessionFlags
   uint64_t max_evaluations = 0;    ///< SearchOptions::max_evaluations (0: none)
   double weight = 1.0;             ///< weighted A* (1: optimal)
   bool anytime = false;            ///< restarting weighted A* down to weight 1 while time is left
+  bool dead_ends = false;          ///< SearchOptions::dead_ends
   double escalate_after = 0;       ///< SearchOptions::escalate_after (0: off)
   double base_fallback_after = 0;  ///< SearchOptions::base_fallback_after (0: off)
   int threads = 1;                 ///< lazy search: edges evaluated together (one thread each)

@@ -114,6 +114,7 @@ EdgeCost GeometricProxyCost::evaluate(const EdgeQuery& q)
     e.feasible = false;
     e.failed_subtask = "InstallComponent";
     e.reason = blocked;
+    e.lasting = true;  // blocked whatever is installed
     return e;
   }
   if (q.carrying && q.from_pose)

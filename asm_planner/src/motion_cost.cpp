@@ -102,6 +102,9 @@ EdgeCost MotionEdgeEvaluator::Impl::compute(const EdgeQuery& q, Worker& w, bool&
     e.reason = std::string(subtask) + ": " + why;
     return e;
   };
+  // Blocked by something other than a stored component: more structure cannot clear it.
+  auto lasting = [&world](int hit)
+  { return hit >= 0 && world.objects()[hit].kind != WorldObjectKind::STORED; };
   auto collision = [&world](const Pose2D& p)
   {
     if (!inside(p, world.model().goal().environment.bounds))
@@ -128,17 +131,30 @@ EdgeCost MotionEdgeEvaluator::Impl::compute(const EdgeQuery& q, Worker& w, bool&
   const std::string approach_text =
       "approach pose " + std::to_string(q.approach) + " of " + comp.id + " at " + at(approach);
   if (!planner.poseFree(approach))
-    return fail("InstallComponent", approach_text + " " + collision(approach));
+  {
+    const bool outside = !inside(approach, goal.environment.bounds);
+    fail("InstallComponent", approach_text + " " + collision(approach));
+    e.lasting = outside || lasting(world.robotCollision(approach));
+    return e;
+  }
   const double reach = std::hypot(comp.center[0] - approach.x, comp.center[1] - approach.y);
   if (reach > goal.manipulator.reach + geometry::EPS)
-    return fail("InstallComponent", comp.id + " is " + fmt(reach) + " m from " + approach_text +
-                                        ", beyond the manipulator's reach " +
-                                        fmt(goal.manipulator.reach) + " m");
+  {
+    fail("InstallComponent", comp.id + " is " + fmt(reach) + " m from " + approach_text +
+                                 ", beyond the manipulator's reach " + fmt(goal.manipulator.reach) +
+                                 " m");
+    e.lasting = true;
+    return e;
+  }
   const int hit = world.boxCollision(world.installedBox(c), false);
   if (hit >= 0)
-    return fail("InstallComponent", comp.id + " installed at (" + fmt(comp.center[0]) + ", " +
-                                        fmt(comp.center[1]) + ") collides with " +
-                                        world.objects()[hit].name);
+  {
+    fail("InstallComponent", comp.id + " installed at (" + fmt(comp.center[0]) + ", " +
+                                 fmt(comp.center[1]) + ") collides with " +
+                                 world.objects()[hit].name);
+    e.lasting = lasting(hit);
+    return e;
+  }
 
   // Crane steps.
   const Rect& workspace = goal.crane.workspace;
@@ -270,11 +286,23 @@ EdgeCost MotionEdgeEvaluator::Impl::compute(const EdgeQuery& q, Worker& w, bool&
       one_off ? poseDrive(w, carry_from, approach, carry_scene, -1 - q.approach)
               : drive(w, Key{words, CARRY_DRIVE, c, q.approach}, comp.pick, approach, carry_scene);
   if (!d.found)
-    return fail(
-        "InstallComponent",
-        "no path carrying " + comp.id + " from " +
-            (held ? std::string("where the robot stopped ") : std::string("its pick pose ")) +
-            at(carry_from) + " to " + approach_text + " (" + d.reason + ")");
+  {
+    fail("InstallComponent",
+         "no path carrying " + comp.id + " from " +
+             (held ? std::string("where the robot stopped ") : std::string("its pick pose ")) +
+             at(carry_from) + " to " + approach_text + " (" + d.reason + ")");
+    if (q.lasting && !one_off)
+    {
+      // Lasting only when the drive is not found with the stored components gone either: more
+      // structure empties slots, which could open a way through the storage.
+      WorldScene open = carry_scene;
+      open.stored = false;
+      const DriveResult o =
+          drive(w, Key{words, OPEN_CARRY_DRIVE, c, q.approach}, comp.pick, approach, open);
+      e.lasting = !o.found;
+    }
+    return e;
+  }
   sampled = sampled || d.sampled;
   e.install_path = d.path;
   e.drive_to_install = d.length;

@@ -82,13 +82,15 @@ struct KeyHash
 };
 
 /// Kinds of drive keys (Key::a).
-constexpr int RETRIEVE_DRIVE = 0;  // b: from_position, c: component
-constexpr int CARRY_DRIVE = 1;     // b: component, c: approach
+constexpr int RETRIEVE_DRIVE = 0;    // b: from_position, c: component
+constexpr int CARRY_DRIVE = 1;       // b: component, c: approach
+constexpr int OPEN_CARRY_DRIVE = 2;  // as CARRY_DRIVE, the stored components not counting
 
 struct EdgeEntry
 {
   EdgeCost cost;
-  bool sampled = false;  // a drive came from RRTConnect (depends on the whole world)
+  bool sampled = false;        // a drive came from RRTConnect (depends on the whole world)
+  bool lasting_known = false;  // impassable: EdgeCost::lasting was found out (EdgeQuery::lasting)
 };
 
 struct Worker

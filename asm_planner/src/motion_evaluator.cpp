@@ -50,7 +50,10 @@ EdgeCost MotionEdgeEvaluator::evaluate(const EdgeQuery& query)
   {
     std::lock_guard<std::mutex> lock(impl_->cache_mutex);
     auto it = impl_->edges.find(key);
-    if (it != impl_->edges.end())
+    // An impassable edge evaluated without asking whether for good is evaluated again when
+    // asked (its drives come from the drive cache).
+    if (it != impl_->edges.end() &&
+        !(query.lasting && !it->second.cost.feasible && !it->second.lasting_known))
     {
       ++impl_->hits;
       return it->second.cost;
@@ -65,7 +68,7 @@ EdgeCost MotionEdgeEvaluator::evaluate(const EdgeQuery& query)
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   std::lock_guard<std::mutex> lock(impl_->cache_mutex);
-  impl_->edges.emplace(std::move(key), EdgeEntry{e, sampled});
+  impl_->edges.insert_or_assign(std::move(key), EdgeEntry{e, sampled, query.lasting});
   ++impl_->evaluations;
   impl_->durations_ms.push_back(ms);
   return e;

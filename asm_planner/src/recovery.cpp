@@ -406,6 +406,10 @@ ReplanResult RecoveryPlanner::replanOn(EdgeCostModel& costs, EdgeCostModel* opti
   options.use_start_pose = true;
   options.start_pose = robot;
   options.start_structure = request.structure_offset;
+  // A box that blocks one approach leaves orders that install its component early: without
+  // the dead ends the search dives deep and backs out of every order too late (campaign run 33
+  // ran out of 30,000 evaluations; with them it re-plans in about 500).
+  options.dead_ends = true;
   AssemblyPlanner planner(graph_, costs, optimistic);
   planner.setup(options);
   PlanResult searched = planner.solve(s.data(), START_POSITION);

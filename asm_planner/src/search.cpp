@@ -9,6 +9,7 @@
 #include <thread>
 #include <unordered_map>
 
+#include "asm_planner/dead_ends.h"
 #include "search_internal.h"
 
 namespace asm_planner
@@ -111,6 +112,7 @@ EdgeQuery AssemblyPlanner::query(const Word* source, int component, int approach
                                  int position) const
 {
   EdgeQuery q{source, component, approach, position};
+  q.lasting = options_.dead_ends;
   if (position == START_POSITION && options_.use_start_pose)
   {
     q.from_pose = &options_.start_pose;
@@ -219,6 +221,9 @@ PlanResult AssemblyPlanner::searchWeighted(const Word* initial, int start_positi
   std::string last_reason;
   // The impassable edges' components: which ones cut the search off (the INFEASIBLE message).
   std::vector<int> impassable_by_component(graph_.model().size(), 0);
+  // Lasting impassable installations: a node whose structure holds one for every approach of
+  // a missing component can never reach the goal (premise in dead_ends.h).
+  DeadEnds dead_ends(n, k, words);
   while (!open.empty())
   {
     const QueueItem item = open.top();
@@ -239,6 +244,11 @@ PlanResult AssemblyPlanner::searchWeighted(const Word* initial, int start_positi
                                             std::to_string(stats.expansions) + " expansions");
       stats.seconds = since(t0);
       return result;
+    }
+    if (extended && options_.dead_ends && dead_ends.deadComponent(states_.state(node.state)) >= 0)
+    {
+      ++stats.dead_ends;
+      continue;
     }
     if (!node.evaluated)
     {
@@ -288,6 +298,9 @@ PlanResult AssemblyPlanner::searchWeighted(const Word* initial, int start_positi
           ++stats.edges_impassable;
           ++impassable_by_component[child.component];
           last_reason = e.reason;
+          if (e.lasting &&
+              !(nodes_[child.parent].position == START_POSITION && options_.use_start_pose))
+            dead_ends.add(batch_states[b].data(), child.component, child.approach);
           continue;
         }
         const double g = nodes_[child.parent].g + e.cost;
@@ -348,6 +361,8 @@ PlanResult AssemblyPlanner::searchWeighted(const Word* initial, int start_positi
           {
             ++stats.edges_impassable;
             ++impassable_by_component[c];
+            if (e.lasting && !(node.position == START_POSITION && options_.use_start_pose))
+              dead_ends.add(s.data(), c, a);
           }
           last_reason = e.reason;
         }
@@ -386,6 +401,9 @@ PlanResult AssemblyPlanner::searchWeighted(const Word* initial, int start_positi
                                       impassable_by_component);
   if (!last_reason.empty())
     msg += " (last: " + last_reason + ")";
+  if (stats.dead_ends > 0)
+    msg += "; " + std::to_string(stats.dead_ends) +
+           " states dropped as dead ends (a missing component impassable for good)";
   result.outcome = Outcome::failure(StatusCode::INFEASIBLE, msg);
   return result;
 }

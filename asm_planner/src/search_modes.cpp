@@ -36,6 +36,7 @@ void addWork(SearchStats& total, const SearchStats& run)
   total.generated += run.generated;
   total.edges_evaluated += run.edges_evaluated;
   total.edges_impassable += run.edges_impassable;
+  total.dead_ends += run.dead_ends;
 }
 }  // namespace
 

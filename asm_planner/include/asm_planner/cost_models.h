@@ -35,6 +35,10 @@ struct EdgeQuery
   /// RepositionStructure (if any) will put it. Without `from_pose` (the cached evaluations of
   /// a search) ignored: the structure stands at the goal's placement.
   StructureOffset structure{};
+  /// When impassable, also find out whether for good (EdgeCost::lasting): for a carrying drive
+  /// that is not found, one more drive with the stored components gone. Asked by a search that
+  /// prunes dead ends; without it `lasting` may stay false where it could be true.
+  bool lasting = false;
 };
 
 /// The evaluation of an edge: feasible with a cost, its parts and the parameters the executive
@@ -50,6 +54,11 @@ struct EdgeCost
   std::string
       failed_subtask;  ///< RetrieveComponent, BraceStructure, RepositionStructure, InstallComponent
   std::string reason;  ///< why it is impassable (sub-task, where)
+  /// Impassable for good: the same installation into any structure holding this one stays
+  /// impassable (what blocks it is the structure, the room or the geometry, not a stored
+  /// component that may leave its slot). The search prunes with it (DeadEnds). false when
+  /// unknown (EdgeQuery::lasting not asked, or evaluations loaded from a file).
+  bool lasting = false;
   std::vector<Pose2D> retrieve_path;  ///< Goto waypoints: robot position -> pick pose at the slot
   std::vector<Pose2D> install_path;   ///< Goto waypoints: pick pose -> approach pose (carrying)
   CraneStep brace;                    ///< BraceStructure

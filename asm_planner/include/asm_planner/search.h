@@ -95,6 +95,14 @@ struct SearchOptions
   /// one thread each, when the evaluator is expensive (EdgeCostModel::parallelSafe()). A fixed
   /// number, not the machine's core count, so the same inputs give the same plan anywhere.
   int threads = 1;
+  /// Extended graph: drop the nodes whose structure holds one into which some missing
+  /// component's every approach was found impassable for good (EdgeCost::lasting; DeadEnds).
+  /// Their subtrees can never reach the goal in the planner's model, so the search backs out
+  /// of an order as soon as it dooms a component, not after trying every completion. Re-plans
+  /// (Recovery) turn it on; off by default, so that the first plans of the scenarios stay as
+  /// they were (on, the four-square plan costs 0.2 % more and takes a fifth of the evaluations:
+  /// a drive RRTConnect misses in one structure it may find in a larger one).
+  bool dead_ends = false;
 };
 
 /// Largest weight SearchOptions::weight accepts.
@@ -107,8 +115,11 @@ struct SearchStats
   uint64_t generated = 0;
   uint64_t edges_evaluated = 0;   ///< calls of the edge evaluator
   uint64_t edges_impassable = 0;  ///< of which impassable
-  int iterations = 1;             ///< BASE: candidate sequences tried
-  int runs = 1;                   ///< anytime, escalation: weighted A* runs
+  /// Nodes dropped unexpanded (or unevaluated) as dead ends: their structure holds one into
+  /// which some missing component's every approach is impassable for good (DeadEnds).
+  uint64_t dead_ends = 0;
+  int iterations = 1;   ///< BASE: candidate sequences tried
+  int runs = 1;         ///< anytime, escalation: weighted A* runs
   double weight = 1.0;  ///< the plan costs at most this times the optimum (anytime: the last run's)
   /// A proven lower bound on the optimal plan cost over the same graph and evaluator: the
   /// smallest unweighted f = g + h left in the open list when the search stopped (or the plan's
