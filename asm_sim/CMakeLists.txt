@@ -55,6 +55,7 @@ add_library(asm_sim_core
   src/collision_world.cpp
   src/sim_world.cpp
   src/base_motion.cpp
+  src/base_drive.cpp
   src/manipulation.cpp
   src/faults.cpp
   src/plan_requests.cpp
