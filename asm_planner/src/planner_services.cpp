@@ -216,6 +216,7 @@ bool PlannerNode::onReplan(asm_msgs::Replan::Request& req, asm_msgs::Replan::Res
         SearchOptions options = parent ? parent->options : searchOptions(s->goal, "", "");
         options.time_limit = req.time_limit;
         options.max_evaluations = replan_max_evaluations_;
+        options.dead_ends = replan_dead_ends_;
         if (!options.anytime)
           options.escalate_after = replan_escalate_after_;
         if (options.graph == GraphKind::EXTENDED)

@@ -265,7 +265,7 @@ RepairResult RecoveryPlanner::repair(const Plan& plan, const FailureReport& fail
 }
 
 ReplanResult RecoveryPlanner::replanOn(EdgeCostModel& costs, EdgeCostModel* optimistic,
-                                       double time_limit, uint64_t max_evaluations,
+                                       double time_limit, uint64_t max_evaluations, bool dead_ends,
                                        const ReplanRequest& request)
 {
   const WorkMeter meter(costs);
@@ -401,15 +401,12 @@ ReplanResult RecoveryPlanner::replanOn(EdgeCostModel& costs, EdgeCostModel* opti
   SearchOptions options = options_;
   options.time_limit = time_limit;
   options.max_evaluations = max_evaluations;
+  options.dead_ends = dead_ends;
   options.impassable.insert(options.impassable.end(), request.impassable.begin(),
                             request.impassable.end());
   options.use_start_pose = true;
   options.start_pose = robot;
   options.start_structure = request.structure_offset;
-  // A box that blocks one approach leaves orders that install its component early: without
-  // the dead ends the search dives deep and backs out of every order too late (campaign run 33
-  // ran out of 30,000 evaluations; with them it re-plans in about 500).
-  options.dead_ends = true;
   AssemblyPlanner planner(graph_, costs, optimistic);
   planner.setup(options);
   PlanResult searched = planner.solve(s.data(), START_POSITION);
@@ -433,8 +430,8 @@ ReplanResult RecoveryPlanner::replanOn(EdgeCostModel& costs, EdgeCostModel* opti
 
 ReplanResult RecoveryPlanner::replan(const ReplanRequest& request)
 {
-  ReplanResult first =
-      replanOn(costs_, optimistic_, options_.time_limit, options_.max_evaluations, request);
+  ReplanResult first = replanOn(costs_, optimistic_, options_.time_limit, options_.max_evaluations,
+                                options_.dead_ends, request);
   const StatusCode code = first.outcome.code;
   if (code != StatusCode::TIMEOUT && code != StatusCode::INFEASIBLE)
     return first;
@@ -448,9 +445,11 @@ ReplanResult RecoveryPlanner::replan(const ReplanRequest& request)
       first.outcome.message += "; then " + f.name + ": not tried, the time limit is spent";
       break;
     }
-    ReplanResult next =
-        replanOn(*f.costs, f.optimistic, f.time_limit > 0.0 ? std::min(f.time_limit, left) : left,
-                 f.max_evaluations > 0 ? f.max_evaluations : options_.max_evaluations, request);
+    // Without dead ends: a fallback is there to find the drives the first try did not, and the
+    // dead ends take such misses to be for good (campaign run 40).
+    ReplanResult next = replanOn(
+        *f.costs, f.optimistic, f.time_limit > 0.0 ? std::min(f.time_limit, left) : left,
+        f.max_evaluations > 0 ? f.max_evaluations : options_.max_evaluations, false, request);
     total.edges_evaluated += next.stats.edges_evaluated;
     total.edges_reused += next.stats.edges_reused;
     total.seconds += next.stats.seconds;

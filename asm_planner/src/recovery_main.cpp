@@ -78,6 +78,9 @@ std::string usage()
          "  --lattice-anywhere     with --lattice-fallback: when that finds no plan either, a\n"
          "                         third try with the lattice anywhere (as planner_node's\n"
          "                         ~replan_lattice_anywhere)\n"
+         "  --no-dead-ends         the search keeps the states in which a missing component's\n"
+         "                         every approach was found impassable for good (as\n"
+         "                         planner_node's ~replan_dead_ends false)\n"
          "  --lattice-evaluations N  with --lattice-fallback: each lattice try's evaluation\n"
          "                         budget (as ~replan_lattice_max_evaluations; default 0: the\n"
          "                         --max-evaluations)\n";
@@ -111,6 +114,7 @@ int main(int argc, char** argv)
   bool have_installed = false;
   uint64_t lattice_fallback = 0;
   bool lattice_anywhere = false;
+  bool dead_ends = true;
   uint64_t lattice_evaluations = 0;
   cli::SessionFlags flags;
   for (int i = 1; i < argc; ++i)
@@ -154,6 +158,8 @@ int main(int argc, char** argv)
     }
     else if (arg == "--lattice-anywhere" && !REPAIR)
       lattice_anywhere = true;
+    else if (arg == "--no-dead-ends" && !REPAIR)
+      dead_ends = false;
     else if (arg == "--lattice-evaluations" && !REPAIR)
     {
       long n = 0;
@@ -282,7 +288,11 @@ int main(int argc, char** argv)
   }
   const uint64_t warm_edges = costs.computedEvaluations();
 
-  RecoveryPlanner recovery(*session.graph, costs, session.optimistic(), session.options);
+  // Re-plans drop dead ends, as planner_node's (~replan_dead_ends); the warm plan above is the
+  // plan's search, as the session's flags say.
+  SearchOptions recovery_options = session.options;
+  recovery_options.dead_ends = !REPAIR && dead_ends;
+  RecoveryPlanner recovery(*session.graph, costs, session.optimistic(), recovery_options);
   // As planner_node's fallbacks: the lattice past observed obstacles, then (if asked) anywhere.
   std::vector<std::unique_ptr<LatticeFallback>> fallbacks;
   for (const bool anywhere : {false, true})

@@ -224,6 +224,14 @@ PlanResult AssemblyPlanner::searchWeighted(const Word* initial, int start_positi
   // Lasting impassable installations: a node whose structure holds one for every approach of
   // a missing component can never reach the goal (premise in dead_ends.h).
   DeadEnds dead_ends(n, k, words);
+  // Not from a re-plan's start pose: those evaluations see the structure where it stands now,
+  // which need not be the placement every later one assumes.
+  auto learn = [&](const Word* source, int c, int a, int from_position, const EdgeCost& e)
+  {
+    if (options_.dead_ends && e.lasting &&
+        !(from_position == START_POSITION && options_.use_start_pose))
+      dead_ends.add(source, c, a);
+  };
   while (!open.empty())
   {
     const QueueItem item = open.top();
@@ -298,9 +306,8 @@ PlanResult AssemblyPlanner::searchWeighted(const Word* initial, int start_positi
           ++stats.edges_impassable;
           ++impassable_by_component[child.component];
           last_reason = e.reason;
-          if (e.lasting &&
-              !(nodes_[child.parent].position == START_POSITION && options_.use_start_pose))
-            dead_ends.add(batch_states[b].data(), child.component, child.approach);
+          learn(batch_states[b].data(), child.component, child.approach,
+                nodes_[child.parent].position, e);
           continue;
         }
         const double g = nodes_[child.parent].g + e.cost;
@@ -361,8 +368,7 @@ PlanResult AssemblyPlanner::searchWeighted(const Word* initial, int start_positi
           {
             ++stats.edges_impassable;
             ++impassable_by_component[c];
-            if (e.lasting && !(node.position == START_POSITION && options_.use_start_pose))
-              dead_ends.add(s.data(), c, a);
+            learn(s.data(), c, a, node.position, e);
           }
           last_reason = e.reason;
         }

@@ -125,7 +125,11 @@ PlanResult AssemblyPlanner::searchWithFallback(const Word* initial, int start_po
   const auto t0 = Clock::now();
   const Budget first_budget = budget.part(options_.base_fallback_after);
   PlanResult first = search(initial, start_position, first_budget, options_.impassable);
-  if (first.outcome.code != StatusCode::TIMEOUT)
+  // An INFEASIBLE that dropped dead ends is no proof: it takes drives RRTConnect did not find to
+  // stay impassable in larger structures, and it may find them there (campaign run 40: the
+  // base-graph method's plan). So the base-graph method still gets its turn.
+  const bool unproved = first.outcome.code == StatusCode::INFEASIBLE && first.stats.dead_ends > 0;
+  if (first.outcome.code != StatusCode::TIMEOUT && !unproved)
     return first;
   // The base-graph plan is not bounded by the weight anyway: its symbolic search gets at least
   // weight 2, or it meets the optimal search's ties (it times out on a 4 x 4 lattice at 1).
@@ -140,8 +144,10 @@ PlanResult AssemblyPlanner::searchWithFallback(const Word* initial, int start_po
   total.iterations = base.stats.iterations;
   total.cost_bound = first.stats.cost_bound;
   total.seconds = since(t0);
-  const std::string after = "the extended search found no plan within " + first_budget.describe() +
-                            " (" + first.outcome.message + ")";
+  const std::string after =
+      unproved ? "the extended search found no plan (" + first.outcome.message + ")"
+               : "the extended search found no plan within " + first_budget.describe() + " (" +
+                     first.outcome.message + ")";
   if (!base.outcome.ok())
   {
     first.stats = total;

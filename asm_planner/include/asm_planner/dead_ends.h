@@ -12,13 +12,12 @@
 namespace asm_planner
 {
 /// Per (component, approach): the smallest installed sets known so far into which that
-/// installation is impassable for a reason that more structure cannot take away (the approach
-/// pose, the installed component or the carrying drive blocked: the InstallComponent part of an
-/// edge evaluated at the goal's placement). A state holding such a set for every approach of a
-/// missing component can never be completed. The premise is the planner's model: more installed
-/// components are more obstacles and nothing else changes for that drive (the drive starts at
-/// the component's slot and the stored components left in the storage lanes are part of the
-/// same world whatever is installed, see README, "Search"). Not thread-safe.
+/// installation is impassable for a reason that more structure cannot take away
+/// (EdgeCost::lasting: the approach pose, the installed component or the carrying drive blocked
+/// by walls, obstacles or the structure, the drive not found with the storage emptied either;
+/// evaluated at the goal's placement). A state holding such a set for every approach of a
+/// missing component can never be completed. The premise is the planner's model: more
+/// installed components are only more obstacles (see README, "Search"). Not thread-safe.
 class DeadEnds
 {
  public:

@@ -128,7 +128,7 @@ class RecoveryPlanner
   /// INVALID_REQUEST unless finite and within the crane's max_reposition.
   Outcome checkStructureOffset(const StructureOffset& offset) const;
   ReplanResult replanOn(EdgeCostModel& costs, EdgeCostModel* optimistic, double time_limit,
-                        uint64_t max_evaluations, const ReplanRequest& request);
+                        uint64_t max_evaluations, bool dead_ends, const ReplanRequest& request);
 
   const AssemblyGraph& graph_;
   EdgeCostModel& costs_;
