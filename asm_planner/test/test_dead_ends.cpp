@@ -20,12 +20,17 @@ std::vector<Word> stateOf(std::initializer_list<int> installed)
 }
 
 /// The proxy, but installing `blocked` is impassable into any structure holding one of
-/// `blockers` (lasting as `lasting` says); counts the evaluations.
+/// `blockers` and not `unless` (lasting as `lasting` says); counts the evaluations.
 class BlockedAfter : public EdgeCostModel
 {
  public:
-  BlockedAfter(const AssemblyModel& m, int blocked, std::vector<int> blockers, bool lasting)
-      : proxy_(m), blocked_(blocked), blockers_(std::move(blockers)), lasting_(lasting)
+  BlockedAfter(const AssemblyModel& m, int blocked, std::vector<int> blockers, bool lasting,
+               int unless = -1)
+      : proxy_(m),
+        blocked_(blocked),
+        blockers_(std::move(blockers)),
+        lasting_(lasting),
+        unless_(unless)
   {
   }
   EdgeCost evaluate(const EdgeQuery& q) override
@@ -34,7 +39,7 @@ class BlockedAfter : public EdgeCostModel
     bool hit = false;
     for (int b : blockers_)
       hit = hit || testBit(q.source, b);
-    if (q.component == blocked_ && hit)
+    if (q.component == blocked_ && hit && !(unless_ >= 0 && testBit(q.source, unless_)))
     {
       EdgeCost e;
       e.feasible = false;
@@ -56,6 +61,7 @@ class BlockedAfter : public EdgeCostModel
   int blocked_;
   std::vector<int> blockers_;
   bool lasting_;
+  int unless_;
 };
 
 PlanResult solve(const AssemblyGraph& g, EdgeCostModel& costs, const Word* initial = nullptr)
@@ -140,4 +146,31 @@ TEST(DeadEnds, AComponentCutOffByItsOnlyNeighboursIsInfeasibleAfterFewerEvaluati
   ASSERT_EQ(exhaustive.outcome.code, StatusCode::INFEASIBLE) << exhaustive.outcome.message;
   EXPECT_NE(r.outcome.message.find("dropped as dead ends"), std::string::npos) << r.outcome.message;
   EXPECT_LT(lasting.evaluations * 2, not_lasting.evaluations) << "dead ends: " << r.stats.dead_ends;
+}
+
+TEST(DeadEnds, AnInfeasibleThatDroppedDeadEndsStillHandsOverToTheBaseGraphMethod)
+{
+  AssemblyModel m(test::latticeGoal(2, 1));
+  AssemblyGraph g(m);
+  // A premise that fails: the corner beam is "impassable for good" after its nodes, but not
+  // once the far corner node stands (as a drive RRTConnect misses in one structure and finds
+  // in a larger one). From its node on, the eager search's first expansion rules out every
+  // order; the base-graph method, which evaluates its candidates' edges one by one, finds one.
+  const int blocked = m.indexOf("bx0_0"), far = m.indexOf("n2_1");
+  BlockedAfter costs(m, blocked, {m.indexOf("n0_0"), m.indexOf("n1_0")}, true, far);
+  GeometricProxyCost optimistic(m);
+  AssemblyPlanner p(g, costs, &optimistic);
+  SearchOptions o;
+  o.mode = SearchMode::EAGER;
+  o.weight = 2.0;
+  o.dead_ends = true;
+  o.base_fallback_after = 0.5;
+  o.time_limit = 30.0;
+  p.setup(o);
+  const std::vector<Word> start = stateOf({m.indexOf("n0_0")});
+  const PlanResult r = p.solve(start.data());
+  ASSERT_TRUE(r.outcome.ok()) << r.outcome.message;
+  EXPECT_NE(r.outcome.message.find("base-graph fallback"), std::string::npos) << r.outcome.message;
+  EXPECT_NE(r.outcome.message.find("dropped as dead ends"), std::string::npos) << r.outcome.message;
+  EXPECT_LT(stepOf(r.plan, far), stepOf(r.plan, blocked));
 }
