@@ -126,8 +126,8 @@ PlanResult AssemblyPlanner::searchWithFallback(const Word* initial, int start_po
   const Budget first_budget = budget.part(options_.base_fallback_after);
   PlanResult first = search(initial, start_position, first_budget, options_.impassable);
   // An INFEASIBLE that dropped dead ends is no proof: it takes drives RRTConnect did not find to
-  // stay impassable in larger structures, and it may find them there (campaign run 40: the
-  // base-graph method's plan). So the base-graph method still gets its turn.
+  // stay impassable in larger structures, where it may find them. So the base-graph method,
+  // which evaluates every edge it uses, still gets its turn.
   const bool unproved = first.outcome.code == StatusCode::INFEASIBLE && first.stats.dead_ends > 0;
   if (first.outcome.code != StatusCode::TIMEOUT && !unproved)
     return first;

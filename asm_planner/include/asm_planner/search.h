@@ -98,10 +98,12 @@ struct SearchOptions
   /// Extended graph: drop the nodes whose structure holds one into which some missing
   /// component's every approach was found impassable for good (EdgeCost::lasting; DeadEnds).
   /// Their subtrees can never reach the goal in the planner's model, so the search backs out
-  /// of an order as soon as it dooms a component, not after trying every completion. Re-plans
-  /// (Recovery) turn it on; off by default, so that the first plans of the scenarios stay as
-  /// they were (on, the four-square plan costs 0.2 % more and takes a fifth of the evaluations:
-  /// a drive RRTConnect misses in one structure it may find in a larger one).
+  /// of an order as soon as it dooms a component, not after trying every completion. The
+  /// premise can fail (a drive RRTConnect misses in one structure it may find in a larger one),
+  /// so an INFEASIBLE that dropped dead ends still hands over to base_fallback_after's method.
+  /// planner_node's re-plans turn it on (~replan_dead_ends; their lattice fallbacks do not);
+  /// off by default, so that the first plans of the scenarios stay as they were (on, the
+  /// four-square plan costs 0.2 % more and takes a fifth of the evaluations).
   bool dead_ends = false;
 };
 
