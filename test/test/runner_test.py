@@ -3,9 +3,11 @@
 leader ends on SIGINT ends with nothing left; a member that ignores SIGINT and outlives the
 leader (a node that outlived its roslaunch) is killed and counted."""
 import os
+import shutil
 import signal
 import subprocess
 import sys
+import tempfile
 import time
 import unittest
 
@@ -13,9 +15,17 @@ import rostest
 
 from asm_test import runner
 
-STUBBORN = 'import signal, time; signal.signal(signal.SIGINT, signal.SIG_IGN); time.sleep(600)'
-LEADER = ('import subprocess, sys, time; subprocess.Popen([sys.executable, "-c", %r]); '
-          'time.sleep(600)' % STUBBORN)
+# The member says when it ignores SIGINT (a file), so that the test does not interrupt it while
+# the interpreter is still starting (the clean-clone run of session 30 did, and nothing outlived
+# the leader).
+STUBBORN = ('import signal, sys, time; signal.signal(signal.SIGINT, signal.SIG_IGN); '
+            'open(sys.argv[1], "w").close(); time.sleep(600)')
+
+
+def leader(ready):
+    """A leader that starts a STUBBORN member, which creates `ready` once it ignores SIGINT."""
+    return ('import subprocess, sys, time; subprocess.Popen([sys.executable, "-c", %r, %r]); '
+            'time.sleep(600)' % (STUBBORN, ready))
 
 
 def kill_group(pgid):
@@ -47,7 +57,14 @@ class StopProcess(unittest.TestCase):
         self.assertEqual(runner.group_members(proc.pid), [])
 
     def test_kills_what_outlives_the_leader(self):
-        proc = start_group(self, LEADER, 2)
+        folder = tempfile.mkdtemp()
+        self.addCleanup(shutil.rmtree, folder, True)
+        ready = os.path.join(folder, 'ready')
+        proc = start_group(self, leader(ready), 2)
+        deadline = time.monotonic() + 20.0
+        while not os.path.exists(ready) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        self.assertTrue(os.path.exists(ready), 'the member never ignored SIGINT')
         self.assertEqual(len(runner.group_members(proc.pid)), 2)
         self.assertEqual(runner.stop_process(proc, timeout=10.0, linger=1.0), 1)
         deadline = time.monotonic() + 5.0
