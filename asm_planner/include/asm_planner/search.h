@@ -101,7 +101,8 @@ struct SearchOptions
   /// of an order as soon as it dooms a component, not after trying every completion. The
   /// premise can fail (a drive RRTConnect misses in one structure it may find in a larger one),
   /// so an INFEASIBLE that dropped dead ends still hands over to base_fallback_after's method.
-  /// planner_node's re-plans turn it on (~replan_dead_ends; their lattice fallbacks do not);
+  /// `replan` turns it on, planner_node's re-plans with ~replan_dead_ends (their lattice
+  /// fallbacks never);
   /// off by default, so that the first plans of the scenarios stay as they were (on, the
   /// four-square plan costs 0.2 % more and takes a fifth of the evaluations).
   bool dead_ends = false;
