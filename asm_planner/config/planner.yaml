@@ -29,11 +29,10 @@ threads: 1
 # did no better than without (7 against 8 of 10 complete).
 replan_escalate_after: 0.0
 # Re-plans drop dead ends: states in which a missing component's every approach has been found
-# impassable for good (asm_planner/README.md, "Search"; the lattice fallbacks do not). Off:
-# session 30, campaign run 33's re-plan plans in 517 evaluations with it (30,000 ran out
-# without), but run 40's then ends INFEASIBLE early, the base-graph method spends the budget
-# left, and the lattice fallback that completes the run without it runs out of time.
-replan_dead_ends: false
+# impassable for good (asm_planner/README.md, "Search"; the lattice fallbacks do not). Campaign
+# run 33's re-plan plans in 517 evaluations with it (30,000 ran out without); after an early
+# INFEASIBLE the base-graph method gets only its share, so run 40's lattice fallback keeps its time.
+replan_dead_ends: true
 # Motion: a re-plan that finds no plan is made again with the skid-steer lattice on (at most
 # this many collision checks per drive it searches; 0: off), within replan_lattice_time_limit s
 # (0: the request's time limit); its lattice paths are used only past observed obstacles

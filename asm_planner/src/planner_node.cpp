@@ -47,7 +47,7 @@ bool PlannerNode::init()
   pnh_.param("anytime", anytime_, false);
   pnh_.param("threads", threads_, 1);
   pnh_.param("replan_escalate_after", replan_escalate_after_, 0.0);
-  pnh_.param("replan_dead_ends", replan_dead_ends_, false);
+  pnh_.param("replan_dead_ends", replan_dead_ends_, true);
   pnh_.param("replan_base_fallback_after", replan_base_fallback_after_, 0.0);
   if (!(overrides_.fixed_clearance >= 0.0 && overrides_.fixed_clearance <= 0.5))
   {

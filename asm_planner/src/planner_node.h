@@ -134,7 +134,7 @@ class PlannerNode
   double weight_ = 1.0;      ///< ~weight: weighted A* (1: optimal)
   bool anytime_ = false;     ///< ~anytime: restart with smaller weights while time is left
   double replan_escalate_after_ = 0.0;  ///< ~replan_escalate_after (SearchOptions::escalate_after)
-  bool replan_dead_ends_ = false;       ///< ~replan_dead_ends (SearchOptions::dead_ends)
+  bool replan_dead_ends_ = true;        ///< ~replan_dead_ends (SearchOptions::dead_ends)
   /// ~replan_max_evaluations (SearchOptions::max_evaluations of re-plans)
   uint64_t replan_max_evaluations_ = 0;
   /// ~replan_lattice_max_evaluations: the lattice re-plans' (0: replan_max_evaluations_)

@@ -112,12 +112,13 @@ EdgeQuery AssemblyPlanner::query(const Word* source, int component, int approach
                                  int position) const
 {
   EdgeQuery q{source, component, approach, position};
-  q.lasting = options_.dead_ends;
   if (position == START_POSITION && options_.use_start_pose)
   {
     q.from_pose = &options_.start_pose;
     q.structure = options_.start_structure;
   }
+  // learn() ignores the answers from a re-plan's start pose: no storage-emptied drive for them.
+  q.lasting = options_.dead_ends && !q.from_pose;
   return q;
 }
 

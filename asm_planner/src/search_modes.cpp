@@ -136,8 +136,15 @@ PlanResult AssemblyPlanner::searchWithFallback(const Word* initial, int start_po
   const SearchOptions kept = options_;
   options_.graph = GraphKind::BASE;
   options_.weight = std::max(options_.weight, 2.0);
-  PlanResult base =
-      solveBase(initial, start_position, budget.after(since(t0), first.stats.edges_evaluated));
+  // After an early INFEASIBLE the base-graph method gets no more than after a TIMEOUT, its own
+  // share: the rest is the time of the caller's fallbacks (campaign run 40's lattice re-plan).
+  Budget left = budget.after(since(t0), first.stats.edges_evaluated);
+  if (unproved)
+  {
+    const Budget share = budget.part(1.0 - options_.base_fallback_after);
+    left = {std::min(left.seconds, share.seconds), std::min(left.evaluations, share.evaluations)};
+  }
+  PlanResult base = solveBase(initial, start_position, left);
   options_ = kept;
   SearchStats total = first.stats;
   addWork(total, base.stats);

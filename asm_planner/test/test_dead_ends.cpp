@@ -174,3 +174,46 @@ TEST(DeadEnds, AnInfeasibleThatDroppedDeadEndsStillHandsOverToTheBaseGraphMethod
   EXPECT_NE(r.outcome.message.find("dropped as dead ends"), std::string::npos) << r.outcome.message;
   EXPECT_LT(stepOf(r.plan, far), stepOf(r.plan, blocked));
 }
+
+TEST(DeadEnds, AfterAnEarlyInfeasibleTheBaseGraphMethodGetsOnlyItsShareOfTheBudget)
+{
+  AssemblyModel m(test::latticeGoal(2, 1));
+  AssemblyGraph g(m);
+  // The corner beam cut off for good from the far corner node on: the lazy extended search
+  // drops every order in about 600 evaluations, and the base-graph method, without a plan
+  // either, would spend about 900 more. With a budget of 1,600 it gets 800 (its share after a
+  // TIMEOUT), not the 1,000 left: the rest is the caller's (planner_node's lattice re-plans).
+  const int blocked = m.indexOf("bx0_0");
+  const std::vector<int> blockers{m.indexOf("n0_0"), m.indexOf("n1_0")};
+  const std::vector<Word> start = stateOf({m.indexOf("n2_1")});
+  auto run = [&](double base_fallback_after, uint64_t max_evaluations)
+  {
+    BlockedAfter costs(m, blocked, blockers, true);
+    GeometricProxyCost optimistic(m);
+    AssemblyPlanner p(g, costs, &optimistic);
+    SearchOptions o;
+    o.mode = SearchMode::LAZY;
+    o.weight = 2.0;
+    o.dead_ends = true;
+    o.base_fallback_after = base_fallback_after;
+    o.max_evaluations = max_evaluations;
+    o.time_limit = 60.0;
+    p.setup(o);
+    return p.solve(start.data());
+  };
+  const uint64_t budget = 1600;
+  const PlanResult extended = run(0.0, 0);
+  ASSERT_EQ(extended.outcome.code, StatusCode::INFEASIBLE) << extended.outcome.message;
+  ASSERT_GT(extended.stats.dead_ends, 0u);
+  ASSERT_LT(extended.stats.edges_evaluated, budget / 2) << "the extended half must end INFEASIBLE";
+  const PlanResult r = run(0.5, budget);
+  ASSERT_FALSE(r.outcome.ok()) << r.outcome.message;
+  EXPECT_NE(r.outcome.message.find("the base-graph method then: the budget of 800 edge"),
+            std::string::npos)
+      << r.outcome.message;
+  // It stops between candidates, so a few evaluations past its 800, and before the end it
+  // reaches with the whole budget left.
+  EXPECT_LT(r.stats.edges_evaluated, extended.stats.edges_evaluated + budget / 2 + 50);
+  EXPECT_EQ(run(0.5, 0).outcome.message.find("the budget of"), std::string::npos)
+      << "without a budget it ends by itself";
+}

@@ -100,11 +100,11 @@ struct SearchOptions
   /// Their subtrees can never reach the goal in the planner's model, so the search backs out
   /// of an order as soon as it dooms a component, not after trying every completion. The
   /// premise can fail (a drive RRTConnect misses in one structure it may find in a larger one),
-  /// so an INFEASIBLE that dropped dead ends still hands over to base_fallback_after's method.
+  /// so an INFEASIBLE that dropped dead ends still hands over to base_fallback_after's method,
+  /// with the share of the budget it gets after a TIMEOUT (the rest stays the caller's).
   /// `replan` turns it on, planner_node's re-plans with ~replan_dead_ends (their lattice
-  /// fallbacks never);
-  /// off by default, so that the first plans of the scenarios stay as they were (on, the
-  /// four-square plan costs 0.2 % more and takes a fifth of the evaluations).
+  /// fallbacks never); off by default, so that the first plans of the scenarios stay as they were
+  /// (on, the four-square plan costs 0.2 % more and takes a fifth of the evaluations).
   bool dead_ends = false;
 };
 
