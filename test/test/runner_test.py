@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """asm_test.runner.stop_process, which run_assembly stops its stack with: a process group whose
 leader ends on SIGINT ends with nothing left; a member that ignores SIGINT and outlives the
-leader (a node that outlived its roslaunch) is killed and counted."""
+leader (a node that outlived its roslaunch) is killed and counted. And launch_arg_overrides,
+behind run_assembly / campaign --launch-arg: arguments of assemble.launch pass, anything else
+is refused by name."""
 import os
 import shutil
 import signal
@@ -73,5 +75,34 @@ class StopProcess(unittest.TestCase):
         self.assertEqual(runner.group_members(proc.pid), [])
 
 
+class LaunchArgs(unittest.TestCase):
+    """asm_test.runner.launch_arg_overrides, behind run_assembly / campaign --launch-arg."""
+
+    def setUp(self):
+        import rospkg
+        self.launch = os.path.join(os.path.dirname(rospkg.RosPack().get_path('asm_test')),
+                                   'launch_scripts', 'assemble.launch')
+
+    def test_arguments_of_the_launch_file_pass(self):
+        self.assertEqual(runner.launch_arg_overrides(
+            self.launch, ['replan_lattice_anywhere:=true', 'replan_max_evaluations:=30000']),
+            {'replan_lattice_anywhere': 'true', 'replan_max_evaluations': '30000'})
+        self.assertEqual(runner.launch_arg_overrides(self.launch, None), {})
+
+    def test_bad_items_are_refused_by_name(self):
+        for item, words in (('replan_lattice_anywhere', 'expected NAME:=VALUE'),
+                            (':=true', 'expected NAME:=VALUE'),
+                            ('no_such_arg:=1', "has no argument 'no_such_arg'"),
+                            ('seed:=3', "'seed' is set by run_assembly's own options")):
+            with self.assertRaises(ValueError) as caught:
+                runner.launch_arg_overrides(self.launch, [item])
+            self.assertIn(words, str(caught.exception))
+            self.assertIn(item, str(caught.exception))
+
+
+class Runner(StopProcess, LaunchArgs):
+    """Both, for rostest.rosrun (which takes one test case class)."""
+
+
 if __name__ == '__main__':
-    rostest.rosrun('asm_test', 'runner_cleanup', StopProcess)
+    rostest.rosrun('asm_test', 'runner_cleanup', Runner)

@@ -170,6 +170,35 @@ def completed(rec):
     return r is not None and r['name'] == 'SUCCESS' and rec['structure_ok']
 
 
+# The assemble.launch arguments run_assembly sets from its own options (--launch-arg may not).
+STACK_ARGS = ('goal_file', 'faults', 'seed', 'weight', 'cost_model', 'fault_channel', 'rviz',
+              'real_time_factor', 'respawn', 'progress_file', 'lockstep', 'sim_config')
+
+
+def launch_arg_overrides(launch_file, items, reserved=STACK_ARGS):
+    """{name: value} of `items` ("NAME:=VALUE" each, as on roslaunch's command line), each name
+    a top-level <arg> of `launch_file` and none of `reserved`. Raises ValueError naming the item
+    and the problem."""
+    import xml.etree.ElementTree as ET
+    try:
+        names = {e.get('name') for e in ET.parse(launch_file).getroot().findall('arg')}
+    except (OSError, ET.ParseError) as e:
+        raise ValueError('%s: %s' % (launch_file, e))
+    out = {}
+    for item in items or []:
+        name, sep, value = item.partition(':=')
+        if not sep or not name:
+            raise ValueError("--launch-arg '%s': expected NAME:=VALUE" % item)
+        if name not in names:
+            raise ValueError("--launch-arg '%s': %s has no argument '%s' (its arguments: %s)" % (
+                item, os.path.basename(launch_file), name, ', '.join(sorted(names))))
+        if name in reserved:
+            raise ValueError("--launch-arg '%s': '%s' is set by run_assembly's own options" % (
+                item, name))
+        out[name] = value
+    return out
+
+
 def launch_stack(launch_file, port, args, log_path=None):
     """Starts `roslaunch -p PORT launch_file args...` (its own master) in a new process group.
     Returns (Popen, master uri)."""
