@@ -15,7 +15,7 @@ if(CATKIN_ENABLE_TESTING)
       fault_brace_failure fault_grasp_failure fault_markers_occluded fault_permanent_obstacle
       fault_transient_obstacle fault_wheel_stall fault_misaligned_placement fault_drop_in_transit
       fault_estop restart_planner restart_executive restart_executive_crash
-      restart_executive_install lockstep_repeat)
+      restart_executive_install lockstep_repeat demo_schedule)
   foreach(t ${ASM_TEST_PASSING})
     add_rostest(test/${t}.test)
   endforeach()

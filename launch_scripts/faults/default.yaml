@@ -10,7 +10,9 @@ faults:
   # BLOCKED, the planner repairs the step round the reported obstacle.
   - {type: PERMANENT_OBSTACLE, behaviour_step: 4400, params: {x: 4.44, y: 14.05, size: 0.3}}
   # Level 3 (re-plan with setup tasks): from behaviour step 73000 (1460 s, about two thirds through)
-  # the wheels stall for 30 s. The retries and both repairs of the step run out while the base
+  # the wheels stall for 40 s. The retries and both repairs of the step run out while the base
   # is stuck; the re-plan starts with its setup tasks (ReleaseBrace, ReturnComponent when
-  # carrying) and goes on.
-  - {type: WHEEL_STALL, behaviour_step: 73000, duration: 30.0}
+  # carrying) and goes on. (30 s, as until session 31, no longer outlasted the second repair:
+  # the demo ended with no re-plan. 35-40 s give one with sim seed 0, 45 two; the rostest
+  # demo_schedule checks every level.)
+  - {type: WHEEL_STALL, behaviour_step: 73000, duration: 40.0}

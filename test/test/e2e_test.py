@@ -4,7 +4,9 @@ executive, faults); this node sends one AssembleStructure goal, drives the run (
 killing nodes mid-run, answering an operator request) and checks the real outcome.
 
 Parameters (private): goal_file; expect_level (contingency | repair | replan | operator_requests | any | none:
-that level, and no later one unless `allow_higher`, must have happened); restart_executive_after,
+that level, and no later one unless `allow_higher`, must have happened; every: each automatic
+level, and no operator request); expect_place (a component was put back in its slot: a
+re-plan's ReturnComponent setup task); restart_executive_after,
 kill_planner_after (components installed before the kill); kill_delay (simulated s from that
 install to the kill); kill_on (install | carrying: the delay starts once the robot holds a
 component | installing: the kill lands in an install the simulator runs, which the respawned
@@ -67,11 +69,18 @@ class EndToEnd(unittest.TestCase):
             pass
         elif expect == 'none':
             self.assertEqual(sum(rc[k] for k in LEVEL_ORDER), 0, summary)
+        elif expect == 'every':
+            for k in LEVEL_ORDER[:-1]:
+                self.assertGreater(rc[k], 0, 'expected level %s:\n%s' % (k, summary))
+            self.assertEqual(rc['operator_requests'], 0, summary)
         else:
             self.assertGreater(rc[expect], 0, 'expected level %s:\n%s' % (expect, summary))
             if not allow_higher:
                 for k in LEVEL_ORDER[LEVEL_ORDER.index(expect) + 1:]:
                     self.assertEqual(rc[k], 0, 'level %s beyond %s:\n%s' % (k, expect, summary))
+        if rospy.get_param('~expect_place', False):
+            places = [b for b in rec['behaviours'] if b.get('operation') == 'PLACE']
+            self.assertTrue(places, 'no component put back in its slot:\n%s' % summary)
         for f in rec['faults']:
             self.assertTrue(f['fired'], 'fault %d %s never fired:\n%s' % (f['id'], f['type'],
                                                                          summary))

@@ -171,8 +171,8 @@ def completed(rec):
 
 
 # The assemble.launch arguments run_assembly sets from its own options (--launch-arg may not).
-STACK_ARGS = ('goal_file', 'faults', 'seed', 'weight', 'cost_model', 'fault_channel', 'rviz',
-              'real_time_factor', 'respawn', 'progress_file', 'lockstep', 'sim_config')
+STACK_ARGS = ('scenario', 'goal_file', 'faults', 'seed', 'weight', 'cost_model', 'fault_channel',
+              'rviz', 'real_time_factor', 'respawn', 'progress_file', 'lockstep', 'sim_config')
 
 
 def launch_arg_overrides(launch_file, items, reserved=STACK_ARGS):
