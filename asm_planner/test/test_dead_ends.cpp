@@ -76,6 +76,20 @@ PlanResult solve(const AssemblyGraph& g, EdgeCostModel& costs, const Word* initi
   return p.solve(initial);
 }
 
+/// Weight 2 with dead ends and, after `base_fallback_after` of the budget, the base-graph method.
+SearchOptions withFallback(SearchMode mode, double base_fallback_after, uint64_t max_evaluations,
+                           double time_limit)
+{
+  SearchOptions o;
+  o.mode = mode;
+  o.weight = 2.0;
+  o.dead_ends = true;
+  o.base_fallback_after = base_fallback_after;
+  o.max_evaluations = max_evaluations;
+  o.time_limit = time_limit;
+  return o;
+}
+
 int stepOf(const Plan& plan, int component)
 {
   for (std::size_t i = 0; i < plan.steps.size(); ++i)
@@ -160,13 +174,7 @@ TEST(DeadEnds, AnInfeasibleThatDroppedDeadEndsStillHandsOverToTheBaseGraphMethod
   BlockedAfter costs(m, blocked, {m.indexOf("n0_0"), m.indexOf("n1_0")}, true, far);
   GeometricProxyCost optimistic(m);
   AssemblyPlanner p(g, costs, &optimistic);
-  SearchOptions o;
-  o.mode = SearchMode::EAGER;
-  o.weight = 2.0;
-  o.dead_ends = true;
-  o.base_fallback_after = 0.5;
-  o.time_limit = 30.0;
-  p.setup(o);
+  p.setup(withFallback(SearchMode::EAGER, 0.5, 0, 30.0));
   const std::vector<Word> start = stateOf({m.indexOf("n0_0")});
   const PlanResult r = p.solve(start.data());
   ASSERT_TRUE(r.outcome.ok()) << r.outcome.message;
@@ -191,14 +199,7 @@ TEST(DeadEnds, AfterAnEarlyInfeasibleTheBaseGraphMethodGetsOnlyItsShareOfTheBudg
     BlockedAfter costs(m, blocked, blockers, true);
     GeometricProxyCost optimistic(m);
     AssemblyPlanner p(g, costs, &optimistic);
-    SearchOptions o;
-    o.mode = SearchMode::LAZY;
-    o.weight = 2.0;
-    o.dead_ends = true;
-    o.base_fallback_after = base_fallback_after;
-    o.max_evaluations = max_evaluations;
-    o.time_limit = 60.0;
-    p.setup(o);
+    p.setup(withFallback(SearchMode::LAZY, base_fallback_after, max_evaluations, 60.0));
     return p.solve(start.data());
   };
   const uint64_t budget = 1600;
