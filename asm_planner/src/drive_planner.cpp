@@ -511,8 +511,10 @@ DriveResult DrivePlanner::planFrom(const Pose2D& start, const Pose2D& goal, uint
   lattice_allowed_ = false;
   // Tight against the structure or the storage (the corridors between them, the last cell of
   // a row) is how drives dock; tight against a wall or an obstacle is where a drifting base
-  // gets BLOCKED (the simulator stops 3 cm short), so the margin from those is never given up.
-  if (!r.found && options_.drive_margin && poseFree(start) && poseFree(goal))
+  // gets BLOCKED (the simulator stops 3 cm short), so the margin from those is never given up
+  // (and with tight_against_structure false, from nothing).
+  if (!r.found && options_.drive_margin && options_.tight_against_structure && poseFree(start) &&
+      poseFree(goal))
     attempt(framed_both, true, true);
   if (r.found)
   {

@@ -228,6 +228,8 @@ std::string MotionEdgeEvaluator::evaluationsFingerprint() const
     s << " lattice_states " << d.lattice_states;
   if (d.lattice_states > 0 && d.lattice_observed_only)
     s << " lattice_observed_only 1";
+  if (d.drive_margin && !d.tight_against_structure)
+    s << " tight_against_structure 0";
   return s.str();
 }
 

@@ -340,6 +340,9 @@ LatticeFallback::LatticeFallback(const AssemblyModel& model, const MotionCostOpt
   MotionCostOptions mo = base;
   mo.drive.lattice_states = states;
   mo.drive.lattice_observed_only = !anywhere;
+  // Anywhere, the lattice's drives keep the margin where RRTConnect's do not find one, and the
+  // tight drives a drifting base cannot follow are left out (DriveOptions).
+  mo.drive.tight_against_structure = !anywhere;
   costs = std::make_unique<MotionEdgeEvaluator>(model, mo);
   bound = std::make_unique<MotionBoundCost>(*costs);
   name = std::string("with the skid-steer lattice ") +

@@ -40,6 +40,51 @@ TEST(DrivePlanner, TheMarginFromObstaclesIsNeverGivenUp)
   EXPECT_FALSE(none.reason.empty());
 }
 
+TEST(DrivePlanner, WithoutTightDrivesEveryDriveKeepsTheMarginFromTheStructureToo)
+{
+  // A barrier across the room whose one gap runs between the installed node n0_0 and a barrier
+  // piece: the base passes 4 cm from the node and 10 cm from the piece. With ~drive_margin the
+  // drive is planned again at true size against the structure (tight_against_structure, the
+  // loop's main evaluator); without (the lattice fallback anywhere) it is not found.
+  GoalSpec g = lattice(1, 1);
+  const AssemblyModel probe(g);
+  const Component& node = probe.component(probe.indexOf("n0_0"));
+  const Rect room = g.environment.bounds;
+  const double half = 0.5 * node.size[0], width = g.manipulator.footprint[1];
+  const double node_gap = 0.04, piece_gap = 0.1;  // below and above DRIVE_MARGIN
+  const double west_end = node.center[0] - half,
+               east_start = node.center[0] + half + node_gap + width + piece_gap;
+  const double y = node.center[1], thick = node.size[1];
+  g.environment.obstacles = {
+      box("barrier_w", 0.5 * (room.min[0] + west_end), y, west_end - room.min[0], thick),
+      box("barrier_e", 0.5 * (east_start + room.max[0]), y, room.max[0] - east_start, thick)};
+  const AssemblyModel m(g);
+  MotionWorld world(m);
+  const std::vector<Word> s = state(m, {"n0_0"});
+  WorldScene scene{s.data(), -1, {}};
+  scene.stored = false;
+  world.setScene(scene);
+  const double x = node.center[0] + half + node_gap + 0.5 * width;
+  const Pose2D a{x, y - 2.5, 0.5 * M_PI}, b{x, y + 2.5, 0.5 * M_PI};
+  ASSERT_TRUE(world.robotFree(a));
+  ASSERT_TRUE(world.robotFree(b));
+  DriveOptions tight;
+  tight.drive_margin = true;
+  DrivePlanner loop(world, tight);
+  const DriveResult through = loop.plan(a, b, 7);
+  ASSERT_TRUE(through.found) << through.reason;
+  EXPECT_TRUE(pathFreeDense(world, through.path));
+  DriveOptions strict = tight;
+  strict.tight_against_structure = false;
+  DrivePlanner careful(world, strict);
+  const DriveResult none = careful.plan(a, b, 7);
+  EXPECT_FALSE(none.found) << none.path.size();
+  EXPECT_FALSE(none.reason.empty());
+  // Without the node the gap keeps the margin: found either way.
+  world.setScene({nullptr, -1, {}, false});
+  EXPECT_TRUE(careful.plan(a, b, 7).found);
+}
+
 TEST(DrivePlanner, PlansAroundAnObstacle)
 {
   GoalSpec g = lattice(1, 1);

@@ -214,3 +214,20 @@ TEST(ReplanFallback, AFallbackKeepsToItsOwnEvaluationBudget)
   ASSERT_EQ(found.outcome.code, StatusCode::SUCCESS) << found.outcome.message;
   EXPECT_GT(unbudgeted.evaluations, budgeted.evaluations);
 }
+
+TEST(ReplanFallback, TheLatticeAnywhereLeavesOutTheDrivesTightAgainstTheStructure)
+{
+  // planner_node's and the replan tool's fallback evaluators: the lattice past observed
+  // obstacles keeps the main evaluator's drives tight against the structure where no drive
+  // keeps the margin; the lattice anywhere, whose own drives keep it, does not.
+  Fixture f;
+  MotionCostOptions base = motionCostOptions(f.goal);
+  base.drive.drive_margin = true;
+  const LatticeFallback near(f.model, base, 600000, false);
+  const LatticeFallback anywhere(f.model, base, 600000, true);
+  EXPECT_TRUE(near.costs->options().drive.lattice_observed_only);
+  EXPECT_TRUE(near.costs->options().drive.tight_against_structure);
+  EXPECT_FALSE(anywhere.costs->options().drive.lattice_observed_only);
+  EXPECT_FALSE(anywhere.costs->options().drive.tight_against_structure);
+  EXPECT_EQ(anywhere.costs->options().drive.lattice_states, 600000u);
+}

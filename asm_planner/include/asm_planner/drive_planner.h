@@ -52,6 +52,15 @@ struct DriveOptions
   /// Off by default (the tightest feasible drives); planner_node's ~drive_margin turns it on for
   /// execution in the simulator, whose base drifts off the planned path.
   bool drive_margin = false;
+  /// With drive_margin: a drive that cannot keep the margin is planned again at true size
+  /// against the structure and the storage (see drive_margin). False: it is not, and every
+  /// drive keeps the margin from everything between its docking segments (but near their ends).
+  /// The re-plan's lattice fallback anywhere sets it (LatticeFallback): its lattice finds the
+  /// narrow drives keeping the margin, and with the tight ones as well its plan for campaign
+  /// run 43 carried a beam past a beam of the structure 3 mm off it, where the drifting base
+  /// wedged it, and the beam was lost; without them it finds an order that needs none, and the
+  /// run completes.
+  bool tight_against_structure = true;
   /// See drive_margin (m).
   double margin_exempt_radius = 0.4;
   /// With drive_margin: the clearance every pose keeps from walls and obstacles (the goal's and

@@ -167,8 +167,10 @@ class MotionBoundCost : public EdgeCostModel
 
 /// A re-plan fallback evaluator (RecoveryPlanner::addReplanFallback) made from a motion
 /// evaluator's options: the skid-steer lattice on, at most `states` per drive, past observed
-/// obstacles only (DriveOptions::lattice_observed_only) unless `anywhere`; with its optimistic
-/// model and its name in re-plan messages. planner_node's and the replan tool's fallbacks.
+/// obstacles only (DriveOptions::lattice_observed_only) unless `anywhere`, and then without the
+/// drives tight against the structure (DriveOptions::tight_against_structure false); with its
+/// optimistic model and its name in re-plan messages. planner_node's and the replan tool's
+/// fallbacks.
 struct LatticeFallback
 {
   LatticeFallback(const AssemblyModel& model, const MotionCostOptions& base, uint64_t states,
