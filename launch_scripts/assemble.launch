@@ -27,7 +27,7 @@
   <arg name="replan_lattice_states" default="600000" doc="planner: a re-plan that finds no plan tries again with the skid-steer lattice on past observed obstacles (DriveOptions::lattice_observed_only), at most this many states per drive (only when lattice_states is 0; 0: off; session 22: the 50-run campaign completes 47 of 49 with it, 45 without, see asm_planner/README.md)"/>
   <arg name="replan_lattice_time_limit" default="0" doc="planner: s each lattice re-plan may take (0: what is left of the request's time limit, executive_sim.yaml's plan_time_limit 480 s, which bounds the whole re-plan; replan_lattice_max_evaluations is the limit meant to bind first)"/>
   <arg name="replan_lattice_max_evaluations" default="12000" doc="planner: a lattice re-plan makes at most this many edge evaluations (0: replan_max_evaluations). The lattice's evaluations are slow (about 30 ms each), so a wall-clock limit decided its answers: with 150 s, its weight escalated after 19 s and campaign run 31 found no plan where it had before. Runs 6 and 31 found theirs after 660-970 evaluations; escalation comes after 1,500 of 12,000 (about 180 s for the extended half on an idle 2-core machine)"/>
-  <arg name="replan_lattice_anywhere" default="true" doc="planner: with replan_lattice_states, a re-plan the lattice past observed obstacles finds no plan for either tries a third time with the lattice anywhere, whose drives all keep the margin (none tight against the structure: with those, campaign run 43 lost a beam wedged between two of the structure's; without them it completes), see asm_planner/README.md"/>
+  <arg name="replan_lattice_anywhere" default="true" doc="planner: with replan_lattice_states, a re-plan the lattice past observed obstacles finds no plan for either tries a third time with the lattice anywhere (only with replan_lattice_states > 0), whose drives all keep the margin (none tight against the structure: with those, campaign run 43 lost a beam wedged between two of the structure's; without them it completes), see asm_planner/README.md"/>
   <arg name="lcm_url" default="udpm://239.255.76.67:7667?ttl=0"/>
   <arg name="fault_channel" default="ASM_FAULT" doc="LCM fault channel (unique per run when several runs share a host)"/>
   <arg name="progress_file" default="" doc="executive progress file ('': none)"/>
@@ -71,7 +71,8 @@
     <param name="replan_lattice_states" value="$(arg replan_lattice_states)"/>
     <param name="replan_lattice_time_limit" value="$(arg replan_lattice_time_limit)"/>
     <param name="replan_lattice_max_evaluations" value="$(arg replan_lattice_max_evaluations)"/>
-    <param name="replan_lattice_anywhere" value="$(arg replan_lattice_anywhere)"/>
+    <!-- The third try refines the lattice fallback: none without it (planner_node refuses the pair). -->
+    <param name="replan_lattice_anywhere" value="$(eval replan_lattice_anywhere and int(replan_lattice_states) > 0)"/>
   </node>
 
   <node pkg="asm_executive" type="executive_node" name="executive" output="log" respawn="$(arg respawn)">
