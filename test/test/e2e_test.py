@@ -22,7 +22,6 @@ import time
 import unittest
 
 import rospy
-import yaml
 
 import asm_msgs.msg as am
 from asm_test import goal as goalcheck
@@ -34,24 +33,6 @@ LEVEL_ORDER = ['contingency', 'repair', 'replan', 'operator_requests']
 class EndToEnd(unittest.TestCase):
     """One run of the whole loop."""
 
-    def _wait_for_faults(self, monitor, timeout=60.0):
-        """Waits (wall time) until the simulator has every fault of the schedule assemble.launch
-        gave send_faults: sent after /sim/state appears, by a process that takes a moment to
-        start, they otherwise arm at whichever behaviour runs by then (a clean checkout's
-        fault_markers_occluded once hit an optional Align at 23 simulated s, not the mandatory
-        one at 20 s, and nothing was retried)."""
-        schedule = rospy.get_param('/send_faults/schedule', '')
-        if not schedule:
-            return
-        with open(schedule) as f:
-            expected = len((yaml.safe_load(f) or {}).get('faults') or [])
-        deadline = time.monotonic() + timeout
-        while len(monitor.faults) < expected:
-            self.assertLess(time.monotonic(), deadline,
-                            'the simulator has %d of the %d faults of %s after %.0f s'
-                            % (len(monitor.faults), expected, schedule, timeout))
-            time.sleep(0.02)
-
     def test_run(self):
         goal = goalcheck.load_goal(rospy.get_param('~goal_file'))
         expect = rospy.get_param('~expect_level', 'none')
@@ -60,7 +41,7 @@ class EndToEnd(unittest.TestCase):
         operator_retry = rospy.get_param('~operator_retry', False)
         monitor = runner.RunMonitor(progress=sys.stdout)
         monitor.wait_for_system(timeout=60.0)
-        self._wait_for_faults(monitor)
+        monitor.wait_for_faults(rospy.get_param('/send_faults/schedule', ''))
         if operator_retry:
             threading.Thread(target=self._answer_operator, args=(monitor,), daemon=True).start()
         rec = runner.drive(

@@ -210,6 +210,24 @@ class RunMonitor(object):
                 raise RuntimeError('no /sim/state within %.0f s' % timeout)
             time.sleep(0.05)
 
+    def wait_for_faults(self, schedule, timeout=60.0):
+        """Waits (wall time) until the simulator holds every fault of the schedule file
+        `schedule` ('': none). send_faults sends them after /sim/state appears, from a process
+        that takes a moment to start; a goal sent before then lets a fault triggered by 'the next'
+        behaviour arm at whichever one runs by then (a clean checkout's fault_markers_occluded
+        once hit an optional Align 3 simulated s late, and nothing was retried)."""
+        if not schedule:
+            return
+        import yaml
+        with open(schedule) as f:
+            expected = len((yaml.safe_load(f) or {}).get('faults') or [])
+        deadline = time.monotonic() + timeout
+        while len(self.faults) < expected:
+            if time.monotonic() > deadline or rospy.is_shutdown():
+                raise RuntimeError('the simulator holds %d of the %d faults of %s after %.0f s'
+                                   % (len(self.faults), expected, schedule, timeout))
+            time.sleep(0.02)
+
     def send(self, time_limit=60.0, ignore_progress=True, goal_file='', plan_file=''):
         """Sends the AssembleStructure goal (`plan_file`: run that plan instead of planning)."""
         g = am.AssembleStructureGoal(goal_file=goal_file, time_limit=time_limit,

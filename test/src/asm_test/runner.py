@@ -170,6 +170,13 @@ def completed(rec):
     return r is not None and r['name'] == 'SUCCESS' and rec['structure_ok']
 
 
+def assemble_launch():
+    """The path of launch_scripts/assemble.launch (beside the asm_test package)."""
+    import rospkg
+    return os.path.join(os.path.dirname(rospkg.RosPack().get_path('asm_test')), 'launch_scripts',
+                        'assemble.launch')
+
+
 # The assemble.launch arguments run_assembly sets from its own options (--launch-arg may not).
 STACK_ARGS = ('scenario', 'goal_file', 'faults', 'seed', 'weight', 'cost_model', 'fault_channel',
               'rviz', 'real_time_factor', 'respawn', 'progress_file', 'lockstep', 'sim_config')
